@@ -1,0 +1,1 @@
+# libgaze: see README.md

@@ -1,0 +1,11 @@
+# libgrid: grid maps, cells, merging, drawings, map objects, camera sensor model and map
+# generation (thesis 6.1, 6.2). Depends on Eigen only; images are the separate grid_image target.
+add_library(grid
+  src/grid_map.cpp
+  src/field_geometry.cpp
+  src/camera_model.cpp
+)
+target_include_directories(grid PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(grid PUBLIC Eigen3::Eigen)
+gridgaze_warnings(grid)
+add_library(gridgaze::grid ALIAS grid)

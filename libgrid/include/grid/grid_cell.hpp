@@ -1,0 +1,343 @@
+// Grid cell types of the ObstacleGridMap framework (thesis 6.1.2) and the cell requirements of
+// appendix 9.1 as a C++20 concept, so that every map algorithm runs with every cell type.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <concepts>
+#include <cstdint>
+
+namespace grid {
+
+// Binary state thresholds of 7.3: a cell is occupied above 0.55 and free below 0.45.
+inline constexpr float kOccupiedThreshold = 0.55F;
+inline constexpr float kFreeThreshold = 0.45F;
+// Probability of a cell nobody has seen (prior p0 = 0.5, maximal uncertainty).
+inline constexpr float kUnknown = 0.5F;
+// UpdateIndex a cell carries before its first update; never equal to a frame's index.
+inline constexpr int kNeverUpdated = -1;
+
+// Appendix 9.1. `doAging(elapsed, maxAge)` takes seconds (the thesis used milliseconds; SI
+// inside the code, DESIGN.md). `getInitialValue` is the value of a reset cell.
+template <class C>
+concept GridCell = requires(C cell, const C constCell, float value, int index) {
+  cell.setValue(value);
+  cell.update(value);
+  cell.updateValue(value);
+  cell.updateFree(value);
+  cell.updateOccupied(value);
+  { constCell.getValue() } -> std::convertible_to<float>;
+  { constCell.isOccupied() } -> std::same_as<bool>;
+  { constCell.isFree() } -> std::same_as<bool>;
+  cell.doAging(value, value);
+  cell.resetGridCell();
+  { constCell.getInitialValue() } -> std::convertible_to<float>;
+  cell.setUpdateIndex(index);
+  { constCell.getUpdateIndex() } -> std::same_as<int>;
+};
+
+// Binary Bayes filter with prior 0.5 (2.10) in its odds-product form,
+// bel' = p·bel / (p·bel + (1−p)(1−bel)), which is algebraically equal to 2.10 and has no
+// division by zero for p or bel in (0, 1).
+inline float bayesUpdate(float belief, float measurement) {
+  const float occ = measurement * belief;
+  const float free = (1.0F - measurement) * (1.0F - belief);
+  const float sum = occ + free;
+  return sum > 0.0F ? occ / sum : kUnknown;
+}
+
+// Binary Bayes filter with a general prior p0 (2.9): odds' = odds(p)·odds(bel)/odds(p0).
+inline float bayesUpdate(float belief, float measurement, float prior) {
+  const float occ = measurement * belief * (1.0F - prior);
+  const float free = (1.0F - measurement) * (1.0F - belief) * prior;
+  const float sum = occ + free;
+  return sum > 0.0F ? occ / sum : prior;
+}
+
+// Log odds of a probability (2.11) and back (2.12).
+inline float logOdds(float p) { return std::log(p / (1.0F - p)); }
+inline float probabilityFromLogOdds(float l) { return 1.0F - 1.0F / (1.0F + std::exp(l)); }
+
+// Probability cells are clamped to this range so that a cell never converges to exactly 0 or 1,
+// from where a Bayes update could never move it again (the weakness of [11] named in 4.1).
+inline constexpr float kMinProbability = 0.001F;
+inline constexpr float kMaxProbability = 0.999F;
+inline float clampProbability(float p) { return std::clamp(p, kMinProbability, kMaxProbability); }
+
+// Inverse sensor model used when a probability cell is told "free" or "occupied" with a weight
+// w in [0, 1]: the measurement moves from 0.5 (w = 0, no effect by 2.15-2.18) to these values
+// (w = 1). OctoMap's documented defaults (miss 0.4, hit 0.7).
+inline constexpr float kFreeMeasurement = 0.4F;
+inline constexpr float kOccupiedMeasurement = 0.7F;
+inline float weightedMeasurement(float target, float weight) {
+  return kUnknown + std::clamp(weight, 0.0F, 1.0F) * (target - kUnknown);
+}
+
+// GridCellBase (6.1.2): a probability in [0, 1] updated by the binary Bayes filter with prior
+// 0.5 (2.10). It does not age on its own (doAging is a no-op): maps built from it are recomputed.
+class GridCellBase {
+ public:
+  void setValue(float value) { value_ = value; }
+  // update and updateValue both take a measurement probability p(m|z, x).
+  void update(float measurement) { updateValue(measurement); }
+  void updateValue(float measurement) {
+    value_ = clampProbability(bayesUpdate(value_, measurement));
+  }
+  void updateFree(float weight) { updateValue(weightedMeasurement(kFreeMeasurement, weight)); }
+  void updateOccupied(float weight) {
+    updateValue(weightedMeasurement(kOccupiedMeasurement, weight));
+  }
+  float getValue() const { return value_; }
+  bool isOccupied() const { return value_ > kOccupiedThreshold; }
+  bool isFree() const { return value_ < kFreeThreshold; }
+  void doAging(float /*elapsed*/, float /*maxAge*/) {}
+  void resetGridCell() { value_ = kUnknown; }
+  float getInitialValue() const { return kUnknown; }
+  void setUpdateIndex(int index) { updateIndex_ = index; }
+  int getUpdateIndex() const { return updateIndex_; }
+
+ private:
+  float value_ = kUnknown;
+  int updateIndex_ = kNeverUpdated;
+};
+
+// LogOddsGridCell (6.1.2): the same filter in log-odds form (2.14). `update` takes a log-odds
+// increment (the "other number domain" of appendix 9.1); `updateValue` a probability. The log
+// odds are clamped to the same probability range as GridCellBase, so both agree.
+class LogOddsGridCell {
+ public:
+  void setValue(float p) { logOdds_ = logOdds(clampProbability(p)); }
+  void update(float logOddsIncrement) {
+    logOdds_ = std::clamp(logOdds_ + logOddsIncrement, kMinLogOdds, kMaxLogOdds);
+  }
+  void updateValue(float measurement) { update(logOdds(measurement)); }
+  void updateFree(float weight) { updateValue(weightedMeasurement(kFreeMeasurement, weight)); }
+  void updateOccupied(float weight) {
+    updateValue(weightedMeasurement(kOccupiedMeasurement, weight));
+  }
+  float getValue() const { return probabilityFromLogOdds(logOdds_); }
+  float getLogOdds() const { return logOdds_; }
+  bool isOccupied() const { return getValue() > kOccupiedThreshold; }
+  bool isFree() const { return getValue() < kFreeThreshold; }
+  void doAging(float /*elapsed*/, float /*maxAge*/) {}
+  void resetGridCell() { logOdds_ = 0.0F; }
+  float getInitialValue() const { return kUnknown; }
+  void setUpdateIndex(int index) { updateIndex_ = index; }
+  int getUpdateIndex() const { return updateIndex_; }
+
+ private:
+  inline static const float kMinLogOdds = logOdds(kMinProbability);
+  inline static const float kMaxLogOdds = logOdds(kMaxProbability);
+  float logOdds_ = 0.0F;
+  int updateIndex_ = kNeverUpdated;
+};
+
+// CountGridCell (6.1.2, equations 6.1-6.7): counts how often the cell was seen free and
+// occupied, bounded by c_max, with the contrary counter decreased on every update so that moving
+// obstacles are followed. Aging (6.2) lowers only a separate reliability, so that knowledge is
+// kept while the head looks elsewhere for less than t_max; at reliability 0 the cell resets.
+// `update`/`updateValue` take a measurement probability: above 0.5 it counts as occupied with
+// weight 2(p − 0.5), below as free with weight 2(0.5 − p).
+class CountGridCell {
+ public:
+  // c_max of 6.5. The default (10) lets a cell flip after a third of a second of contrary
+  // evidence at 30 Hz; the mapping parameters override it.
+  static constexpr float kDefaultMaxCount = 10.0F;
+
+  CountGridCell() = default;
+  explicit CountGridCell(float maxCount) : maxCount_(maxCount) {}
+
+  // Sets counters that reproduce p = value at full reliability.
+  void setValue(float value) {
+    const float p = std::clamp(value, 0.0F, 1.0F);
+    occupied_ = p * maxCount_;
+    free_ = (1.0F - p) * maxCount_;
+    reliability_ = 1.0F;
+    recompute();
+  }
+  void update(float measurement) { updateValue(measurement); }
+  void updateValue(float measurement) {
+    if (measurement > kUnknown) {
+      updateOccupied(2.0F * (measurement - kUnknown));
+    } else if (measurement < kUnknown) {
+      updateFree(2.0F * (kUnknown - measurement));
+    }
+  }
+  // 6.5 for the free counter, 6.6 for the occupied one.
+  void updateFree(float count) {
+    free_ = std::min(maxCount_, free_ + count);
+    occupied_ = std::max(0.0F, occupied_ - count * occupied_ * 0.5F);
+    reliability_ = 1.0F;
+    recompute();
+  }
+  // 6.5 for the occupied counter, 6.7 for the free one.
+  void updateOccupied(float count) {
+    occupied_ = std::min(maxCount_, occupied_ + count);
+    free_ = std::max(0.0F, free_ - count * free_ * 0.5F);
+    reliability_ = 1.0F;
+    recompute();
+  }
+  float getValue() const { return value_; }
+  bool isOccupied() const { return value_ > kOccupiedThreshold; }
+  bool isFree() const { return value_ < kFreeThreshold; }
+  // 6.2: rel_t = max(0, rel_{t-1} − Δt/t_max); the cell resets when it reaches zero.
+  void doAging(float elapsed, float maxAge) {
+    if (free_ + occupied_ <= 0.0F) {
+      return;
+    }
+    reliability_ = std::max(0.0F, reliability_ - elapsed / maxAge);
+    if (reliability_ <= 0.0F) {
+      resetGridCell();
+    } else {
+      recompute();
+    }
+  }
+  void resetGridCell() {
+    free_ = 0.0F;
+    occupied_ = 0.0F;
+    reliability_ = 1.0F;
+    value_ = kUnknown;
+  }
+  float getInitialValue() const { return kUnknown; }
+  void setUpdateIndex(int index) { updateIndex_ = index; }
+  int getUpdateIndex() const { return updateIndex_; }
+
+  float freeCount() const { return free_; }
+  float occupiedCount() const { return occupied_; }
+  float reliability() const { return reliability_; }
+  float maxCount() const { return maxCount_; }
+
+ private:
+  // 6.3: p = c_occ/(c_free + c_occ)·rel + 0.5 − rel/2, or 0.5 without counts. Cached because
+  // a cell is read far more often than it is updated (6.1.1).
+  void recompute() {
+    const float total = free_ + occupied_;
+    value_ = total > 0.0F ? occupied_ / total * reliability_ + kUnknown - 0.5F * reliability_
+                          : kUnknown;
+  }
+
+  float free_ = 0.0F;
+  float occupied_ = 0.0F;
+  float reliability_ = 1.0F;
+  float value_ = kUnknown;
+  float maxCount_ = kDefaultMaxCount;
+  int updateIndex_ = kNeverUpdated;
+};
+
+// EMACountGridCell (6.8): the counters follow an exponential moving average,
+// c_t = α·c_update + (1 − α)·c_{t−1}; an update of one counter feeds 0 into the other.
+// Experimental in the thesis (one α cannot both update fast and forget slowly); kept for
+// comparison. Aging and occupancy are those of CountGridCell (6.2, 6.3).
+class EMACountGridCell {
+ public:
+  static constexpr float kDefaultAlpha = 0.3F;
+
+  EMACountGridCell() = default;
+  explicit EMACountGridCell(float alpha) : alpha_(alpha) {}
+
+  void setValue(float value) {
+    const float p = std::clamp(value, 0.0F, 1.0F);
+    occupied_ = p;
+    free_ = 1.0F - p;
+    reliability_ = 1.0F;
+    recompute();
+  }
+  void update(float measurement) { updateValue(measurement); }
+  void updateValue(float measurement) {
+    if (measurement > kUnknown) {
+      updateOccupied(2.0F * (measurement - kUnknown));
+    } else if (measurement < kUnknown) {
+      updateFree(2.0F * (kUnknown - measurement));
+    }
+  }
+  void updateFree(float count) {
+    free_ = alpha_ * count + (1.0F - alpha_) * free_;
+    occupied_ = (1.0F - alpha_) * occupied_;
+    reliability_ = 1.0F;
+    recompute();
+  }
+  void updateOccupied(float count) {
+    occupied_ = alpha_ * count + (1.0F - alpha_) * occupied_;
+    free_ = (1.0F - alpha_) * free_;
+    reliability_ = 1.0F;
+    recompute();
+  }
+  float getValue() const { return value_; }
+  bool isOccupied() const { return value_ > kOccupiedThreshold; }
+  bool isFree() const { return value_ < kFreeThreshold; }
+  void doAging(float elapsed, float maxAge) {
+    if (free_ + occupied_ <= 0.0F) {
+      return;
+    }
+    reliability_ = std::max(0.0F, reliability_ - elapsed / maxAge);
+    if (reliability_ <= 0.0F) {
+      resetGridCell();
+    } else {
+      recompute();
+    }
+  }
+  void resetGridCell() {
+    free_ = 0.0F;
+    occupied_ = 0.0F;
+    reliability_ = 1.0F;
+    value_ = kUnknown;
+  }
+  float getInitialValue() const { return kUnknown; }
+  void setUpdateIndex(int index) { updateIndex_ = index; }
+  int getUpdateIndex() const { return updateIndex_; }
+
+  float freeCount() const { return free_; }
+  float occupiedCount() const { return occupied_; }
+
+ private:
+  void recompute() {
+    const float total = free_ + occupied_;
+    value_ = total > 0.0F ? occupied_ / total * reliability_ + kUnknown - 0.5F * reliability_
+                          : kUnknown;
+  }
+
+  float free_ = 0.0F;
+  float occupied_ = 0.0F;
+  float reliability_ = 1.0F;
+  float value_ = kUnknown;
+  float alpha_ = kDefaultAlpha;
+  int updateIndex_ = kNeverUpdated;
+};
+
+// WrapperCell (6.1.2): lets a plain number type be a cell, e.g. the float cells of the
+// EntropyGridMap. The value is a quantity, not a probability: update and updateValue add (the
+// entropy of objects is "added by addition", 6.3.1), updateFree subtracts, updateOccupied adds.
+// isOccupied/isFree compare with the probability thresholds, so a WrapperCell holding a
+// probability classifies like the other cells. Nothing ages.
+template <class T, T Initial = T{0}>
+class WrapperCell {
+ public:
+  WrapperCell() = default;
+  explicit WrapperCell(T value) : value_(value) {}
+
+  void setValue(float value) { value_ = static_cast<T>(value); }
+  void update(float value) { value_ += static_cast<T>(value); }
+  void updateValue(float value) { value_ += static_cast<T>(value); }
+  void updateFree(float value) { value_ -= static_cast<T>(value); }
+  void updateOccupied(float value) { value_ += static_cast<T>(value); }
+  float getValue() const { return static_cast<float>(value_); }
+  bool isOccupied() const { return static_cast<float>(value_) > kOccupiedThreshold; }
+  bool isFree() const { return static_cast<float>(value_) < kFreeThreshold; }
+  void doAging(float /*elapsed*/, float /*maxAge*/) {}
+  void resetGridCell() { value_ = Initial; }
+  float getInitialValue() const { return static_cast<float>(Initial); }
+  void setUpdateIndex(int index) { updateIndex_ = index; }
+  int getUpdateIndex() const { return updateIndex_; }
+
+ private:
+  T value_ = Initial;
+  int updateIndex_ = kNeverUpdated;
+};
+
+static_assert(GridCell<GridCellBase>);
+static_assert(GridCell<LogOddsGridCell>);
+static_assert(GridCell<CountGridCell>);
+static_assert(GridCell<EMACountGridCell>);
+static_assert(GridCell<WrapperCell<float>>);
+
+}  // namespace grid

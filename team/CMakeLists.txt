@@ -1,0 +1,1 @@
+# team: see README.md

@@ -1,0 +1,9 @@
+gridgaze_test(libgrid_tests
+  grid_cell_test.cpp
+  grid_map_test.cpp
+  map_merger_test.cpp
+  entropy_test.cpp
+  field_geometry_test.cpp
+  camera_model_test.cpp
+)
+target_link_libraries(libgrid_tests PRIVATE gridgaze::grid)
