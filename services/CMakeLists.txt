@@ -1,5 +1,6 @@
-# The executables and their libraries; each part lives in its own folder.
-foreach(part world dds)
+# The executables and their libraries; each part lives in its own folder, a part that is not
+# there yet is skipped.
+foreach(part world dds mapper gaze team tools)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
     add_subdirectory(${part})
   endif()

@@ -1,5 +1,6 @@
 include(GoogleTest)
 
+# A GoogleTest executable whose tests ctest discovers one by one.
 function(gridgaze_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE GTest::gtest GTest::gtest_main GTest::gmock)
@@ -7,11 +8,17 @@ function(gridgaze_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 endfunction()
 
+# A Google Benchmark executable: built with the tests, run by hand (speed is reported, never
+# asserted in a test).
 function(gridgaze_benchmark name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE benchmark::benchmark)
   gridgaze_warnings(${name})
 endfunction()
 
-add_subdirectory(libgrid)
-add_subdirectory(bench)
+# One folder per part; a part that is not there yet is skipped.
+foreach(part libgrid world mapping gaze dds services team eval fuzz bench)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
+    add_subdirectory(${part})
+  endif()
+endforeach()

@@ -11,7 +11,9 @@ Eigen::Vector2d FieldGeometry::carpetSize() const {
           dims_.fieldWidth + 2.0 * dims_.borderStripWidth};
 }
 
-Eigen::Vector2d FieldGeometry::carpetOrigin() const { return -0.5 * carpetSize(); }
+Eigen::Vector2d FieldGeometry::carpetOrigin() const {
+  return -0.5 * carpetSize();
+}
 
 GridMapBase FieldGeometry::carpetGrid(double resolution) const {
   return GridMapBase::covering(carpetOrigin(), carpetSize(), resolution);
@@ -51,10 +53,16 @@ std::vector<GoalBox> FieldGeometry::goals() const {
   const double lineX = 0.5 * dims_.fieldLength;
   const double halfWidth = 0.5 * dims_.goalWidth;
   const double centreX = lineX + 0.5 * dims_.goalDepth;
-  return {{"goal-own", {-centreX, 0.0}, {dims_.goalDepth, dims_.goalWidth},
-           {-lineX, -halfWidth}, {-lineX, halfWidth}},
-          {"goal-opponent", {centreX, 0.0}, {dims_.goalDepth, dims_.goalWidth},
-           {lineX, halfWidth}, {lineX, -halfWidth}}};
+  return {{"goal-own",
+           {-centreX, 0.0},
+           {dims_.goalDepth, dims_.goalWidth},
+           {-lineX, -halfWidth},
+           {-lineX, halfWidth}},
+          {"goal-opponent",
+           {centreX, 0.0},
+           {dims_.goalDepth, dims_.goalWidth},
+           {lineX, halfWidth},
+           {lineX, -halfWidth}}};
 }
 
 }  // namespace grid

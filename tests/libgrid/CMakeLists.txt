@@ -5,5 +5,7 @@ gridgaze_test(libgrid_tests
   entropy_test.cpp
   field_geometry_test.cpp
   camera_model_test.cpp
+  bresenham_test.cpp
+  drawings_test.cpp
 )
 target_link_libraries(libgrid_tests PRIVATE gridgaze::grid)

@@ -125,7 +125,7 @@ TEST(CountGridCell, ClampsAtMaxCount) {
 TEST(CountGridCell, AgingLowersReliabilityAndResetsAtZero) {
   CountGridCell cell(10.0F);
   cell.updateOccupied(1.0F);
-  cell.updateFree(1.0F);  // c_free = 1, c_occ = 0.5, p = 1/3
+  cell.updateFree(1.0F);     // c_free = 1, c_occ = 0.5, p = 1/3
   cell.doAging(0.5F, 2.0F);  // 6.2: rel = 1 − 0.25 = 0.75
   EXPECT_FLOAT_EQ(cell.reliability(), 0.75F);
   // 6.3: (1/3)·0.75 + 0.5 − 0.375 = 0.375

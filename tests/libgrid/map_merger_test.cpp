@@ -102,8 +102,7 @@ TEST(MapMerger, IgnoreValueLeavesUnknownCellsAlone) {
   auto from = smallMap();
   to.cell(1, 1).setValue(0.9F);
   from.cell(0, 0).setValue(0.1F);
-  ASSERT_TRUE(
-      mergeMaps(to, from, MergeOverwrite{}, {.ignoreValue = 0.5F, .updateIndex = 4}));
+  ASSERT_TRUE(mergeMaps(to, from, MergeOverwrite{}, {.ignoreValue = 0.5F, .updateIndex = 4}));
   EXPECT_FLOAT_EQ(to.cell(1, 1).getValue(), 0.9F);  // from's 0.5 was skipped
   EXPECT_EQ(to.cell(1, 1).getUpdateIndex(), kNeverUpdated);
   EXPECT_FLOAT_EQ(to.cell(0, 0).getValue(), 0.1F);

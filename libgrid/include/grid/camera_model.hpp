@@ -13,14 +13,14 @@ namespace grid {
 // Defaults describe the DD2010 (HR30 base, webcam at 30 Hz, 3.1): camera 0.5 m above the
 // ground, 60° × 46° opening angles of a typical USB webcam, neck limits of its servos.
 struct CameraParameters {
-  double height = 0.50;                     // m, optical centre above the ground
-  double horizontalOpeningAngle = 1.0472;   // rad (60°)
-  double verticalOpeningAngle = 0.8029;     // rad (46°)
-  double maxDistance = 4.5;                 // m, farthest ground point taken from an image
-  double minPan = -1.9;                     // rad, right
-  double maxPan = 1.9;                      // rad, left
-  double minTilt = -0.2;                    // rad, looking slightly up
-  double maxTilt = 1.2;                     // rad, looking down at the feet
+  double height = 0.50;                    // m, optical centre above the ground
+  double horizontalOpeningAngle = 1.0472;  // rad (60°)
+  double verticalOpeningAngle = 0.8029;    // rad (46°)
+  double maxDistance = 4.5;                // m, farthest ground point taken from an image
+  double minPan = -1.9;                    // rad, right
+  double maxPan = 1.9;                     // rad, left
+  double minTilt = -0.2;                   // rad, looking slightly up
+  double maxTilt = 1.2;                    // rad, looking down at the feet
 };
 
 struct PanTilt {

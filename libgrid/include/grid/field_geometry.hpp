@@ -14,16 +14,16 @@ namespace grid {
 // Table 2.1 in metres (the thesis gives centimetres). Pole and goal-post radii are not in the
 // table: 0.1 m poles are the KidSize landmark poles of 2010 (20 cm diameter), 0.05 m posts.
 struct FieldDimensions {
-  double fieldLength = 6.0;          // A
-  double fieldWidth = 4.0;           // B
-  double goalDepth = 0.5;            // C "goal length": depth of the goal behind the goal line
-  double goalWidth = 1.5;            // D
-  double goalAreaLength = 0.6;       // E
-  double goalAreaWidth = 3.0;        // F
-  double penaltyMarkDistance = 1.8;  // G, from the goal line
-  double centreCircleDiameter = 1.2; // I
-  double borderStripWidth = 0.7;     // J
-  double poleDistanceToField = 0.4;  // K, from the touch line
+  double fieldLength = 6.0;           // A
+  double fieldWidth = 4.0;            // B
+  double goalDepth = 0.5;             // C "goal length": depth of the goal behind the goal line
+  double goalWidth = 1.5;             // D
+  double goalAreaLength = 0.6;        // E
+  double goalAreaWidth = 3.0;         // F
+  double penaltyMarkDistance = 1.8;   // G, from the goal line
+  double centreCircleDiameter = 1.2;  // I
+  double borderStripWidth = 0.7;      // J
+  double poleDistanceToField = 0.4;   // K, from the touch line
   double poleRadius = 0.1;
   double goalPostRadius = 0.05;
   double lineWidth = 0.05;

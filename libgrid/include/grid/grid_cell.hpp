@@ -55,14 +55,20 @@ inline float bayesUpdate(float belief, float measurement, float prior) {
 }
 
 // Log odds of a probability (2.11) and back (2.12).
-inline float logOdds(float p) { return std::log(p / (1.0F - p)); }
-inline float probabilityFromLogOdds(float l) { return 1.0F - 1.0F / (1.0F + std::exp(l)); }
+inline float logOdds(float p) {
+  return std::log(p / (1.0F - p));
+}
+inline float probabilityFromLogOdds(float l) {
+  return 1.0F - 1.0F / (1.0F + std::exp(l));
+}
 
 // Probability cells are clamped to this range so that a cell never converges to exactly 0 or 1,
 // from where a Bayes update could never move it again (the weakness of [11] named in 4.1).
 inline constexpr float kMinProbability = 0.001F;
 inline constexpr float kMaxProbability = 0.999F;
-inline float clampProbability(float p) { return std::clamp(p, kMinProbability, kMaxProbability); }
+inline float clampProbability(float p) {
+  return std::clamp(p, kMinProbability, kMaxProbability);
+}
 
 // Inverse sensor model used when a probability cell is told "free" or "occupied" with a weight
 // w in [0, 1]: the measurement moves from 0.5 (w = 0, no effect by 2.15-2.18) to these values
@@ -212,8 +218,8 @@ class CountGridCell {
   // a cell is read far more often than it is updated (6.1.1).
   void recompute() {
     const float total = free_ + occupied_;
-    value_ = total > 0.0F ? occupied_ / total * reliability_ + kUnknown - 0.5F * reliability_
-                          : kUnknown;
+    value_ =
+        total > 0.0F ? occupied_ / total * reliability_ + kUnknown - 0.5F * reliability_ : kUnknown;
   }
 
   float free_ = 0.0F;
@@ -292,8 +298,8 @@ class EMACountGridCell {
  private:
   void recompute() {
     const float total = free_ + occupied_;
-    value_ = total > 0.0F ? occupied_ / total * reliability_ + kUnknown - 0.5F * reliability_
-                          : kUnknown;
+    value_ =
+        total > 0.0F ? occupied_ / total * reliability_ + kUnknown - 0.5F * reliability_ : kUnknown;
   }
 
   float free_ = 0.0F;

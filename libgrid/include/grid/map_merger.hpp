@@ -33,7 +33,9 @@ concept MergeFunction = GridCell<Cell> && requires(const F f, Cell& cell, float 
 inline float scaleTowardsUnknown(float value, float scaling) {
   return kUnknown + scaling * (value - kUnknown);
 }
-inline float scaleTowardsZero(float value, float scaling) { return scaling * value; }
+inline float scaleTowardsZero(float value, float scaling) {
+  return scaling * value;
+}
 
 // Bayes update with prior 0.5 (2.10); the incoming value is p(m|z, x).
 struct MergeBayes {
@@ -115,7 +117,7 @@ struct MergeCount {
 // otherwise merge and, when an UpdateIndex is given, stamp the cell with it.
 // Returns whether the cell was merged.
 template <GridCell Cell, class Merge>
-  requires MergeFunction<Merge, Cell>
+requires MergeFunction<Merge, Cell>
 inline bool mergeCell(Cell& to, float value, const Merge& merge, const MergeOptions& options = {}) {
   if (options.ignoreValue && value == *options.ignoreValue) {
     return false;
@@ -137,13 +139,13 @@ struct MergeStatus {
 // Algorithm 2: merges every cell of `from` into `to`. Maps of different geometry are refused
 // with a reason instead of the thesis' silent return.
 template <GridCell To, GridCell From, class Merge>
-  requires MergeFunction<Merge, To>
+requires MergeFunction<Merge, To>
 [[nodiscard]] MergeStatus mergeMaps(GridMap<To>& to, const GridMap<From>& from, const Merge& merge,
                                     const MergeOptions& options = {}) {
   if (!to.sameGeometry(from)) {
     return {false, "MapMerger: cannot merge a " + std::to_string(from.sizeX()) + " x " +
-                       std::to_string(from.sizeY()) + " map into a " +
-                       std::to_string(to.sizeX()) + " x " + std::to_string(to.sizeY()) +
+                       std::to_string(from.sizeY()) + " map into a " + std::to_string(to.sizeX()) +
+                       " x " + std::to_string(to.sizeY()) +
                        " map (sizes, resolutions or placements differ)"};
   }
   auto target = to.cells();

@@ -1,0 +1,89 @@
+// GridMapDrawingBeam (thesis 6.1.4): one percept ray from its start to its end point in world
+// coordinates, cells on the way free, the end cell free or occupied (IsObstacle), weighted by
+// the linear measurement reliability of 6.9. Obstacles found this frame cast a shadow (6.1.6).
+#pragma once
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
+
+#include "grid/bresenham.hpp"
+#include "grid/drawing_options.hpp"
+#include "grid/grid_map.hpp"
+#include "grid/map_merger.hpp"
+
+namespace grid {
+
+struct BeamParameters {
+  // Where the robot stands (world frame): d_r of 6.9 is measured from here.
+  Eigen::Vector2d robotPosition = Eigen::Vector2d::Zero();
+  // d_max of 6.9 (m): cells at or beyond it get no weight.
+  double maxTrustedDistance = 4.0;
+  // IsObstacle: the end cell is updated as occupied instead of free.
+  bool isObstacle = false;
+  // Values handed to the merge function, before 6.9 and ValueScaling scale them. The defaults
+  // suit MergeCount on CountGridCells (one count per visit); for MergeBayes use e.g. 0.4 / 0.7.
+  float freeValue = -1.0F;
+  float occupiedValue = 1.0F;
+};
+
+struct BeamResult {
+  int cellsUpdated = 0;
+  // The beam met a cell found occupied earlier this frame and stopped there (shading).
+  bool shaded = false;
+  CellIndex stopCell = CellIndex::Zero();
+};
+
+// Draws one beam. Cells outside the map are skipped (the beam is clipped, no error). With an
+// UpdateIndex in `options`, a cell updated earlier this frame is not updated again, and if it
+// is occupied the beam ends there, so nothing behind an obstacle is cleared.
+template <GridCell Cell, class Merge>
+requires MergeFunction<Merge, Cell> BeamResult
+drawBeam(GridMap<Cell>& map, const Eigen::Vector2d& startWorld, const Eigen::Vector2d& endWorld,
+         const BeamParameters& beam, const Merge& merge, const DrawOptions& options = {}) {
+  BeamResult result;
+  const CellIndex start = map.worldToCell(startWorld);
+  const CellIndex end = map.worldToCell(endWorld);
+  // Distances are computed in cell units from the robot's continuous map position (6.9).
+  const Eigen::Vector2d robotCells = map.worldToMapCells(beam.robotPosition);
+  const float robotX = static_cast<float>(robotCells.x()) - 0.5F;
+  const float robotY = static_cast<float>(robotCells.y()) - 0.5F;
+  const float inverseMaxCells = beam.maxTrustedDistance > 0.0
+                                    ? static_cast<float>(map.resolution() / beam.maxTrustedDistance)
+                                    : 0.0F;
+  const MergeOptions mergeOptions = options.mergeOptions();
+  bool entered = false;
+  for (BresenhamLine line(start, end); !line.done(); line.next()) {
+    const CellIndex c = line.cell();
+    if (!map.contains(c)) {
+      if (entered) {
+        break;  // left the map: nothing further along can be inside again
+      }
+      continue;
+    }
+    entered = true;
+    Cell& cell = map.cell(c);
+    if (options.alreadyUpdated(cell.getUpdateIndex())) {
+      if (cell.isOccupied()) {
+        result.shaded = true;
+        result.stopCell = c;
+        break;
+      }
+      continue;
+    }
+    const float ddx = static_cast<float>(c.x()) - robotX;
+    const float ddy = static_cast<float>(c.y()) - robotY;
+    // 6.9: rel_d = 1 − min(1, d_r / d_max)
+    const float reliability =
+        1.0F - std::min(1.0F, std::sqrt(ddx * ddx + ddy * ddy) * inverseMaxCells);
+    const bool occupiedEnd = beam.isObstacle && line.isLast();
+    const float value = occupiedEnd ? beam.occupiedValue : beam.freeValue;
+    if (mergeCell(cell, merge.scale(value, reliability * options.valueScaling), merge,
+                  mergeOptions)) {
+      ++result.cellsUpdated;
+    }
+  }
+  return result;
+}
+
+}  // namespace grid
