@@ -4,6 +4,7 @@ add_library(grid
   src/grid_map.cpp
   src/field_geometry.cpp
   src/camera_model.cpp
+  src/map_object.cpp
 )
 target_include_directories(grid PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(grid PUBLIC Eigen3::Eigen)

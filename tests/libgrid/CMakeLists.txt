@@ -7,5 +7,6 @@ gridgaze_test(libgrid_tests
   camera_model_test.cpp
   bresenham_test.cpp
   drawings_test.cpp
+  map_object_test.cpp
 )
 target_link_libraries(libgrid_tests PRIVATE gridgaze::grid)
