@@ -5,8 +5,16 @@ add_library(grid
   src/field_geometry.cpp
   src/camera_model.cpp
   src/map_object.cpp
+  src/parameter_table.cpp
 )
 target_include_directories(grid PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(grid PUBLIC Eigen3::Eigen)
 gridgaze_warnings(grid)
 add_library(gridgaze::grid ALIAS grid)
+
+# Parameter files (yaml-cpp), a separate target so that libgrid itself needs Eigen only.
+add_library(grid_yaml yaml/src/yaml_parameters.cpp)
+target_include_directories(grid_yaml PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/yaml/include)
+target_link_libraries(grid_yaml PUBLIC grid PRIVATE yaml-cpp)
+gridgaze_warnings(grid_yaml)
+add_library(gridgaze::grid_yaml ALIAS grid_yaml)

@@ -8,5 +8,6 @@ gridgaze_test(libgrid_tests
   bresenham_test.cpp
   drawings_test.cpp
   map_object_test.cpp
+  parameter_table_test.cpp
 )
-target_link_libraries(libgrid_tests PRIVATE gridgaze::grid)
+target_link_libraries(libgrid_tests PRIVATE gridgaze::grid gridgaze::grid_yaml yaml-cpp)
