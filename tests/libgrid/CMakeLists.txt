@@ -11,3 +11,6 @@ gridgaze_test(libgrid_tests
   parameter_table_test.cpp
 )
 target_link_libraries(libgrid_tests PRIVATE gridgaze::grid gridgaze::grid_yaml yaml-cpp)
+
+gridgaze_benchmark(libgrid_bench libgrid_bench.cpp)
+target_link_libraries(libgrid_bench PRIVATE gridgaze::grid)

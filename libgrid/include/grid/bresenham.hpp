@@ -61,14 +61,14 @@ class BresenhamLine {
     if (reversed_) {
       --i_;
       r_ -= 2 * dy_;
-      while (r_ < 0) {
+      if (r_ < 0) {  // Δy ≤ Δx: at most one step of the minor axis per cell
         r_ += 2 * dx_;
         --q_;
       }
     } else {
       ++i_;
       r_ += 2 * dy_;
-      while (r_ >= 2 * dx_) {
+      if (r_ >= 2 * dx_) {
         r_ -= 2 * dx_;
         ++q_;
       }

@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "grid/bresenham.hpp"
 #include "grid/drawing_options.hpp"
@@ -52,6 +53,8 @@ drawBeam(GridMap<Cell>& map, const Eigen::Vector2d& startWorld, const Eigen::Vec
                                     ? static_cast<float>(map.resolution() / beam.maxTrustedDistance)
                                     : 0.0F;
   const MergeOptions mergeOptions = options.mergeOptions();
+  // No cell ever carries INT_MIN, so without an UpdateIndex nothing counts as updated.
+  const int stamp = options.updateIndex ? *options.updateIndex : std::numeric_limits<int>::min();
   bool entered = false;
   for (BresenhamLine line(start, end); !line.done(); line.next()) {
     const CellIndex c = line.cell();
@@ -63,7 +66,7 @@ drawBeam(GridMap<Cell>& map, const Eigen::Vector2d& startWorld, const Eigen::Vec
     }
     entered = true;
     Cell& cell = map.cell(c);
-    if (options.alreadyUpdated(cell.getUpdateIndex())) {
+    if (cell.getUpdateIndex() == stamp) {
       if (cell.isOccupied()) {
         result.shaded = true;
         result.stopCell = c;
