@@ -30,7 +30,9 @@ struct ScanlinePercept {
 // lower-right, upper-right, upper-left of the image. Upper corners that look above the horizon
 // or beyond the maximum distance are clipped to it (`upperClipped`).
 struct FieldOfView {
-  std::array<Eigen::Vector2d, 4> corners{};
+  // Eigen does not zero-initialise: the corners start at the robot so a default frame is finite.
+  std::array<Eigen::Vector2d, 4> corners{Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero(),
+                                         Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()};
   bool upperClipped = false;
 };
 

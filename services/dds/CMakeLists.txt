@@ -1,0 +1,31 @@
+# gridgaze_dds: the thin C++ layer over Cyclone's C API (participant, topics, readers, writers,
+# QoS presets, partitions, waitsets) and the conversions between DDS samples and library types.
+add_library(gridgaze_dds
+  src/convert.cpp
+  src/error.cpp
+  src/matched.cpp
+  src/participant.cpp
+  src/qos.cpp
+  src/sample.cpp
+  src/shutdown.cpp
+  src/topics.cpp
+  src/waitset.cpp
+)
+target_include_directories(gridgaze_dds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+# zstd: only its header, for the frame magic number and the compress bound in validation.
+target_link_libraries(gridgaze_dds PUBLIC gridgaze::idl gridgaze::grid CycloneDDS::ddsc Threads::Threads
+                                   PRIVATE zstd::libzstd_shared)
+gridgaze_warnings(gridgaze_dds)
+add_library(gridgaze::dds ALIAS gridgaze_dds)
+
+# JSON printers of the sample types (display for gridgaze-inspect; tested in tests/dds).
+add_library(gridgaze_dds_json STATIC tools/json_print.cpp)
+target_include_directories(gridgaze_dds_json PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/tools)
+target_link_libraries(gridgaze_dds_json PUBLIC gridgaze::dds)
+gridgaze_warnings(gridgaze_dds_json)
+
+# gridgaze-inspect: lists a team's topics from DDS discovery and prints samples as JSON lines.
+add_executable(gridgaze_inspect tools/inspect_main.cpp)
+target_link_libraries(gridgaze_inspect PRIVATE gridgaze_dds_json)
+set_target_properties(gridgaze_inspect PROPERTIES OUTPUT_NAME gridgaze-inspect)
+gridgaze_warnings(gridgaze_inspect)

@@ -1,0 +1,58 @@
+// The named QoS presets of gridgaze topics (DESIGN.md "QoS presets named after their use") and
+// an owning wrapper of dds_qos_t. Every preset carries an automatic liveliness lease, so that a
+// reader learns within about a second that a writer's process died (DDS-NOTES.md).
+#pragma once
+
+#include <dds/dds.h>
+
+#include <chrono>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string_view>
+
+namespace gridgaze::dds {
+
+enum class QosPreset {
+  // Streams at the camera rate (percepts, robot state, ball): best effort, volatile, keep last
+  // 1. A late sample is worth less than the next one; nothing waits for retransmissions.
+  SensorData,
+  // The newest value of something (maps, team shares, status): reliable, transient local, keep
+  // last 1, so that a reader that joins late still gets the current value of each instance.
+  LatestState,
+  // Requests and decisions (gaze commands, parameter requests and replies): reliable,
+  // volatile, keep last kCommandDepth, so that a burst of commands is not collapsed into one.
+  Commands,
+};
+
+std::string_view presetName(QosPreset preset);
+
+// Writers offer this lease; a killed writer is reported not-alive 0.2-1.0 s later. Readers of
+// services request the same lease, which a writer must not exceed to match (offered <= asked).
+inline constexpr std::chrono::milliseconds kLivelinessLease{1000};
+// History depth of the Commands preset.
+inline constexpr std::int32_t kCommandDepth = 16;
+
+// Owns a dds_qos_t.
+class Qos {
+ public:
+  Qos();
+  dds_qos_t* get() const { return qos_.get(); }
+
+ private:
+  struct Deleter {
+    void operator()(dds_qos_t* qos) const { dds_delete_qos(qos); }
+  };
+  std::unique_ptr<dds_qos_t, Deleter> qos_;
+};
+
+// QoS of a writer of the preset.
+Qos writerQos(QosPreset preset);
+// QoS of a reader of the preset. `lease` is the liveliness lease the reader asks for: services
+// ask kLivelinessLease (a writer without a lease does not match, so every matched writer is
+// one whose death is noticed in time); tools ask none (nullopt: infinite) to match any writer.
+Qos readerQos(QosPreset preset, std::optional<std::chrono::nanoseconds> lease = kLivelinessLease);
+// QoS of a publisher or subscriber in `partition` (empty: the default partition).
+Qos partitionQos(std::string_view partition);
+
+}  // namespace gridgaze::dds

@@ -1,0 +1,149 @@
+// The catalogue of gridgaze topics: names, types, QoS presets and the partition each lives in.
+// One place decides where a sample goes, so that services, tools and tests cannot disagree.
+//
+// Isolation (DESIGN.md: internal topics see their own robot, team topics their own team, two
+// teams never mix) is by DDS partition, set on the publisher and subscriber:
+//   - a robot's internal topics live in "gridgaze/team<T>/robot<R>";
+//   - team topics (team_share) live in "gridgaze/team<T>";
+//   - the ROS map lives in the default partition (ROS 2 uses no partitions), isolated by its
+//     name "rt/team<T>/robot<R>/map".
+// Partitions are matched at discovery, so data of another robot or team is never even sent to
+// a reader (no bandwidth on the robots' WiFi for percepts nobody of them reads), unlike a
+// content filter, which Cyclone evaluates at the reader. On top of that, every gridgaze type
+// carries (team, robot) as its key, and Reader checks the key of what it takes (ReaderOptions).
+// Tools that watch a whole team read the robots' partitions through the wildcard
+// "gridgaze/team<T>/robot*". Domain ids stay free for whole deployments (or parallel tests).
+//
+// | topic                  | type                               | QoS preset   | partition |
+// | gridgaze/percepts      | gridgaze::Percepts                 | sensor-data  | robot     |
+// | gridgaze/robot_state   | gridgaze::RobotState               | sensor-data  | robot     |
+// | gridgaze/ball          | gridgaze::BallModel                | sensor-data  | robot     |
+// | gridgaze/obstacle_map  | gridgaze::Grid                     | latest-state | robot     |
+// | gridgaze/occupancy_map | gridgaze::Grid                     | latest-state | robot     |
+// | gridgaze/gaze_command  | gridgaze::GazeCommand              | commands     | robot     |
+// | gridgaze/param_request | gridgaze::ParamRequest             | commands     | robot     |
+// | gridgaze/param_reply   | gridgaze::ParamReply               | commands     | robot     |
+// | gridgaze/status        | gridgaze::ServiceStatus            | latest-state | robot     |
+// | gridgaze/team_share    | gridgaze::TeamShare                | latest-state | team      |
+// | rt/team<T>/robot<R>/map| nav_msgs::msg::dds_::OccupancyGrid_| latest-state | default   |
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+
+#include "dds/qos.hpp"
+#include "dds/types.hpp"
+
+namespace gridgaze::dds {
+
+enum class TopicId {
+  Percepts,
+  RobotState,
+  Ball,
+  ObstacleMap,
+  OccupancyMap,
+  GazeCommand,
+  ParamRequest,
+  ParamReply,
+  Status,
+  TeamShare,
+  RosMap,
+};
+
+// Which partition a topic's endpoints join.
+enum class Scope { Robot, Team, Ros };
+
+struct TopicInfo {
+  TopicId id;
+  std::string_view name;  // DDS topic name; for RosMap the ROS leaf name ("map")
+  std::string_view typeName;
+  QosPreset qos;
+  Scope scope;
+};
+
+// A robot of a team. Team numbers are the GameController's; robot numbers start at 1. Robot 0
+// stands for "no particular robot" (a team-level tool or the world service).
+struct RobotId {
+  std::uint16_t team = 1;
+  std::uint16_t robot = 0;
+  bool operator==(const RobotId&) const = default;
+};
+
+std::span<const TopicInfo> allTopics();
+const TopicInfo& topicInfo(TopicId id);
+// Accepts a full name ("gridgaze/ball"), a short one ("ball"), or a ROS map name
+// ("rt/team1/robot2/map", also filling *robot when given).
+std::optional<TopicId> findTopic(std::string_view name, RobotId* robot = nullptr);
+
+std::string teamPartition(std::uint16_t team);                         // "gridgaze/team<T>"
+std::string robotPartition(std::uint16_t team, std::uint16_t robot);   // ".../robot<R>"
+std::string teamRobotsWildcard(std::uint16_t team);                    // ".../robot*"
+std::string rosMapTopicName(std::uint16_t team, std::uint16_t robot);  // "rt/team<T>/robot<R>/map"
+
+// Where a reader or writer of one topic goes: topic name, partition and QoS preset.
+struct Endpoint {
+  std::string topic;
+  std::string partition;
+  QosPreset qos = QosPreset::SensorData;
+};
+
+// The endpoint of topic `id` for robot `who` (for team topics only the team counts).
+Endpoint endpointFor(TopicId id, RobotId who);
+// The endpoint that sees topic `id` of every robot of `team` (the wildcard partition for robot
+// topics). Meant for tools and monitors; services read their own robot with endpointFor.
+Endpoint teamWideEndpointFor(TopicId id, std::uint16_t team);
+
+// The generated C type of each topic.
+template <TopicId Id>
+struct TopicTypeOf;
+template <>
+struct TopicTypeOf<TopicId::Percepts> {
+  using type = gridgaze_Percepts;
+};
+template <>
+struct TopicTypeOf<TopicId::RobotState> {
+  using type = gridgaze_RobotState;
+};
+template <>
+struct TopicTypeOf<TopicId::Ball> {
+  using type = gridgaze_BallModel;
+};
+template <>
+struct TopicTypeOf<TopicId::ObstacleMap> {
+  using type = gridgaze_Grid;
+};
+template <>
+struct TopicTypeOf<TopicId::OccupancyMap> {
+  using type = gridgaze_Grid;
+};
+template <>
+struct TopicTypeOf<TopicId::GazeCommand> {
+  using type = gridgaze_GazeCommand;
+};
+template <>
+struct TopicTypeOf<TopicId::ParamRequest> {
+  using type = gridgaze_ParamRequest;
+};
+template <>
+struct TopicTypeOf<TopicId::ParamReply> {
+  using type = gridgaze_ParamReply;
+};
+template <>
+struct TopicTypeOf<TopicId::Status> {
+  using type = gridgaze_ServiceStatus;
+};
+template <>
+struct TopicTypeOf<TopicId::TeamShare> {
+  using type = gridgaze_TeamShare;
+};
+template <>
+struct TopicTypeOf<TopicId::RosMap> {
+  using type = nav_msgs_msg_dds__OccupancyGrid_;
+};
+template <TopicId Id>
+using TopicType_t = typename TopicTypeOf<Id>::type;
+
+}  // namespace gridgaze::dds

@@ -1,0 +1,688 @@
+#include "dds/convert.hpp"
+
+#include <zstd.h>  // ZSTD_MAGICNUMBER and ZSTD_COMPRESSBOUND only (macros)
+
+#include <bit>
+#include <cmath>
+#include <cstring>
+#include <initializer_list>
+#include <stdexcept>
+
+namespace gridgaze::dds {
+
+namespace {
+
+static_assert(std::endian::native == std::endian::little,
+              "GRID_ENCODING_FLOAT32 is little-endian; a big-endian host must swap");
+
+Rejection reject(std::string_view why, std::string detail) {
+  return {why, std::move(detail)};
+}
+
+// The first non-finite of the named values, if any.
+Validation finite(std::initializer_list<std::pair<std::string_view, double>> values) {
+  for (const auto& [name, value] : values) {
+    if (!std::isfinite(value)) {
+      return reject(reason::kNonFinite, std::string(name) + " is " + std::to_string(value));
+    }
+  }
+  return std::nullopt;
+}
+
+Validation checkKey(std::uint16_t robot, std::string_view what) {
+  if (robot == 0) {
+    return reject(reason::kBadRobotId, std::string(what) + ": robot 0 is no robot");
+  }
+  return std::nullopt;
+}
+
+Validation checkTime(double time) {
+  if (!std::isfinite(time)) {
+    return reject(reason::kNonFinite, "source_time is " + std::to_string(time));
+  }
+  if (time < 0.0) {
+    return reject(reason::kNegativeTime, "source_time is " + std::to_string(time));
+  }
+  return std::nullopt;
+}
+
+Validation checkUnitInterval(double value, std::string_view name) {
+  if (!std::isfinite(value)) {
+    return reject(reason::kNonFinite, std::string(name) + " is " + std::to_string(value));
+  }
+  if (value < 0.0 || value > 1.0) {
+    return reject(reason::kReliabilityOutOfRange,
+                  std::string(name) + " = " + std::to_string(value) + " is not in [0, 1]");
+  }
+  return std::nullopt;
+}
+
+// An n x n covariance (row-major): finite, symmetric, non-negative variances.
+Validation checkCovariance(const double* c, int n, std::string_view name) {
+  for (int i = 0; i < n * n; ++i) {
+    if (!std::isfinite(c[i])) {
+      return reject(reason::kNonFinite,
+                    std::string(name) + "[" + std::to_string(i) + "] is " + std::to_string(c[i]));
+    }
+  }
+  for (int i = 0; i < n; ++i) {
+    if (c[i * n + i] < 0.0) {
+      return reject(reason::kBadCovariance, std::string(name) + " has a negative variance");
+    }
+    for (int j = i + 1; j < n; ++j) {
+      const double a = c[i * n + j];
+      const double b = c[j * n + i];
+      if (std::abs(a - b) > 1e-9 * std::max({1.0, std::abs(a), std::abs(b)})) {
+        return reject(reason::kBadCovariance, std::string(name) + " is not symmetric");
+      }
+    }
+  }
+  return std::nullopt;
+}
+
+Validation checkVector(const gridgaze_Vector2& v, std::string_view name) {
+  return finite({{std::string(name) + ".x", v.x}, {std::string(name) + ".y", v.y}});
+}
+
+Validation checkPose(const gridgaze_Pose2& p, std::string_view name) {
+  const std::string n(name);
+  return finite({{n + ".x", p.x}, {n + ".y", p.y}, {n + ".theta", p.theta}});
+}
+
+template <std::size_t N>
+Validation checkName(const char (&member)[N], std::string_view name, bool mayBeEmpty = false) {
+  const std::size_t length = strnlen(member, N);
+  if (length == N) {
+    return reject(reason::kBadString, std::string(name) + " is not terminated");
+  }
+  if (length == 0 && !mayBeEmpty) {
+    return reject(reason::kBadString, std::string(name) + " is empty");
+  }
+  return std::nullopt;
+}
+
+// Geometry and payload shared by Grid and TeamShare.
+Validation checkGridPayload(std::uint32_t width, std::uint32_t height, double resolution,
+                            const gridgaze_Pose2& origin, const gridgaze_GridEncoding& encoding,
+                            const dds_sequence_octet& data, std::string_view dataName) {
+  if (!std::isfinite(resolution) || resolution <= 0.0) {
+    return reject(reason::kBadResolution, "resolution is " + std::to_string(resolution));
+  }
+  if (width == 0 || height == 0 || width > kMaxGridSide || height > kMaxGridSide ||
+      std::uint64_t{width} * height > kMaxGridCells) {
+    return reject(reason::kBadDimensions,
+                  std::to_string(width) + " x " + std::to_string(height) + " cells");
+  }
+  if (auto bad = checkPose(origin, "origin")) {
+    return bad;
+  }
+  if (!isKnownEncoding(encoding)) {
+    return reject(reason::kUnknownEncoding, "encoding " + std::to_string(enumValue(encoding)));
+  }
+  const std::uint64_t cells = std::uint64_t{width} * height;
+  const std::size_t length = data._buffer == nullptr ? 0 : data._length;
+  if (const std::size_t perCell = bytesPerCell(encoding); perCell > 0) {
+    if (length != cells * perCell) {
+      return reject(reason::kDataSizeMismatch,
+                    std::string(dataName) + " has " + std::to_string(length) +
+                        " octets, the dimensions need " + std::to_string(cells * perCell));
+    }
+    if (enumValue(encoding) == gridgaze_GRID_ENCODING_FLOAT32) {
+      for (std::uint64_t i = 0; i < cells; ++i) {
+        float value = 0.0F;
+        std::memcpy(&value, data._buffer + i * 4, sizeof value);
+        if (!std::isfinite(value)) {
+          return reject(reason::kNonFinite,
+                        std::string(dataName) + " cell " + std::to_string(i) + " is not finite");
+        }
+      }
+    }
+    return std::nullopt;
+  }
+  // A zstd frame: its magic number, and no larger than zstd makes the largest raw payload
+  // (an "oversized frame" is refused before anybody allocates for it).
+  const std::size_t raw =
+      cells * (enumValue(encoding) == gridgaze_GRID_ENCODING_FLOAT32_ZSTD ? sizeof(float) : 1U);
+  std::uint32_t magic = 0;
+  if (length < sizeof magic) {
+    return reject(reason::kBadZstdFrame, std::string(dataName) + " is too short for zstd");
+  }
+  std::memcpy(&magic, data._buffer, sizeof magic);
+  if (magic != ZSTD_MAGICNUMBER) {
+    return reject(reason::kBadZstdFrame, std::string(dataName) + " has no zstd magic number");
+  }
+  if (length > ZSTD_COMPRESSBOUND(raw)) {
+    return reject(reason::kBadZstdFrame, std::string(dataName) + " of " + std::to_string(length) +
+                                             " octets exceeds zstd's bound for the grid");
+  }
+  return std::nullopt;
+}
+
+gridgaze_Pose2 poseOf(const grid::GridMapBase& geometry) {
+  const grid::Pose2 p = grid::Pose2::fromTransform(geometry.worldTmap());
+  return {p.x, p.y, p.theta};
+}
+
+grid::GridMapBase geometryOf(std::uint32_t width, std::uint32_t height, double resolution,
+                             const gridgaze_Pose2& origin) {
+  const grid::Pose2 worldPmap{origin.x, origin.y, origin.theta};
+  return grid::GridMapBase(static_cast<int>(width), static_cast<int>(height), resolution,
+                           worldPmap.transform().inverse());
+}
+
+gridgaze_Vector2 toVector(const Eigen::Vector2d& v) {
+  return {v.x(), v.y()};
+}
+Eigen::Vector2d fromVector(const gridgaze_Vector2& v) {
+  return {v.x, v.y};
+}
+
+}  // namespace
+
+std::size_t bytesPerCell(const gridgaze_GridEncoding& encoding) {
+  switch (enumValue(encoding)) {
+    case gridgaze_GRID_ENCODING_FLOAT32:
+      return sizeof(float);
+    case gridgaze_GRID_ENCODING_UINT8:
+      return 1;
+    default:
+      return 0;
+  }
+}
+
+bool isKnownEncoding(const gridgaze_GridEncoding& encoding) {
+  switch (enumValue(encoding)) {
+    case gridgaze_GRID_ENCODING_FLOAT32:
+    case gridgaze_GRID_ENCODING_UINT8:
+    case gridgaze_GRID_ENCODING_FLOAT32_ZSTD:
+    case gridgaze_GRID_ENCODING_UINT8_ZSTD:
+      return true;
+  }
+  return false;
+}
+
+// ---- validation --------------------------------------------------------------------------
+
+Validation validate(const gridgaze_Percepts& s) {
+  if (auto bad = checkKey(s.robot, "percepts")) {
+    return bad;
+  }
+  if (auto bad = checkTime(s.source_time)) {
+    return bad;
+  }
+  const auto& h = s.head;
+  if (auto bad = finite({{"head.pan", h.pan},
+                         {"head.tilt", h.tilt},
+                         {"head.pan_std_dev", h.pan_std_dev},
+                         {"head.tilt_std_dev", h.tilt_std_dev},
+                         {"head.pan_velocity", h.pan_velocity},
+                         {"head.tilt_velocity", h.tilt_velocity}})) {
+    return bad;
+  }
+  if (h.pan_std_dev < 0.0 || h.tilt_std_dev < 0.0) {
+    return reject(reason::kOutOfRange, "a head angle standard deviation is negative");
+  }
+  for (int i = 0; i < 4; ++i) {
+    if (auto bad = checkVector(s.field_of_view.corners[i],
+                               "field_of_view.corners[" + std::to_string(i) + "]")) {
+      return bad;
+    }
+  }
+  const auto scanlines = elements(s.scanlines);
+  if (scanlines.size() > kMaxScanlines) {
+    return reject(reason::kTooLarge, std::to_string(scanlines.size()) + " scanlines");
+  }
+  for (std::size_t i = 0; i < scanlines.size(); ++i) {
+    const auto& line = scanlines[i];
+    const std::string name = "scanlines[" + std::to_string(i) + "]";
+    switch (enumValue(line.kind)) {
+      case gridgaze_PERCEPT_OBSTACLE:
+      case gridgaze_PERCEPT_PARTIAL:
+      case gridgaze_PERCEPT_FREE:
+        break;
+      default:
+        return reject(reason::kUnknownEnum,
+                      name + ".kind is " + std::to_string(enumValue(line.kind)));
+    }
+    if (auto bad = checkVector(line.start, name + ".start")) {
+      return bad;
+    }
+    if (auto bad = checkVector(line.point, name + ".point")) {
+      return bad;
+    }
+  }
+  return std::nullopt;
+}
+
+Validation validate(const gridgaze_RobotState& s) {
+  if (auto bad = checkKey(s.robot, "robot_state")) {
+    return bad;
+  }
+  if (auto bad = checkTime(s.source_time)) {
+    return bad;
+  }
+  if (auto bad = checkPose(s.pose, "pose")) {
+    return bad;
+  }
+  if (auto bad = checkCovariance(s.covariance, 3, "covariance")) {
+    return bad;
+  }
+  return checkUnitInterval(s.localization_reliability, "localization_reliability");
+}
+
+Validation validate(const gridgaze_BallModel& s) {
+  if (auto bad = checkKey(s.robot, "ball")) {
+    return bad;
+  }
+  if (auto bad = checkTime(s.source_time)) {
+    return bad;
+  }
+  if (auto bad = checkVector(s.position, "position")) {
+    return bad;
+  }
+  if (auto bad = checkVector(s.velocity, "velocity")) {
+    return bad;
+  }
+  if (auto bad = checkCovariance(s.covariance, 2, "covariance")) {
+    return bad;
+  }
+  return checkUnitInterval(s.validity, "validity");
+}
+
+Validation validate(const gridgaze_Grid& s) {
+  if (auto bad = checkKey(s.robot, "grid")) {
+    return bad;
+  }
+  if (auto bad = checkTime(s.source_time)) {
+    return bad;
+  }
+  switch (enumValue(s.kind)) {
+    case gridgaze_GRID_OBSTACLE:
+    case gridgaze_GRID_OCCUPANCY:
+    case gridgaze_GRID_ENTROPY:
+      break;
+    default:
+      return reject(reason::kUnknownEnum, "kind is " + std::to_string(enumValue(s.kind)));
+  }
+  return checkGridPayload(s.width, s.height, s.resolution, s.origin, s.encoding, s.data, "data");
+}
+
+Validation validate(const gridgaze_TeamShare& s) {
+  if (s.version != gridgaze_TEAM_SHARE_VERSION) {
+    return reject(reason::kUnsupportedVersion, "version " + std::to_string(s.version) +
+                                                   ", this build reads " +
+                                                   std::to_string(gridgaze_TEAM_SHARE_VERSION));
+  }
+  if (auto bad = checkKey(s.robot, "team_share")) {
+    return bad;
+  }
+  if (auto bad = checkTime(s.source_time)) {
+    return bad;
+  }
+  if (auto bad = checkPose(s.pose, "pose")) {
+    return bad;
+  }
+  if (auto bad = checkUnitInterval(s.localization_reliability, "localization_reliability")) {
+    return bad;
+  }
+  if (auto bad = checkGridPayload(s.width, s.height, s.resolution, s.origin, s.encoding, s.payload,
+                                  "payload")) {
+    return bad;
+  }
+  if (bytesPerCell(s.encoding) != 0) {
+    return reject(reason::kUnsupportedEncoding, "a team share is zstd-compressed");
+  }
+  return std::nullopt;
+}
+
+Validation validate(const gridgaze_GazeCommand& s) {
+  if (auto bad = checkKey(s.robot, "gaze_command")) {
+    return bad;
+  }
+  if (auto bad = checkTime(s.source_time)) {
+    return bad;
+  }
+  switch (enumValue(s.behavior)) {
+    case gridgaze_HEAD_ENTROPY_GAZE:
+    case gridgaze_HEAD_LOOK_AT_BALL:
+    case gridgaze_HEAD_SEARCH_BALL:
+    case gridgaze_HEAD_RELOCALIZE:
+    case gridgaze_HEAD_HOLD:
+      break;
+    default:
+      return reject(reason::kUnknownEnum, "behavior is " + std::to_string(enumValue(s.behavior)));
+  }
+  if (auto bad = finite(
+          {{"target.x", s.target.x}, {"target.y", s.target.y}, {"pan", s.pan}, {"tilt", s.tilt}})) {
+    return bad;
+  }
+  const auto candidates = elements(s.candidates);
+  for (std::size_t i = 0; i < candidates.size(); ++i) {
+    const auto& c = candidates[i];
+    const std::string n = "candidates[" + std::to_string(i) + "]";
+    if (auto bad = finite({{n + ".target.x", c.target.x},
+                           {n + ".target.y", c.target.y},
+                           {n + ".pan", c.pan},
+                           {n + ".tilt", c.tilt},
+                           {n + ".entropy", c.entropy},
+                           {n + ".weight", c.weight},
+                           {n + ".fove", c.fove}})) {
+      return bad;
+    }
+    if (c.weight < 0.0 || c.weight > 1.0 || c.entropy < 0.0) {
+      return reject(reason::kOutOfRange, n + ": weight outside [0, 1] or negative entropy");
+    }
+  }
+  return std::nullopt;
+}
+
+Validation validate(const gridgaze_ParamRequest& s) {
+  if (auto bad = checkKey(s.robot, "param_request")) {
+    return bad;
+  }
+  if (auto bad = checkName(s.requester, "requester", true)) {
+    return bad;
+  }
+  if (auto bad = checkName(s.service, "service")) {
+    return bad;
+  }
+  if (auto bad = checkName(s.name, "name")) {
+    return bad;
+  }
+  return checkName(s.value, "value", true);
+}
+
+Validation validate(const gridgaze_ParamReply& s) {
+  if (auto bad = checkKey(s.robot, "param_reply")) {
+    return bad;
+  }
+  for (auto bad : {checkName(s.requester, "requester", true), checkName(s.service, "service"),
+                   checkName(s.name, "name"), checkName(s.value, "value", true),
+                   checkName(s.message, "message", true)}) {
+    if (bad) {
+      return bad;
+    }
+  }
+  return std::nullopt;
+}
+
+Validation validate(const gridgaze_ServiceStatus& s) {
+  if (auto bad = checkName(s.service, "service")) {
+    return bad;
+  }
+  if (auto bad = checkTime(s.source_time)) {
+    return bad;
+  }
+  if (auto bad = finite({{"cycle_time_min", s.cycle_time_min},
+                         {"cycle_time_median", s.cycle_time_median},
+                         {"cycle_time_max", s.cycle_time_max}})) {
+    return bad;
+  }
+  if (s.cycle_time_min < 0.0 || s.cycle_time_min > s.cycle_time_median ||
+      s.cycle_time_median > s.cycle_time_max) {
+    return reject(reason::kInconsistent, "cycle times are not 0 <= min <= median <= max");
+  }
+  if (s.samples_rejected > s.samples_received) {
+    return reject(reason::kInconsistent, "more samples rejected than received");
+  }
+  for (const auto& r : elements(s.rejections)) {
+    if (auto bad = checkName(r.reason, "rejections.reason")) {
+      return bad;
+    }
+  }
+  for (const auto& c : elements(s.parameter_changes)) {
+    if (auto bad = checkName(c.name, "parameter_changes.name")) {
+      return bad;
+    }
+    if (auto bad = checkName(c.value, "parameter_changes.value", true)) {
+      return bad;
+    }
+  }
+  return std::nullopt;
+}
+
+Validation validate(const nav_msgs_msg_dds__OccupancyGrid_& s) {
+  const auto& info = s.info;
+  if (!std::isfinite(info.resolution) || info.resolution <= 0.0F) {
+    return reject(reason::kBadResolution, "resolution is " + std::to_string(info.resolution));
+  }
+  if (info.width == 0 || info.height == 0 || info.width > kMaxGridSide ||
+      info.height > kMaxGridSide) {
+    return reject(reason::kBadDimensions,
+                  std::to_string(info.width) + " x " + std::to_string(info.height) + " cells");
+  }
+  const auto& o = info.origin;
+  if (auto bad = finite({{"origin.position.x", o.position.x},
+                         {"origin.position.y", o.position.y},
+                         {"origin.position.z", o.position.z},
+                         {"origin.orientation.x", o.orientation.x},
+                         {"origin.orientation.y", o.orientation.y},
+                         {"origin.orientation.z", o.orientation.z},
+                         {"origin.orientation.w", o.orientation.w}})) {
+    return bad;
+  }
+  const auto data = elements(s.data);
+  if (data.size() != std::uint64_t{info.width} * info.height) {
+    return reject(reason::kDataSizeMismatch, "data has " + std::to_string(data.size()) +
+                                                 " cells, the dimensions need " +
+                                                 std::to_string(info.width * info.height));
+  }
+  for (const std::int8_t value : data) {
+    if (value < -1 || value > 100) {
+      return reject(reason::kOutOfRange, "occupancy " + std::to_string(value));
+    }
+  }
+  return std::nullopt;
+}
+
+// ---- conversions -------------------------------------------------------------------------
+
+Sample<gridgaze_Percepts> toDds(const grid::CameraFrame& frame, RobotId who,
+                                std::uint32_t frameNumber) {
+  Sample<gridgaze_Percepts> sample;
+  gridgaze_Percepts& s = *sample;
+  s.team = who.team;
+  s.robot = who.robot;
+  s.source_time = frame.time;
+  s.frame = frameNumber;
+  const grid::HeadState& h = frame.head;
+  s.head = {h.pan, h.tilt, h.panStdDev, h.tiltStdDev, h.panVelocity, h.tiltVelocity};
+  for (std::size_t i = 0; i < 4; ++i) {
+    s.field_of_view.corners[i] = toVector(frame.fieldOfView.corners[i]);
+  }
+  s.field_of_view.upper_clipped = frame.fieldOfView.upperClipped;
+  const auto lines =
+      resizeSequence(s.scanlines, static_cast<std::uint32_t>(frame.scanlines.size()));
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    const grid::ScanlinePercept& p = frame.scanlines[i];
+    gridgaze_PerceptClass kind = gridgaze_PERCEPT_FREE;
+    switch (p.kind) {
+      case grid::PerceptClass::Obstacle:
+        kind = gridgaze_PERCEPT_OBSTACLE;
+        break;
+      case grid::PerceptClass::Partial:
+        kind = gridgaze_PERCEPT_PARTIAL;
+        break;
+      case grid::PerceptClass::Free:
+        kind = gridgaze_PERCEPT_FREE;
+        break;
+    }
+    lines[i] = {kind, toVector(p.start), toVector(p.point)};
+  }
+  return sample;
+}
+
+grid::CameraFrame fromDds(const gridgaze_Percepts& s) {
+  grid::CameraFrame frame;
+  frame.time = s.source_time;
+  frame.head = {s.head.pan,          s.head.tilt,         s.head.pan_std_dev,
+                s.head.tilt_std_dev, s.head.pan_velocity, s.head.tilt_velocity};
+  for (std::size_t i = 0; i < 4; ++i) {
+    frame.fieldOfView.corners[i] = fromVector(s.field_of_view.corners[i]);
+  }
+  frame.fieldOfView.upperClipped = s.field_of_view.upper_clipped;
+  const auto lines = elements(s.scanlines);
+  frame.scanlines.reserve(lines.size());
+  for (const auto& line : lines) {
+    grid::ScanlinePercept p;
+    switch (enumValue(line.kind)) {
+      case gridgaze_PERCEPT_OBSTACLE:
+        p.kind = grid::PerceptClass::Obstacle;
+        break;
+      case gridgaze_PERCEPT_PARTIAL:
+        p.kind = grid::PerceptClass::Partial;
+        break;
+      case gridgaze_PERCEPT_FREE:
+        p.kind = grid::PerceptClass::Free;
+        break;
+      default:
+        throw std::invalid_argument("unknown percept class");
+    }
+    p.start = fromVector(line.start);
+    p.point = fromVector(line.point);
+    frame.scanlines.push_back(p);
+  }
+  return frame;
+}
+
+gridgaze_RobotState toDds(const grid::RobotState& state, RobotId who) {
+  gridgaze_RobotState s{};
+  s.team = who.team;
+  s.robot = who.robot;
+  s.source_time = state.time;
+  s.pose = {state.pose.x, state.pose.y, state.pose.theta};
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) {
+      s.covariance[r * 3 + c] = state.covariance(r, c);
+    }
+  }
+  s.localization_reliability = state.localizationReliability;
+  s.fallen = state.fallen;
+  s.pose_jumped = state.poseJumped;
+  return s;
+}
+
+grid::RobotState fromDds(const gridgaze_RobotState& s) {
+  grid::RobotState state;
+  state.time = s.source_time;
+  state.pose = {s.pose.x, s.pose.y, s.pose.theta};
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) {
+      state.covariance(r, c) = s.covariance[r * 3 + c];
+    }
+  }
+  state.localizationReliability = s.localization_reliability;
+  state.fallen = s.fallen;
+  state.poseJumped = s.pose_jumped;
+  return state;
+}
+
+gridgaze_BallModel toDds(const grid::BallModel& ball, RobotId who) {
+  gridgaze_BallModel s{};
+  s.team = who.team;
+  s.robot = who.robot;
+  s.source_time = ball.time;
+  s.position = toVector(ball.position);
+  s.velocity = toVector(ball.velocity);
+  for (int r = 0; r < 2; ++r) {
+    for (int c = 0; c < 2; ++c) {
+      s.covariance[r * 2 + c] = ball.covariance(r, c);
+    }
+  }
+  s.validity = ball.validity;
+  return s;
+}
+
+grid::BallModel fromDds(const gridgaze_BallModel& s) {
+  grid::BallModel ball;
+  ball.time = s.source_time;
+  ball.position = fromVector(s.position);
+  ball.velocity = fromVector(s.velocity);
+  for (int r = 0; r < 2; ++r) {
+    for (int c = 0; c < 2; ++c) {
+      ball.covariance(r, c) = s.covariance[r * 2 + c];
+    }
+  }
+  ball.validity = s.validity;
+  return ball;
+}
+
+Sample<gridgaze_Grid> toDds(gridgaze_GridKind kind, const grid::GridMapBase& geometry,
+                            std::span<const float> values, double sourceTime, RobotId who) {
+  if (values.size() != geometry.cellCount()) {
+    throw std::invalid_argument("grid values do not match the geometry");
+  }
+  Sample<gridgaze_Grid> sample;
+  gridgaze_Grid& s = *sample;
+  s.team = who.team;
+  s.robot = who.robot;
+  s.source_time = sourceTime;
+  s.kind = kind;
+  s.width = static_cast<std::uint32_t>(geometry.sizeX());
+  s.height = static_cast<std::uint32_t>(geometry.sizeY());
+  s.resolution = geometry.resolution();
+  s.origin = poseOf(geometry);
+  s.encoding = gridgaze_GRID_ENCODING_FLOAT32;
+  const auto bytes = std::as_bytes(values);
+  const auto octets = resizeSequence(s.data, static_cast<std::uint32_t>(bytes.size()));
+  std::memcpy(octets.data(), bytes.data(), bytes.size());
+  return sample;
+}
+
+grid::GridMapBase gridGeometry(const gridgaze_Grid& s) {
+  return geometryOf(s.width, s.height, s.resolution, s.origin);
+}
+
+grid::GridMapBase gridGeometry(const gridgaze_TeamShare& s) {
+  return geometryOf(s.width, s.height, s.resolution, s.origin);
+}
+
+std::vector<float> gridValues(const gridgaze_Grid& s) {
+  const std::size_t cells = std::size_t{s.width} * s.height;
+  const auto data = elements(s.data);
+  if (data.size() != cells * bytesPerCell(s.encoding) || bytesPerCell(s.encoding) == 0) {
+    throw std::invalid_argument("grid data is compressed or does not match its dimensions");
+  }
+  std::vector<float> values(cells);
+  if (enumValue(s.encoding) == gridgaze_GRID_ENCODING_FLOAT32) {
+    std::memcpy(values.data(), data.data(), cells * sizeof(float));
+  } else {
+    for (std::size_t i = 0; i < cells; ++i) {
+      values[i] = static_cast<float>(data[i]) / 255.0F;
+    }
+  }
+  return values;
+}
+
+Sample<nav_msgs_msg_dds__OccupancyGrid_> toRosMap(const grid::GridMapBase& geometry,
+                                                  std::span<const float> probabilities,
+                                                  double sourceTime) {
+  if (probabilities.size() != geometry.cellCount()) {
+    throw std::invalid_argument("map values do not match the geometry");
+  }
+  Sample<nav_msgs_msg_dds__OccupancyGrid_> sample;
+  auto& s = *sample;
+  // builtin_interfaces/Time: whole seconds and nanoseconds in [0, 1e9).
+  const auto nanoseconds = std::llround(sourceTime * 1e9);
+  s.header.stamp.sec = static_cast<std::int32_t>(nanoseconds / 1000000000);
+  s.header.stamp.nanosec = static_cast<std::uint32_t>(nanoseconds % 1000000000);
+  assignString(s.header.frame_id, "world");
+  s.info.map_load_time = s.header.stamp;
+  s.info.resolution = static_cast<float>(geometry.resolution());
+  s.info.width = static_cast<std::uint32_t>(geometry.sizeX());
+  s.info.height = static_cast<std::uint32_t>(geometry.sizeY());
+  const gridgaze_Pose2 origin = poseOf(geometry);
+  s.info.origin.position = {origin.x, origin.y, 0.0};
+  s.info.origin.orientation = {0.0, 0.0, std::sin(origin.theta / 2.0),
+                               std::cos(origin.theta / 2.0)};
+  const auto cells = resizeSequence(s.data, static_cast<std::uint32_t>(probabilities.size()));
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    const float p = probabilities[i];
+    cells[i] = (p == grid::kUnknown || !std::isfinite(p))
+                   ? std::int8_t{-1}
+                   : static_cast<std::int8_t>(std::lround(std::clamp(p, 0.0F, 1.0F) * 100.0F));
+  }
+  return sample;
+}
+
+}  // namespace gridgaze::dds

@@ -1,0 +1,141 @@
+#include "dds/topics.hpp"
+
+#include <array>
+#include <charconv>
+#include <stdexcept>
+
+namespace gridgaze::dds {
+
+namespace {
+
+constexpr std::string_view kPrefix = "gridgaze/";
+
+constexpr std::array<TopicInfo, 11> kTopics{{
+    {TopicId::Percepts, "gridgaze/percepts", "gridgaze::Percepts", QosPreset::SensorData,
+     Scope::Robot},
+    {TopicId::RobotState, "gridgaze/robot_state", "gridgaze::RobotState", QosPreset::SensorData,
+     Scope::Robot},
+    {TopicId::Ball, "gridgaze/ball", "gridgaze::BallModel", QosPreset::SensorData, Scope::Robot},
+    {TopicId::ObstacleMap, "gridgaze/obstacle_map", "gridgaze::Grid", QosPreset::LatestState,
+     Scope::Robot},
+    {TopicId::OccupancyMap, "gridgaze/occupancy_map", "gridgaze::Grid", QosPreset::LatestState,
+     Scope::Robot},
+    {TopicId::GazeCommand, "gridgaze/gaze_command", "gridgaze::GazeCommand", QosPreset::Commands,
+     Scope::Robot},
+    {TopicId::ParamRequest, "gridgaze/param_request", "gridgaze::ParamRequest", QosPreset::Commands,
+     Scope::Robot},
+    {TopicId::ParamReply, "gridgaze/param_reply", "gridgaze::ParamReply", QosPreset::Commands,
+     Scope::Robot},
+    {TopicId::Status, "gridgaze/status", "gridgaze::ServiceStatus", QosPreset::LatestState,
+     Scope::Robot},
+    {TopicId::TeamShare, "gridgaze/team_share", "gridgaze::TeamShare", QosPreset::LatestState,
+     Scope::Team},
+    {TopicId::RosMap, "map", "nav_msgs::msg::dds_::OccupancyGrid_", QosPreset::LatestState,
+     Scope::Ros},
+}};
+
+// Parses "<word><number>" at the front of `text`, advancing it past the number.
+std::optional<std::uint16_t> parseNumbered(std::string_view& text, std::string_view word) {
+  if (!text.starts_with(word)) {
+    return std::nullopt;
+  }
+  text.remove_prefix(word.size());
+  std::uint16_t value = 0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (ec != std::errc() || end == text.data()) {
+    return std::nullopt;
+  }
+  text.remove_prefix(static_cast<std::size_t>(end - text.data()));
+  return value;
+}
+
+}  // namespace
+
+std::span<const TopicInfo> allTopics() {
+  return kTopics;
+}
+
+const TopicInfo& topicInfo(TopicId id) {
+  for (const auto& info : kTopics) {
+    if (info.id == id) {
+      return info;
+    }
+  }
+  throw std::invalid_argument("unknown TopicId");
+}
+
+std::optional<TopicId> findTopic(std::string_view name, RobotId* robot) {
+  for (const auto& info : kTopics) {
+    if (info.scope == Scope::Ros) {
+      continue;
+    }
+    if (name == info.name || name == info.name.substr(kPrefix.size())) {
+      return info.id;
+    }
+  }
+  if (name == "map" || name == "ros_map") {
+    return TopicId::RosMap;
+  }
+  // rt/team<T>/robot<R>/map
+  std::string_view rest = name;
+  if (!rest.starts_with("rt/")) {
+    return std::nullopt;
+  }
+  rest.remove_prefix(3);
+  const auto team = parseNumbered(rest, "team");
+  if (!team || !rest.starts_with('/')) {
+    return std::nullopt;
+  }
+  rest.remove_prefix(1);
+  const auto number = parseNumbered(rest, "robot");
+  if (!number || rest != "/map") {
+    return std::nullopt;
+  }
+  if (robot != nullptr) {
+    *robot = RobotId{*team, *number};
+  }
+  return TopicId::RosMap;
+}
+
+std::string teamPartition(std::uint16_t team) {
+  return std::string(kPrefix) + "team" + std::to_string(team);
+}
+
+std::string robotPartition(std::uint16_t team, std::uint16_t robot) {
+  return teamPartition(team) + "/robot" + std::to_string(robot);
+}
+
+std::string teamRobotsWildcard(std::uint16_t team) {
+  return teamPartition(team) + "/robot*";
+}
+
+std::string rosMapTopicName(std::uint16_t team, std::uint16_t robot) {
+  return "rt/team" + std::to_string(team) + "/robot" + std::to_string(robot) + "/map";
+}
+
+Endpoint endpointFor(TopicId id, RobotId who) {
+  const TopicInfo& info = topicInfo(id);
+  switch (info.scope) {
+    case Scope::Robot:
+      return {std::string(info.name), robotPartition(who.team, who.robot), info.qos};
+    case Scope::Team:
+      return {std::string(info.name), teamPartition(who.team), info.qos};
+    case Scope::Ros:
+      return {rosMapTopicName(who.team, who.robot), std::string(), info.qos};
+  }
+  throw std::invalid_argument("unknown Scope");
+}
+
+Endpoint teamWideEndpointFor(TopicId id, std::uint16_t team) {
+  const TopicInfo& info = topicInfo(id);
+  if (info.scope == Scope::Robot) {
+    return {std::string(info.name), teamRobotsWildcard(team), info.qos};
+  }
+  if (info.scope == Scope::Ros) {
+    // ROS names carry the robot; there is no wildcard over topic names.
+    throw std::invalid_argument("the ROS map has one topic per robot: use endpointFor");
+  }
+  return endpointFor(id, RobotId{team, 0});
+}
+
+}  // namespace gridgaze::dds

@@ -1,0 +1,28 @@
+# DDS tests: the C++ layer over Cyclone, the IDL types, QoS presets, isolation, liveliness
+# across processes, waitsets, validation and gridgaze-inspect. Every test that creates a
+# participant uses config/cyclonedds-loopback.xml and its own domain id (support.hpp), so that
+# ctest -j runs them side by side.
+
+# Child processes of the tests: a writer to kill, a loop to stop with SIGTERM.
+add_executable(gridgaze_dds_test_helper dds_test_helper.cpp)
+target_link_libraries(gridgaze_dds_test_helper PRIVATE gridgaze::dds)
+gridgaze_warnings(gridgaze_dds_test_helper)
+
+gridgaze_test(dds_tests
+  support.cpp
+  topics_test.cpp
+  roundtrip_test.cpp
+  qos_test.cpp
+  isolation_test.cpp
+  liveliness_test.cpp
+  waitset_test.cpp
+  validation_test.cpp
+  inspect_test.cpp
+  json_print_test.cpp
+)
+target_link_libraries(dds_tests PRIVATE gridgaze::dds gridgaze_dds_json)
+target_compile_definitions(dds_tests PRIVATE
+  GRIDGAZE_LOOPBACK_XML="${PROJECT_SOURCE_DIR}/config/cyclonedds-loopback.xml"
+  GRIDGAZE_DDS_TEST_HELPER="$<TARGET_FILE:gridgaze_dds_test_helper>"
+  GRIDGAZE_INSPECT="$<TARGET_FILE:gridgaze_inspect>")
+add_dependencies(dds_tests gridgaze_dds_test_helper gridgaze_inspect)

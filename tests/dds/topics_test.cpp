@@ -1,0 +1,59 @@
+// The topic catalogue: names, partitions and the lookup the tools use.
+#include "dds/topics.hpp"
+
+#include <gtest/gtest.h>
+
+#include <set>
+
+namespace gridgaze::dds {
+namespace {
+
+TEST(Topics, NamesAndTypeNamesAreUniqueAndMatchTheGeneratedTypes) {
+  std::set<std::string_view> names;
+  for (const auto& info : allTopics()) {
+    EXPECT_TRUE(names.insert(info.name).second) << info.name;
+    EXPECT_EQ(&topicInfo(info.id), &info);
+  }
+  EXPECT_EQ(names.size(), 11U);
+  EXPECT_STREQ(DdsType<TopicType_t<TopicId::Status>>::descriptor().m_typename,
+               std::string(topicInfo(TopicId::Status).typeName).c_str());
+  EXPECT_STREQ(DdsType<TopicType_t<TopicId::Percepts>>::descriptor().m_typename,
+               "gridgaze::Percepts");
+  EXPECT_STREQ(DdsType<TopicType_t<TopicId::RosMap>>::descriptor().m_typename,
+               std::string(topicInfo(TopicId::RosMap).typeName).c_str());
+}
+
+TEST(Topics, EndpointsPutRobotTopicsTeamTopicsAndTheRosMapInTheirPartitions) {
+  const RobotId who{3, 2};
+  const Endpoint percepts = endpointFor(TopicId::Percepts, who);
+  EXPECT_EQ(percepts.topic, "gridgaze/percepts");
+  EXPECT_EQ(percepts.partition, "gridgaze/team3/robot2");
+  EXPECT_EQ(percepts.qos, QosPreset::SensorData);
+  const Endpoint share = endpointFor(TopicId::TeamShare, who);
+  EXPECT_EQ(share.topic, "gridgaze/team_share");
+  EXPECT_EQ(share.partition, "gridgaze/team3");
+  EXPECT_EQ(share.qos, QosPreset::LatestState);
+  const Endpoint map = endpointFor(TopicId::RosMap, who);
+  EXPECT_EQ(map.topic, "rt/team3/robot2/map");
+  EXPECT_EQ(map.partition, "");  // ROS 2 uses the default partition
+  EXPECT_EQ(map.qos, QosPreset::LatestState);
+  EXPECT_EQ(endpointFor(TopicId::GazeCommand, who).qos, QosPreset::Commands);
+  EXPECT_EQ(teamWideEndpointFor(TopicId::Status, 3).partition, "gridgaze/team3/robot*");
+  EXPECT_EQ(teamWideEndpointFor(TopicId::TeamShare, 3).partition, "gridgaze/team3");
+  EXPECT_THROW(teamWideEndpointFor(TopicId::RosMap, 3), std::invalid_argument);
+}
+
+TEST(Topics, FindTopicAcceptsFullShortAndRosNames) {
+  EXPECT_EQ(findTopic("gridgaze/ball"), TopicId::Ball);
+  EXPECT_EQ(findTopic("ball"), TopicId::Ball);
+  EXPECT_EQ(findTopic("occupancy_map"), TopicId::OccupancyMap);
+  RobotId robot;
+  EXPECT_EQ(findTopic("rt/team4/robot3/map", &robot), TopicId::RosMap);
+  EXPECT_EQ(robot, (RobotId{4, 3}));
+  EXPECT_FALSE(findTopic("rt/team4/robot/map"));
+  EXPECT_FALSE(findTopic("rt/team4/robot3/mapx"));
+  EXPECT_FALSE(findTopic("gridgaze/nothing"));
+}
+
+}  // namespace
+}  // namespace gridgaze::dds
