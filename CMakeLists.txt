@@ -16,6 +16,14 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 # Parts (folder names under services/ and tests/) left out of this build, e.g. "world;dds"
 # while they are being written.
 set(GRIDGAZE_SKIP_PARTS "" CACHE STRING "Parts of services/ and tests/ to leave out")
+# ccache, when present, makes rebuilds of an unchanged tree (CI's fresh clones included, with
+# CCACHE_BASEDIR set by tests/run) nearly free.
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_C_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+option(GRIDGAZE_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(GRIDGAZE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 if(GRIDGAZE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)

@@ -12,6 +12,10 @@ endfunction()
 # asserted in a test).
 function(gridgaze_benchmark name)
   add_executable(${name} ${ARGN})
+  if(NOT GRIDGAZE_BENCHMARKS)
+    # Defined but not built by default, so that target_link_libraries calls keep working.
+    set_target_properties(${name} PROPERTIES EXCLUDE_FROM_ALL ON)
+  endif()
   target_link_libraries(${name} PRIVATE benchmark::benchmark)
   gridgaze_warnings(${name})
 endfunction()
