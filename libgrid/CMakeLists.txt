@@ -18,3 +18,6 @@ target_include_directories(grid_yaml PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/yaml/inc
 target_link_libraries(grid_yaml PUBLIC grid PRIVATE yaml-cpp)
 gridgaze_warnings(grid_yaml)
 add_library(gridgaze::grid_yaml ALIAS grid_yaml)
+
+include(mapping.cmake)
+add_subdirectory(image)

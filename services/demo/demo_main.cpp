@@ -1,14 +1,13 @@
 // gridgaze-demo: builds an ObstacleGridMap from a fan of beams that hit two poles, draws the
 // obstacle percepts as Gaussians, composes it with the StaticMapObjectList and writes a PNG.
 // The smallest end-to-end use of libgrid (thesis 6.1.4, 6.2); services/run-team runs the team.
-#include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
-
 #include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <numbers>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 #include <optional>
 #include <string>
 

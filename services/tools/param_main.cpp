@@ -83,6 +83,9 @@ int run(const Arguments& a) {
       std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(a.timeout));
   const auto deadline = Clock::now() + timeout;
   // The service must have matched our request writer, or a reliable volatile request is lost.
+  // Its reply writer may still be discovering our reply reader, so the request is repeated
+  // (same id) every second until a reply comes; the service answers a repeat without applying
+  // it again.
   if (!requests.waitForReaders(1, timeout)) {
     std::cerr << "gridgaze-param: no " << a.service << " of robot " << a.robot << " (team "
               << a.team << ", domain " << a.domain << ") answered discovery\n";
@@ -103,8 +106,13 @@ int run(const Arguments& a) {
 
   gdds::WaitSet waitset(participant);
   waitset.attach(replies.dataCondition(), 1);
+  auto nextSend = Clock::now() + std::chrono::seconds(1);
   while (Clock::now() < deadline) {
-    waitset.wait(deadline - Clock::now());
+    if (Clock::now() >= nextSend) {
+      requests.write(*request);
+      nextSend += std::chrono::seconds(1);
+    }
+    waitset.wait(std::min(deadline, nextSend) - Clock::now());
     for (auto& received : replies.take()) {
       if (!received.valid()) {
         continue;

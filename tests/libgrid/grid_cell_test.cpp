@@ -183,8 +183,10 @@ TEST(WrapperCell, AddsAndKeepsUpdateIndex) {
   EXPECT_EQ(cell.getUpdateIndex(), 7);
   cell.resetGridCell();
   EXPECT_FLOAT_EQ(cell.getValue(), 0.0F);
-  WrapperCell<double, 0.5> half;
-  EXPECT_FLOAT_EQ(half.getInitialValue(), 0.5F);
+  WrapperCell<double> number(0.5);
+  EXPECT_FLOAT_EQ(number.getValue(), 0.5F);
+  number.resetGridCell();
+  EXPECT_FLOAT_EQ(number.getValue(), number.getInitialValue());
 }
 
 }  // namespace

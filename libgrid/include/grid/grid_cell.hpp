@@ -314,8 +314,9 @@ class EMACountGridCell {
 // EntropyGridMap. The value is a quantity, not a probability: update and updateValue add (the
 // entropy of objects is "added by addition", 6.3.1), updateFree subtracts, updateOccupied adds.
 // isOccupied/isFree compare with the probability thresholds, so a WrapperCell holding a
-// probability classifies like the other cells. Nothing ages.
-template <class T, T Initial = T{0}>
+// probability classifies like the other cells. Nothing ages. A reset cell holds T{0} (a
+// floating-point template parameter for another initial value would need clang ≥ 18).
+template <class T>
 class WrapperCell {
  public:
   WrapperCell() = default;
@@ -330,13 +331,13 @@ class WrapperCell {
   bool isOccupied() const { return static_cast<float>(value_) > kOccupiedThreshold; }
   bool isFree() const { return static_cast<float>(value_) < kFreeThreshold; }
   void doAging(float /*elapsed*/, float /*maxAge*/) {}
-  void resetGridCell() { value_ = Initial; }
-  float getInitialValue() const { return static_cast<float>(Initial); }
+  void resetGridCell() { value_ = T{0}; }
+  float getInitialValue() const { return 0.0F; }
   void setUpdateIndex(int index) { updateIndex_ = index; }
   int getUpdateIndex() const { return updateIndex_; }
 
  private:
-  T value_ = Initial;
+  T value_ = T{0};
   int updateIndex_ = kNeverUpdated;
 };
 

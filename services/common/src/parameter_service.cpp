@@ -26,7 +26,20 @@ int ParameterService::handle(double now) {
     }
     const std::string name(dds::stringOf(request.name));
     const std::string value(dds::stringOf(request.value));
-    const std::optional<std::string> error = table_.setFromString(name, value);
+    const std::string requester(dds::stringOf(request.requester));
+    const bool repeat = requester == lastRequester_ && request.request_id == lastRequestId_;
+    std::optional<std::string> error;
+    if (repeat) {
+      if (!lastAccepted_) {
+        error = lastMessage_;
+      }
+    } else {
+      error = table_.setFromString(name, value);
+      lastRequester_ = requester;
+      lastRequestId_ = request.request_id;
+      lastAccepted_ = !error;
+      lastMessage_ = error.value_or("");
+    }
     dds::Sample<gridgaze_ParamReply> reply;
     reply->team = request.team;
     reply->robot = request.robot;
@@ -38,6 +51,9 @@ int ParameterService::handle(double now) {
     dds::assignString(reply->value, table_.valueText(name).value_or(""));
     dds::assignString(reply->message, error.value_or(""));
     replies_.write(*reply);
+    if (repeat) {
+      continue;
+    }
     if (error) {
       status_.rejected("parameter_refused", *error);
     } else {

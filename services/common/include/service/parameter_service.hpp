@@ -29,6 +29,11 @@ class ParameterService {
   std::string service_;
   grid::ParameterTable& table_;
   StatusReporter& status_;
+  // The last request answered, so that a repeated request gets the same reply again.
+  std::string lastRequester_;
+  std::uint32_t lastRequestId_ = 0;
+  bool lastAccepted_ = false;
+  std::string lastMessage_;
 };
 
 }  // namespace gridgaze::service

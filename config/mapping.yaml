@@ -1,0 +1,89 @@
+# Occupancy grid map generation of one robot (thesis 6.2, table 6.1), read by the mapper service
+# with grid::loadParameterFile(table, path, "mapping"). Names and units are the thesis' (mm, ms);
+# gridgaze converts them to SI once, at load. An unknown key, a wrong type or a value out of range
+# refuses the whole file with a message naming the key and the allowed range.
+# Every value below is the default in libgrid/include/grid/mapping_parameters.hpp.
+mapping:
+  # --- Table 6.1 ---------------------------------------------------------------------------
+  # enables adding DynamicMapObjectList into OccupancyGridMap (Bayes, 6.2). Default true.
+  add-dynamic-model: true
+  # enables adding ObstacleGridMap into OccupancyGridMap (the copy that starts it). Default true;
+  # off, the OccupancyGridMap starts at unknown (0.5) and shows the object lists only.
+  add-obstacles-map: true
+  # enables adding StaticMapObjectList (goals, poles) into OccupancyGridMap, written over it.
+  # Default true.
+  add-static-model: true
+  # enables updating ObstacleGridMap from obstacle percepts. Default true.
+  generate-obstacles-map: true
+  # enables generating OccupancyGridMap every frame; off, it keeps its last content. Default true.
+  generate-occupancy-map: true
+  # ms [0, 600000]; max age of data from teammates (poses, shared grids, opponents) in the
+  # DynamicMapObjectList. Default 3000: team messages come at 2-5 Hz, so about ten lost messages.
+  max-teammodel-age: 3000
+  # enables clearing ObstacleGridMap before each update (only the current frame, as figure 6.5c).
+  # Default false.
+  clear-before-update: false
+  # enables aging of cells not updated in a frame (6.2). Default true.
+  do-aging: true
+  # mm [0, 10000]; an obstacle percept is drawn only when the preceding scanline's obstacle
+  # percept lies within this distance (outlier filter, 6.1.6); 0 switches the filter off.
+  # Default 200: neighbouring scanlines on one object are a few cm apart, an outlier of figure
+  # 5.1a lands at least 0.5 m behind its object.
+  filter-max-obstacle-within-distance: 200
+  # keep ObstacleGridMap as it is (not updated, not aged) while generate-obstacles-map is off;
+  # false clears it instead. Default true.
+  keep-last-state: true
+  # ms [1, 600000]; t_max of 6.2: a cell not updated for this long is reset to unknown.
+  # Default 5000: an active gaze sweeps the surroundings in 2-3 s (7.4).
+  max-age: 5000
+  # mm [0, 20000]; cells farther from the robot are not updated as free. Default 3000: beyond
+  # 3 m a pixel covers two 5 cm cells on the ground.
+  max-beam-length: 3000
+  # mm [0, 20000]; obstacle percepts farther away are not drawn as occupied (their free beam
+  # still is). Default 3500: at 3.5 m, 0.3 deg of tilt error moves a base point by 0.35 m.
+  max-obstacle-distance: 3500
+
+  # --- Extra keys (the thesis leaves these open) -----------------------------------------------
+  # mm [10, 500]; cell edge of ObstacleGridMap and OccupancyGridMap. Default 50 (7.1-7.3);
+  # the carpet of 7.4 m x 5.4 m is then 148 x 108 cells.
+  map-resolution: 50
+  # - [0.1, 1000]; c_max of CountGridCell (6.5). Default 10: a cell flips after about a third
+  # of a second of contrary evidence at 30 Hz.
+  max-count: 10
+  # mm [1, 50000]; d_max of the beam's linear measurement reliability (6.9). Default 5000, so a
+  # free cell at max-beam-length still counts 0.4.
+  max-trusted-distance: 5000
+  # - [0, 100]; count a beam adds to a free cell at the robot, before 6.9 and the localization
+  # reliability. Default 1.
+  free-count: 1
+  # - [0, 100]; count at the mean of an obstacle percept's Gaussian. Default 1.
+  occupied-count: 1
+  # [0;1] [0.01, 0.9999]; chi-square(2) probability of the drawn Gaussian ellipse (6.21).
+  # Default 0.95: out to 2.45 sigma, where the weight has fallen to 0.05.
+  gaussian-quantile: 0.95
+  # mm [1, 1000]; floor of both sigma of an obstacle Gaussian: a head at rest has sigma ~ 0 and
+  # the covariance would be singular. Default 25 (half a cell).
+  min-std-dev: 25
+  # mm [1, 1000]; Gaussians wider than this (geometric mean of their sigma) get a lower peak,
+  # sigma_ref^2 / (sigma1 sigma2): on fast head movements a smeared percept spreads its evidence
+  # instead of building a wall (6.1.6, 4.2). Default 50 (one cell): a percept of a head at rest
+  # keeps the full count out to 2.4 m.
+  reference-std-dev: 50
+  # - [0, 100]; least Gaussian evidence (count, after scaling by the localization reliability) a
+  # cell takes as occupied. An unseen CountGridCell is fully occupied after any occupied count (6.3 is a
+  # ratio), so faint tails of a smeared percept would build walls. Default 0.2: a sharp Gaussian
+  # reaches out to 1.8 sigma; a percept with sigma1 sigma2 > 5 sigma_ref^2 draws no Gaussian.
+  min-occupied-count: 0.2
+  # ms [0, 60000]; after a localization jump, map updates wait until the pose has been
+  # consistent this long (6.2.1). Default 1000.
+  pose-settle-time: 1000
+  # mm [1, 100000]; a frame-to-frame pose change beyond this counts as a localization jump even
+  # when not flagged. Default 300 (walking is 1 cm per frame).
+  pose-jump-distance: 300
+  # rad [0.001, 6.3]; the same for the heading. Default 0.5.
+  pose-jump-angle: 0.5
+  # draw the ball model into the OccupancyGridMap. Default false: the thesis' dynamic list draws
+  # teammates (figure 6.7c); the ball is in it for its entropy (6.3.1) either way.
+  draw-ball: false
+  # mm [10, 2000]; footprint of a teammate drawn into the OccupancyGridMap. Default 400.
+  teammate-diameter: 400

@@ -1,0 +1,35 @@
+# Team map sharing and fusion (issue 7; thesis 8.1), the keys of team::teamParameterTable
+# (team/include/team/team_parameters.hpp, where each default is explained). Units as the
+# thesis' tables use them: mm, ms, mm², mm/s²; rates in Hz, budgets in bytes per second.
+# max-teammodel-age and teammate-diameter are mapping keys (table 6.1), not repeated here.
+
+# --- Sharing -------------------------------------------------------------------------------
+share-rate: 2.0                    # Hz, shares per second when the budget allows
+share-downsampling-factor: 4       # 5 cm map -> 20 cm share cells (37 x 27 on the carpet)
+share-max-downsampling-factor: 8   # coarsest factor (40 cm) before the rate is lowered
+share-fine-quantisation: false     # false: 11 levels, error <= 0.05; true: 256, error <= 1/255
+share-zstd-level: 19               # zstd level; a 1 kB grid compresses in well under 1 ms
+bandwidth-budget: 1250             # B/s per robot = 10 kbit/s = 1 % of the 1 Mbit/s rule
+share-max-clock-skew: 100          # ms a share may be stamped in the receiver's future
+
+# --- Fusion --------------------------------------------------------------------------------
+share-min-reliability: 0.3         # [0;1], senders below this: pose shown, grid not fused
+share-own-evidence-exponent: 2     # k of (1 - c)^k: the own map wins where it is confident
+
+# --- Team-aware gaze -----------------------------------------------------------------------
+team-coverage-weight: 0.5          # [0;1], entropy x (1 - w s c) where teammates observe
+
+# --- Opponents -----------------------------------------------------------------------------
+opponent-min-occupancy: 0.7        # [0;1], cells above this are opponent evidence
+opponent-min-area: 7500            # mm², three 5 cm cells
+opponent-max-area: 500000          # mm², larger clusters are walls, not robots
+opponent-explained-margin: 150     # mm around teammates, the robot and static objects
+opponent-gate-distance: 500        # mm between a track's prediction and its detection
+opponent-confirm-hits: 3           # detections before a track becomes a map object
+opponent-track-max-age: 2000       # ms without detection before a track is dropped
+opponent-measurement-std-dev: 100  # mm, sigma of a cluster centroid
+opponent-acceleration-std-dev: 500 # mm/s², white acceleration of the opponent model
+opponent-diameter: 400             # mm, footprint of an opponent object
+
+# --- Ball prediction -----------------------------------------------------------------------
+ball-acceleration-std-dev: 600     # mm/s², white acceleration of the ball model

@@ -1,0 +1,136 @@
+// EntropyGridMap (thesis 6.1.1, 6.3.1, 6.3.3): the entropy of every cell of the ObstacleGridMap
+// (2.20, through the look-up table of 7.1), plus the entropy of the StaticMapObjectList's and
+// DynamicMapObjectList's objects (Gaussian estimators, priorities, landmark entropy coupled to
+// the self-localization reliability, ball entropy to the ball model's validity) and the
+// inhibition-of-return marks; the particles that mark its best cells are moved while the cells
+// are written, so that no second pass over the map is needed.
+#pragma once
+
+#include <cstdint>
+#include <random>
+#include <span>
+#include <vector>
+
+#include "gaze/inhibition_of_return.hpp"
+#include "gaze/particles.hpp"
+#include "gaze/search_space.hpp"
+#include "grid/drawing_gaussian.hpp"
+#include "grid/map_object.hpp"
+#include "grid/maps.hpp"
+#include "grid/percepts.hpp"
+
+namespace gaze {
+
+// What the map is built from; every pointer may be null (that source is left out).
+struct EntropySources {
+  const grid::ObstacleGridMap* obstacles = nullptr;
+  const grid::StaticMapObjectList* staticObjects = nullptr;
+  const grid::DynamicMapObjectList* dynamicObjects = nullptr;
+  const grid::BallModel* ball = nullptr;
+  double localizationReliability = 1.0;  // [0, 1]
+  const InhibitionOfReturn* inhibition = nullptr;
+  double time = 0.0;  // s, for the inhibition marks' age
+};
+
+// 6.3.1's switches and priorities (table 6.2 names in GazeParameters).
+struct EntropyMapOptions {
+  bool addObstaclesMap = true;
+  bool addStaticModel = true;
+  bool addDynamicModel = true;
+  bool useLookupTable = true;
+  bool simulatorMode = false;
+  double priorityBall = 1.0;
+  double priorityLandmarks = 0.5;
+  double priorityTeammodel = 0.3;
+  double priorityOpponents = 0.0;
+};
+
+// 6.3.3's particle settings (SI).
+struct ParticleOptions {
+  int count = 10;                 // number-of-particles
+  double minDistance = 0.4;       // m, min-particle-dist
+  double startMaxDistance = 0.5;  // m, particle-start-max-dist
+  double weightThreshold = 0.02;  // particle-weight-threshold
+  double ballMinValidity = 0.3;   // ball-particle-min-validity: the ball is "reliable"
+  double frontDistance = 0.6;     // m, front-particle-distance (0: no front particle)
+  // particle-block-size: the map is offered to the particles block by block — each block's cell
+  // of highest entropy, with its weight — so that the bearing (6.27, 6.31) is computed once per
+  // block. At 0.2 m (4 × 4 cells at 5 cm) the weight changes by a few per cent across a block;
+  // a size up to one cell offers every cell (the thesis' "every single update").
+  double blockSize = 0.2;
+};
+
+// Where an object's entropy came from (pictures, tests).
+enum class EntropySource : std::uint8_t { Ball, Landmark, Teammate, Opponent, Inhibition };
+
+// One Gaussian added to the map: `peak` bits at the mean (negative for inhibition marks).
+struct ObjectEntropy {
+  EntropySource source = EntropySource::Ball;
+  grid::GaussianParameters gaussian;
+  float peak = 0.0F;
+};
+
+// 6.3.1's coupling: a landmark is as "known" as the robot's localization is reliable, the ball
+// as its model is valid; simulator-mode inverts both (table 6.2). The estimator then puts
+// 1 − confidence bits at the object (4.1: importance = need · (1 − confidence)).
+inline double landmarkConfidence(double localizationReliability, bool simulatorMode) {
+  const double r = std::clamp(localizationReliability, 0.0, 1.0);
+  return simulatorMode ? 1.0 - r : r;
+}
+inline double ballConfidence(double validity, bool simulatorMode) {
+  const double v = std::clamp(validity, 0.0, 1.0);
+  return simulatorMode ? 1.0 - v : v;
+}
+// A ball model that is certain still has the ball's extent on the map: its covariance is widened
+// by (0.1 m)² (the ball's 4 cm radius, a 5 cm cell and the percept's noise), so that its
+// entropy covers a few cells instead of falling between cell centres.
+inline constexpr double kBallMinStdDev = 0.1;
+
+class EntropyGridMap : public grid::EntropyCellMap {
+ public:
+  // `seed` seeds the scatter of the particles around the ball (deterministic runs).
+  explicit EntropyGridMap(const grid::GridMapBase& geometry, std::uint32_t seed = 1);
+
+  // 6.3.1 and 6.3.3: rebuilds every cell and tracks the particles within `space`.
+  void build(const EntropySources& sources, const EntropyMapOptions& options,
+             const SearchSpace& space, const ParticleOptions& particles);
+  // 6.3.1 alone: every cell, no particles (pictures, the team).
+  void build(const EntropySources& sources, const EntropyMapOptions& options);
+
+  const ParticleList& particles() const { return particles_; }
+  // The Gaussians added in the last build, in the order added.
+  std::span<const ObjectEntropy> objectEntropies() const { return objects_; }
+  // The entropy of the cell containing a world point (0 outside the map).
+  float entropyAt(const Eigen::Vector2d& world) const;
+  // Largest cell value of the last build (for grey scales).
+  float maxEntropy() const { return maxEntropy_; }
+
+ private:
+  void collectObjects(const EntropySources& sources, const EntropyMapOptions& options);
+  void drawObjects();
+  struct MergeAddThisFrame;
+  void drawIsotropic(const ObjectEntropy& object, const MergeAddThisFrame& merge);
+  // The value the pass writes into cell i: max(0, H(obstacle p) + object entropy this frame).
+  float finalEntropy(std::size_t index, const grid::ObstacleGridMap* obstacles,
+                     bool useLookupTable) const;
+  void placeForcedAndSeeds(const EntropySources& sources, const grid::ObstacleGridMap* obstacles,
+                           const EntropyMapOptions& options, const SearchSpace& space,
+                           const ParticleOptions& particles);
+  template <bool kLookup, bool kObstacles, bool kTrack>
+  void pass(const grid::ObstacleGridMap* obstacles, const SearchSpace* space, float threshold,
+            int block);
+  bool particleAt(const Eigen::Vector2d& world, const grid::ObstacleGridMap* obstacles,
+                  bool useLookupTable, const SearchSpace& space, ParticleOrigin origin,
+                  Particle* out) const;
+
+  ParticleList particles_;
+  std::vector<ObjectEntropy> objects_;
+  std::vector<float> blockEntropy_;  // per block of the current block row: highest entropy
+  std::vector<int> blockCell_;       // ... and the linear index of its cell
+  std::vector<float> expX_;          // per column: the inhibition marks' exp factor
+  std::mt19937 rng_;
+  float maxEntropy_ = 0.0F;
+  grid::MapObjectEntropyEstimatorGaussian ballEstimator_;
+};
+
+}  // namespace gaze

@@ -1,0 +1,49 @@
+// Inhibition of return (IOR) as the end of thesis 6.3.4 proposes, after the "activation
+// dynamics" of [38] (4.3): every used gaze target gets a mark of negative entropy that ages out
+// over time, so that attention does not keep returning to a place it has just seen.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstddef>
+#include <vector>
+
+namespace gaze {
+
+struct InhibitionParameters {
+  double entropy = 0.6;  // bits removed at a fresh mark's centre
+  double maxAge = 4.0;   // s until a mark has decayed to nothing
+  double radius = 0.35;  // m, one σ of the mark's Gaussian
+};
+
+// The marks, oldest first, in a fixed-capacity buffer (no allocation once constructed); when it
+// is full the oldest mark goes. A mark's strength decays linearly with its age, as the cells of
+// the ObstacleGridMap age (6.2): strength(t) = entropy · max(0, 1 − (t − t_mark) / maxAge).
+class InhibitionOfReturn {
+ public:
+  struct Mark {
+    Eigen::Vector2d position = Eigen::Vector2d::Zero();  // world frame
+    double time = 0.0;                                   // s
+  };
+
+  explicit InhibitionOfReturn(std::size_t capacity = 32) { marks_.reserve(capacity); }
+
+  void setParameters(const InhibitionParameters& parameters) { params_ = parameters; }
+  const InhibitionParameters& parameters() const { return params_; }
+
+  // A target was used at `time`. A live mark within one σ (radius) of it is renewed (moved here,
+  // aged 0) rather than a second one added.
+  void add(const Eigen::Vector2d& position, double time);
+  // Drops marks that have decayed at `time`.
+  void prune(double time);
+  void clear() { marks_.clear(); }
+
+  // Bits a mark removes at its centre at `time` (0 once decayed or before it was set).
+  double strength(const Mark& mark, double time) const;
+  const std::vector<Mark>& marks() const { return marks_; }
+
+ private:
+  InhibitionParameters params_;
+  std::vector<Mark> marks_;
+};
+
+}  // namespace gaze

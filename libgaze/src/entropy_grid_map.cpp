@@ -1,0 +1,415 @@
+#include "gaze/entropy_grid_map.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+#include "grid/entropy.hpp"
+
+namespace gaze {
+namespace {
+
+// The quantile of an inhibition mark's Gaussian: Δ ≤ 2 (χ²₂ = 4 ⇒ p = 1 − e⁻²). Beyond two σ
+// a mark removes less than 14 % of its peak; cutting there halves the cells it touches.
+constexpr double kInhibitionQuantile = 0.8646647167633873;
+
+}  // namespace
+
+// Objects are drawn before the cells are written. A cell that an object touches this frame is
+// stamped with the frame's UpdateIndex and holds the object entropy summed so far; the pass
+// then adds the cell's own entropy to it, and a cell without the stamp holds last frame's value,
+// which the pass overwrites. So objects are "added by addition" (6.3.1) without clearing the
+// map or visiting it twice.
+struct EntropyGridMap::MergeAddThisFrame {
+  int frame = 0;
+  static float scale(float value, float scaling) { return grid::scaleTowardsZero(value, scaling); }
+  template <grid::GridCell Cell>
+  void operator()(Cell& to, float value) const {
+    if (to.getUpdateIndex() == frame) {
+      to.setValue(to.getValue() + value);
+    } else {
+      to.setValue(value);
+      to.setUpdateIndex(frame);
+    }
+  }
+};
+
+namespace {
+
+bool isLandmark(grid::MapObjectKind kind) {
+  return kind == grid::MapObjectKind::Goal || kind == grid::MapObjectKind::Pole ||
+         kind == grid::MapObjectKind::LineCrossing;
+}
+
+}  // namespace
+
+EntropyGridMap::EntropyGridMap(const grid::GridMapBase& geometry, std::uint32_t seed)
+    : grid::EntropyCellMap(geometry),
+      expX_(static_cast<std::size_t>(geometry.sizeX())),
+      rng_(seed) {
+  objects_.reserve(64);
+}
+
+float EntropyGridMap::entropyAt(const Eigen::Vector2d& world) const {
+  const grid::CellIndex c = worldToCell(world);
+  return contains(c) ? cell(c).getValue() : 0.0F;
+}
+
+void EntropyGridMap::collectObjects(const EntropySources& sources,
+                                    const EntropyMapOptions& options) {
+  objects_.clear();
+  auto push = [&](EntropySource source, const grid::EntropyContribution& c, double priority) {
+    const float peak = c.peakEntropy * static_cast<float>(priority);
+    if (peak != 0.0F) {
+      objects_.push_back({source, c.gaussian, peak});
+    }
+  };
+  if (options.addStaticModel && sources.staticObjects != nullptr &&
+      options.priorityLandmarks > 0.0) {
+    // Landmarks are known as well as the robot knows where it is (6.3.1).
+    const double confidence =
+        landmarkConfidence(sources.localizationReliability, options.simulatorMode);
+    for (const auto& [guid, object] : sources.staticObjects->objects()) {
+      if (!object.estimator || !isLandmark(object.kind)) {
+        continue;
+      }
+      grid::MapObjectModel coupled = object.model;
+      coupled.confidence = confidence;
+      if (const auto c = object.estimator->estimate(coupled)) {
+        push(EntropySource::Landmark, *c, options.priorityLandmarks);
+      }
+    }
+  }
+  if (options.addDynamicModel) {
+    if (sources.dynamicObjects != nullptr) {
+      for (const auto& [guid, object] : sources.dynamicObjects->objects()) {
+        if (!object.estimator) {
+          continue;
+        }
+        double priority = 0.0;
+        EntropySource source = EntropySource::Teammate;
+        switch (object.kind) {
+          case grid::MapObjectKind::Teammate:
+            priority = options.priorityTeammodel;
+            break;
+          case grid::MapObjectKind::Opponent:
+            priority = options.priorityOpponents;
+            source = EntropySource::Opponent;
+            break;
+          case grid::MapObjectKind::Ball:
+            // The ball model given to the gaze is the authority on the ball; the list's ball
+            // object (a copy the mapping keeps for drawing) is used only without it.
+            if (sources.ball == nullptr) {
+              priority = options.priorityBall;
+              source = EntropySource::Ball;
+            }
+            break;
+          default:
+            break;  // shared grids and plain obstacles carry no entropy of their own
+        }
+        if (priority <= 0.0) {
+          continue;
+        }
+        if (const auto c = object.estimator->estimate(object.model)) {
+          push(source, *c, priority);
+        }
+      }
+    }
+    if (sources.ball != nullptr && options.priorityBall > 0.0 &&
+        sources.ball->position.allFinite() && sources.ball->covariance.allFinite()) {
+      grid::MapObjectModel ball;
+      ball.position = sources.ball->position;
+      ball.covariance = sources.ball->covariance +
+                        Eigen::Matrix2d::Identity() * (kBallMinStdDev * kBallMinStdDev);
+      ball.confidence = ballConfidence(sources.ball->validity, options.simulatorMode);
+      if (const auto c = ballEstimator_.estimate(ball)) {
+        push(EntropySource::Ball, *c, options.priorityBall);
+      }
+    }
+  }
+  if (sources.inhibition != nullptr) {
+    const InhibitionOfReturn& ior = *sources.inhibition;
+    const double sigma = ior.parameters().radius;
+    for (const InhibitionOfReturn::Mark& mark : ior.marks()) {
+      const double strength = ior.strength(mark, sources.time);
+      if (strength > 0.0) {
+        objects_.push_back(
+            {EntropySource::Inhibition,
+             {mark.position, Eigen::Matrix2d::Identity() * (sigma * sigma), kInhibitionQuantile},
+             static_cast<float>(-strength)});
+      }
+    }
+  }
+}
+
+void EntropyGridMap::drawObjects() {
+  const MergeAddThisFrame merge{currentUpdateIndex()};
+  for (const ObjectEntropy& o : objects_) {
+    if (o.source == EntropySource::Inhibition) {
+      drawIsotropic(o, merge);
+    } else {
+      grid::drawGaussian(*this, o.gaussian, o.peak, merge);
+    }
+  }
+}
+
+// The same Gaussian profile as grid::drawGaussian (peak·exp(−Δ²/2) within the quantile), for the
+// isotropic inhibition marks: exp(−(dx² + dy²)/2σ²) = exp(−dx²/2σ²)·exp(−dy²/2σ²) is computed
+// once per column and row instead of once per cell. A dozen marks of a metre across are live at
+// a time, and a per-cell exp would cost more than the rest of the map.
+void EntropyGridMap::drawIsotropic(const ObjectEntropy& o, const MergeAddThisFrame& merge) {
+  const double sigma = std::sqrt(o.gaussian.covariance(0, 0)) / resolution();
+  if (!(sigma > 0.0) || !o.gaussian.mean.allFinite()) {
+    return;
+  }
+  const double reach2 = grid::chiSquare2Quantile(o.gaussian.quantile);  // Δ² bound
+  const double reach = std::sqrt(reach2) * sigma;                       // in cells
+  const Eigen::Vector2d m = worldToMapCells(o.gaussian.mean);
+  const int x0 = std::max(0, static_cast<int>(std::ceil(m.x() - 0.5 - reach)));
+  const int x1 = std::min(sizeX() - 1, static_cast<int>(std::floor(m.x() - 0.5 + reach)));
+  const int y0 = std::max(0, static_cast<int>(std::ceil(m.y() - 0.5 - reach)));
+  const int y1 = std::min(sizeY() - 1, static_cast<int>(std::floor(m.y() - 0.5 + reach)));
+  if (x0 > x1 || y0 > y1) {
+    return;
+  }
+  const double scale = -0.5 / (sigma * sigma);
+  for (int x = x0; x <= x1; ++x) {
+    const double d = x + 0.5 - m.x();
+    expX_[static_cast<std::size_t>(x)] = static_cast<float>(std::exp(scale * d * d));
+  }
+  const auto bound = static_cast<float>(reach2 * sigma * sigma);
+  for (int y = y0; y <= y1; ++y) {
+    const double dy = y + 0.5 - m.y();
+    const auto ey = static_cast<float>(std::exp(scale * dy * dy)) * o.peak;
+    const auto dy2 = static_cast<float>(dy * dy);
+    for (int x = x0; x <= x1; ++x) {
+      const auto dx = static_cast<float>(x + 0.5 - m.x());
+      if (dx * dx + dy2 <= bound) {
+        merge(cell(x, y), ey * expX_[static_cast<std::size_t>(x)]);
+      }
+    }
+  }
+}
+
+float EntropyGridMap::finalEntropy(std::size_t index, const grid::ObstacleGridMap* obstacles,
+                                   bool useLookupTable) const {
+  float h = 0.0F;
+  if (obstacles != nullptr) {
+    const float p = obstacles->cells()[index].getValue();
+    h = useLookupTable ? grid::EntropyLookupTable::instance()(p) : grid::cellEntropy(p);
+  }
+  const grid::EntropyCell& c = cells()[index];
+  if (c.getUpdateIndex() == currentUpdateIndex()) {
+    h += c.getValue();
+  }
+  return std::max(h, 0.0F);
+}
+
+bool EntropyGridMap::particleAt(const Eigen::Vector2d& world,
+                                const grid::ObstacleGridMap* obstacles, bool useLookupTable,
+                                const SearchSpace& space, ParticleOrigin origin,
+                                Particle* out) const {
+  if (!world.allFinite()) {
+    return false;
+  }
+  const grid::CellIndex c = worldToCell(world);
+  if (!contains(c)) {
+    return false;
+  }
+  const Eigen::Vector2d r = space.robotTworld() * cellCentreToWorld(c);
+  const auto rx = static_cast<float>(r.x());
+  const auto ry = static_cast<float>(r.y());
+  // No particle, not even a forced one, may send the camera into the robot's body (8.1).
+  if (space.bodyExcluded(rx, ry)) {
+    return false;
+  }
+  out->cell = c;
+  out->entropy = finalEntropy(linearIndex(c.x(), c.y()), obstacles, useLookupTable);
+  out->weight = space.weightNoBody(rx, ry);
+  out->origin = origin;
+  return true;
+}
+
+void EntropyGridMap::placeForcedAndSeeds(const EntropySources& sources,
+                                         const grid::ObstacleGridMap* obstacles,
+                                         const EntropyMapOptions& options, const SearchSpace& space,
+                                         const ParticleOptions& particles) {
+  const bool lut = options.useLookupTable;
+  Particle p;
+  const bool ballKnown = sources.ball != nullptr && sources.ball->position.allFinite();
+  // 6.3.3: the ball is always a candidate while its model is reliable ...
+  if (ballKnown && sources.ball->validity >= particles.ballMinValidity &&
+      particleAt(sources.ball->position, obstacles, lut, space, ParticleOrigin::Ball, &p)) {
+    particles_.addForced(p);
+  }
+  // ... and so is the region right in front of the robot.
+  const Eigen::Vector2d front =
+      space.robotPose().transform() * Eigen::Vector2d(particles.frontDistance, 0.0);
+  if (particles.frontDistance > 0.0 &&
+      particleAt(front, obstacles, lut, space, ParticleOrigin::Front, &p)) {
+    particles_.addForced(p);
+  }
+  // Seeds scattered uniformly over the disc of radius particle-start-max-dist around the ball
+  // ("the ball is usually the best indicator in which direction the robot is moving"); without
+  // a ball position, around the front point. A few tries per seed find room at min-particle-dist
+  // from the others; a seed that finds none leaves its slot empty for the pass to fill.
+  const Eigen::Vector2d centre = ballKnown ? sources.ball->position : front;
+  constexpr int kTries = 4;
+  constexpr double kToUnit = 1.0 / 4294967296.0;
+  for (int i = 0; i < particles.count; ++i) {
+    for (int t = 0; t < kTries; ++t) {
+      const double u = static_cast<double>(rng_()) * kToUnit;
+      const double v = static_cast<double>(rng_()) * kToUnit;
+      const double radius = particles.startMaxDistance * std::sqrt(u);
+      const double angle = 2.0 * std::numbers::pi * v;
+      const Eigen::Vector2d at =
+          centre + radius * Eigen::Vector2d(std::cos(angle), std::sin(angle));
+      if (particleAt(at, obstacles, lut, space, ParticleOrigin::Seed, &p) && particles_.seed(p)) {
+        break;
+      }
+    }
+  }
+}
+
+template <bool kLookup, bool kObstacles, bool kTrack>
+void EntropyGridMap::pass(const grid::ObstacleGridMap* obstacles, const SearchSpace* space,
+                          float threshold, int block) {
+  const int frame = currentUpdateIndex();
+  const std::span<grid::EntropyCell> out = cells();
+  const grid::CountGridCell* in = nullptr;
+  if constexpr (kObstacles) {
+    in = obstacles->cells().data();
+  }
+  const grid::EntropyLookupTable& lut = grid::EntropyLookupTable::instance();
+  const int nx = sizeX();
+  const int ny = sizeY();
+  float maxH = 0.0F;
+
+  auto write = [&](std::size_t i) {
+    grid::EntropyCell& c = out[i];
+    float h = 0.0F;
+    if constexpr (kObstacles) {
+      const float p = in[i].getValue();
+      if constexpr (kLookup) {
+        h = lut(p);
+      } else {
+        h = grid::cellEntropy(p);
+      }
+    }
+    if (c.getUpdateIndex() == frame) {
+      h += c.getValue();
+    }
+    h = std::max(h, 0.0F);
+    c.setValue(h);
+    return h;
+  };
+
+  if constexpr (!kTrack) {
+    for (std::size_t i = 0; i < out.size(); ++i) {
+      maxH = std::max(maxH, write(i));
+    }
+  } else {
+    // Robot-frame centre of cell (x, y): origin + x·ux + y·uy (an affine map of the indices).
+    const Eigen::Isometry2d robotTmap = space->robotTworld() * worldTmap();
+    const double res = resolution();
+    const Eigen::Vector2d origin = robotTmap * Eigen::Vector2d(0.5 * res, 0.5 * res);
+    const Eigen::Vector2d ux = robotTmap.linear() * Eigen::Vector2d(res, 0.0);
+    const Eigen::Vector2d uy = robotTmap.linear() * Eigen::Vector2d(0.0, res);
+    const float outer2 = static_cast<float>(space->outerRadius() * space->outerRadius());
+    const int blocksX = (nx + block - 1) / block;
+    float* blockH = blockEntropy_.data();
+    int* blockCell = blockCell_.data();
+    for (int by = 0; by < ny; by += block) {
+      const int yEnd = std::min(by + block, ny);
+      std::fill(blockH, blockH + blocksX, -1.0F);
+      // Write the block row's cells, keeping each block's cell of highest entropy.
+      for (int y = by; y < yEnd; ++y) {
+        const std::size_t row = static_cast<std::size_t>(y) * static_cast<std::size_t>(nx);
+        for (int bx = 0, x0 = 0; bx < blocksX; ++bx, x0 += block) {
+          const int x1 = std::min(x0 + block, nx);
+          float best = blockH[bx];
+          int arg = blockCell[bx];
+          for (int x = x0; x < x1; ++x) {
+            const float h = write(row + static_cast<std::size_t>(x));
+            // Selects, not a branch: which cell of a block wins is unpredictable.
+            const bool better = h > best;
+            arg = better ? static_cast<int>(row) + x : arg;
+            best = better ? h : best;
+          }
+          blockH[bx] = best;
+          blockCell[bx] = arg;
+        }
+      }
+      // Offer each block's best cell with its weight (6.3.3): the bearing is computed once per
+      // block, not per cell.
+      for (int bx = 0; bx < blocksX; ++bx) {
+        const float h = blockH[bx];
+        maxH = std::max(maxH, h);
+        if (!(h > 0.0F)) {
+          continue;
+        }
+        const int x = blockCell[bx] % nx;
+        const int y = blockCell[bx] / nx;
+        const Eigen::Vector2d r =
+            origin + static_cast<double>(x) * ux + static_cast<double>(y) * uy;
+        const auto rx = static_cast<float>(r.x());
+        const auto ry = static_cast<float>(r.y());
+        if (rx * rx + ry * ry >= outer2) {
+          continue;
+        }
+        const float w = space->weightNoBody(rx, ry);
+        if (w > 0.0F && w >= threshold && particles_.beatsWorst(grid::CellIndex(x, y), h, w) &&
+            !space->bodyExcluded(rx, ry)) {
+          particles_.insert(grid::CellIndex(x, y), h, w);
+        }
+      }
+    }
+  }
+  maxEntropy_ = maxH;
+}
+
+void EntropyGridMap::build(const EntropySources& sources, const EntropyMapOptions& options,
+                           const SearchSpace& space, const ParticleOptions& particles) {
+  const grid::ObstacleGridMap* obstacles = options.addObstaclesMap ? sources.obstacles : nullptr;
+  if (obstacles != nullptr && !sameGeometry(*obstacles)) {
+    throw std::invalid_argument("EntropyGridMap: the ObstacleGridMap differs in size or placement");
+  }
+  beginFrame();
+  collectObjects(sources, options);
+  drawObjects();
+  particles_.reset(particles.count, particles.minDistance / resolution());
+  placeForcedAndSeeds(sources, obstacles, options, space, particles);
+  const auto threshold = static_cast<float>(particles.weightThreshold);
+  const int block =
+      std::clamp(static_cast<int>(std::lround(particles.blockSize / resolution())), 1, 64);
+  blockEntropy_.resize(static_cast<std::size_t>((sizeX() + block - 1) / block));
+  blockCell_.resize(blockEntropy_.size());
+  if (obstacles == nullptr) {
+    pass<false, false, true>(nullptr, &space, threshold, block);
+  } else if (options.useLookupTable) {
+    pass<true, true, true>(obstacles, &space, threshold, block);
+  } else {
+    pass<false, true, true>(obstacles, &space, threshold, block);
+  }
+}
+
+void EntropyGridMap::build(const EntropySources& sources, const EntropyMapOptions& options) {
+  const grid::ObstacleGridMap* obstacles = options.addObstaclesMap ? sources.obstacles : nullptr;
+  if (obstacles != nullptr && !sameGeometry(*obstacles)) {
+    throw std::invalid_argument("EntropyGridMap: the ObstacleGridMap differs in size or placement");
+  }
+  beginFrame();
+  collectObjects(sources, options);
+  drawObjects();
+  particles_.reset(0, 0.0);
+  if (obstacles == nullptr) {
+    pass<false, false, false>(nullptr, nullptr, 0.0F, 1);
+  } else if (options.useLookupTable) {
+    pass<true, true, false>(obstacles, nullptr, 0.0F, 1);
+  } else {
+    pass<false, true, false>(obstacles, nullptr, 0.0F, 1);
+  }
+}
+
+}  // namespace gaze

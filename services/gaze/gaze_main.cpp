@@ -1,0 +1,283 @@
+// gridgaze-gaze: one robot's gaze control (thesis 6.3) as a service.
+//   subscribes  gridgaze/obstacle_map (the robot's mapper, every frame), gridgaze/robot_state,
+//               gridgaze/ball, gridgaze/percepts (for the head angles read with the image),
+//               gridgaze/param_request (live parameters)
+//   publishes   gridgaze/gaze_command  every frame: the head target and the ranked candidates
+//               gridgaze/status        once a second (service "gaze")
+// Each obstacle map triggers one decision: the EntropyGridMap is built from it and from the
+// StaticMapObjectList (field) and DynamicMapObjectList (ball), and ActiveGazeControl chooses.
+#include <chrono>
+#include <iostream>
+#include <optional>
+#include <vector>
+
+#include "dds/convert.hpp"
+#include "dds/reader.hpp"
+#include "dds/shutdown.hpp"
+#include "dds/waitset.hpp"
+#include "dds/writer.hpp"
+#include "gaze/active_gaze_control.hpp"
+#include "grid/yaml_parameters.hpp"
+#include "service/options.hpp"
+#include "service/parameter_service.hpp"
+#include "service/status.hpp"
+
+namespace {
+
+namespace gdds = gridgaze::dds;
+using Clock = std::chrono::steady_clock;
+
+enum Tag : dds_attach_t { kStop, kMap, kState, kBall, kPercepts, kParams };
+
+gridgaze_HeadBehavior toDdsBehavior(gaze::HeadBehavior behavior) {
+  switch (behavior) {
+    case gaze::HeadBehavior::ActiveGaze:
+      return gridgaze_HEAD_ENTROPY_GAZE;
+    case gaze::HeadBehavior::LookAtBall:
+    case gaze::HeadBehavior::BallTracking:
+    case gaze::HeadBehavior::LookInFrontOf:
+      return gridgaze_HEAD_LOOK_AT_BALL;
+    case gaze::HeadBehavior::LookForBall:
+      return gridgaze_HEAD_SEARCH_BALL;
+    case gaze::HeadBehavior::LookAround:
+      return gridgaze_HEAD_RELOCALIZE;
+    default:
+      return gridgaze_HEAD_HOLD;
+  }
+}
+
+class GazeService {
+ public:
+  GazeService(const gridgaze::service::ServiceOptions& options)
+      : id_{options.team, options.robot},
+        field_(),
+        geometry_(field_.carpetGrid(0.05)),
+        control_(geometry_, grid::CameraModel{}, gaze::GazeParameters{},
+                 gaze::HeadBehaviorParameters{}, options.robot),
+        staticObjects_(field_),
+        obstacles_(geometry_),
+        participant_({.domain = options.domain, .id = id_, .service = "gaze"}),
+        maps_(gdds::makeReader<gdds::TopicId::ObstacleMap>(participant_)),
+        states_(gdds::makeReader<gdds::TopicId::RobotState>(participant_)),
+        balls_(gdds::makeReader<gdds::TopicId::Ball>(participant_)),
+        percepts_(gdds::makeReader<gdds::TopicId::Percepts>(participant_)),
+        commands_(gdds::makeWriter<gdds::TopicId::GazeCommand>(participant_)),
+        status_(participant_, "gaze"),
+        parameters_(participant_, "gaze", control_.parameterTable(), status_),
+        stop_(participant_),
+        waitset_(participant_) {
+    if (!options.config.empty()) {
+      grid::loadParameterFile(control_.parameterTable(),
+                              gridgaze::service::configPath(options.config));
+    }
+    waitset_.attach(stop_.handle(), kStop);
+    waitset_.attach(maps_.dataCondition(), kMap);
+    waitset_.attach(states_.dataCondition(), kState);
+    waitset_.attach(balls_.dataCondition(), kBall);
+    waitset_.attach(percepts_.dataCondition(), kPercepts);
+    waitset_.attach(parameters_.condition(), kParams);
+  }
+
+  gdds::GuardCondition& stop() { return stop_; }
+
+  void run() {
+    while (!stop_.triggered()) {
+      for (const dds_attach_t tag : waitset_.wait(std::chrono::milliseconds(200))) {
+        switch (tag) {
+          case kMap:
+            takeMaps();
+            break;
+          case kState:
+            takeLatest(states_, robot_);
+            break;
+          case kBall:
+            takeLatest(balls_, ball_);
+            break;
+          case kPercepts:
+            takeHead();
+            break;
+          case kParams:
+            parameters_.handle(lastTime_);
+            break;
+          default:
+            break;
+        }
+      }
+      status_.publishIfDue(Clock::now());
+    }
+    status_.publish();
+  }
+
+ private:
+  template <class Reader, class Model>
+  void takeLatest(Reader& reader, std::optional<Model>& latest) {
+    for (auto& received : reader.take()) {
+      if (!received.valid()) {
+        continue;
+      }
+      status_.received();
+      if (const gdds::Validation bad = gdds::validate(*received.sample)) {
+        status_.rejected(std::string(bad->reason), bad->detail);
+        continue;
+      }
+      latest = gdds::fromDds(*received.sample);
+    }
+  }
+
+  void takeHead() {
+    for (auto& received : percepts_.take()) {
+      if (!received.valid()) {
+        continue;
+      }
+      status_.received();
+      if (const gdds::Validation bad = gdds::validate(*received.sample)) {
+        status_.rejected(std::string(bad->reason), bad->detail);
+        continue;
+      }
+      head_ = gdds::fromDds(*received.sample).head;
+    }
+  }
+
+  void takeMaps() {
+    // Only the newest map matters; older ones of a burst are dropped.
+    std::optional<gdds::Sample<gridgaze_Grid>> newest;
+    for (auto& received : maps_.take()) {
+      if (!received.valid()) {
+        continue;
+      }
+      status_.received();
+      if (const gdds::Validation bad = gdds::validate(*received.sample)) {
+        status_.rejected(std::string(bad->reason), bad->detail);
+        continue;
+      }
+      if (!gdds::gridGeometry(*received.sample).sameGeometry(geometry_)) {
+        status_.rejected("bad_dimensions", "obstacle map geometry differs from the carpet's");
+        continue;
+      }
+      newest = std::move(received.sample);
+    }
+    if (newest) {
+      decide(**newest);
+    }
+  }
+
+  void decide(const gridgaze_Grid& map) {
+    if (!robot_) {
+      return;  // no pose yet
+    }
+    const auto started = Clock::now();
+    const std::vector<float> values = gdds::gridValues(map);
+    auto cells = obstacles_.cells();
+    for (std::size_t i = 0; i < cells.size(); ++i) {
+      cells[i].setValue(values[i]);
+    }
+    const grid::BallModel ball = ball_.value_or(grid::BallModel{});
+    dynamicObjects_.upsert(grid::makeGuid(grid::MapObjectKind::Ball, 0), ballObject(ball));
+    gaze::GazeInput input;
+    input.time = map.source_time;
+    input.obstacles = &obstacles_;
+    input.staticObjects = &staticObjects_;
+    input.dynamicObjects = &dynamicObjects_;
+    input.robot = *robot_;
+    input.ball = ball;
+    input.head = head_.value_or(grid::HeadState{});
+    const gaze::GazeDecision& decision = control_.update(input);
+    if (!decision.error.empty()) {
+      status_.rejected("gaze_input_refused", decision.error);
+    }
+    publish(decision, map.source_time);
+    lastTime_ = map.source_time;
+    status_.setSourceTime(map.source_time);
+    status_.setExtra("targets_chosen", decision.targetCount);
+    status_.cycle(std::chrono::duration<double>(Clock::now() - started).count());
+  }
+
+  static grid::MapObject ballObject(const grid::BallModel& ball) {
+    grid::MapObjectModel model;
+    model.position = ball.position;
+    model.size = Eigen::Vector2d(0.1, 0.1);  // KidSize ball, about 10 cm
+    model.confidence = ball.validity;
+    model.covariance = ball.covariance;
+    model.time = ball.time;
+    return {grid::MapObjectKind::Ball, "ball", model,
+            std::make_shared<grid::MapObjectDrawingNone>(),
+            std::make_shared<grid::MapObjectEntropyEstimatorGaussian>()};
+  }
+
+  void publish(const gaze::GazeDecision& decision, double time) {
+    gdds::Sample<gridgaze_GazeCommand> command;
+    command->team = id_.team;
+    command->robot = id_.robot;
+    command->source_time = time;
+    command->sequence_number = sequence_++;
+    command->behavior = toDdsBehavior(decision.behavior);
+    command->target = {decision.target.world.x(), decision.target.world.y()};
+    command->pan = decision.target.angles.pan;
+    command->tilt = decision.target.angles.tilt;
+    const std::size_t n = std::min<std::size_t>(decision.candidates.size(), 64);
+    auto candidates = gdds::resizeSequence(command->candidates, static_cast<std::uint32_t>(n));
+    for (std::size_t i = 0; i < n; ++i) {
+      const gaze::GazeCandidate& c = decision.candidates[i];
+      candidates[i].target = {c.world.x(), c.world.y()};
+      candidates[i].pan = c.angles.pan;
+      candidates[i].tilt = c.angles.tilt;
+      candidates[i].entropy = c.entropy;
+      candidates[i].weight = c.weight;
+      candidates[i].fove = c.fove;
+    }
+    commands_.write(*command);
+  }
+
+  gdds::RobotId id_;
+  grid::FieldGeometry field_;
+  grid::GridMapBase geometry_;
+  gaze::ActiveGazeControl control_;
+  grid::StaticMapObjectList staticObjects_;
+  grid::DynamicMapObjectList dynamicObjects_;
+  grid::ObstacleGridMap obstacles_;
+  gdds::Participant participant_;
+  gdds::Reader<gridgaze_Grid> maps_;
+  gdds::Reader<gridgaze_RobotState> states_;
+  gdds::Reader<gridgaze_BallModel> balls_;
+  gdds::Reader<gridgaze_Percepts> percepts_;
+  gdds::Writer<gridgaze_GazeCommand> commands_;
+  gridgaze::service::StatusReporter status_;
+  gridgaze::service::ParameterService parameters_;
+  gdds::GuardCondition stop_;
+  gdds::WaitSet waitset_;
+  std::optional<grid::RobotState> robot_;
+  std::optional<grid::BallModel> ball_;
+  std::optional<grid::HeadState> head_;
+  std::uint32_t sequence_ = 0;
+  double lastTime_ = 0.0;
+};
+
+int run(int argc, char** argv) {
+  const gridgaze::service::ServiceOptions options =
+      gridgaze::service::parseServiceOptions(argc, argv, "gridgaze-gaze", {});
+  gdds::blockStopSignals();
+  GazeService service(options);
+  gdds::StopOnSignal stopOnSignal(service.stop());
+  std::cerr << "gridgaze-gaze: robot " << options.robot << " of team " << options.team
+            << " running\n";
+  service.run();
+  std::cerr << "gridgaze-gaze: robot " << options.robot << " stopped\n";
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const gridgaze::service::UsageError& e) {
+    std::cerr << e.what() << "\n";
+    return 2;
+  } catch (const grid::ParameterError& e) {
+    std::cerr << "gridgaze-gaze: refused parameters:\n" << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "gridgaze-gaze: " << e.what() << "\n";
+    return 1;
+  }
+}

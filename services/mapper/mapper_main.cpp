@@ -1,0 +1,248 @@
+// gridgaze-mapper: one robot's mapping pipeline (thesis 6.1, 6.2) as a service.
+//   subscribes  gridgaze/percepts, gridgaze/robot_state, gridgaze/ball   (own robot partition)
+//               gridgaze/param_request                                  (live parameters)
+//   publishes   gridgaze/obstacle_map   every frame, for the robot's gaze service
+//               gridgaze/occupancy_map  at occupancy-rate (default 2 Hz)
+//               rt/team<T>/robot<R>/map the same map as nav_msgs/OccupancyGrid for ROS 2 tools
+//               gridgaze/status         once a second (service "mapper")
+// A frame is processed when its robot_state arrives (the world publishes percepts first); a
+// robot_state without percepts of the same time (fallen, or percepts lost on a best-effort
+// link) runs the pipeline without an image: aging and composition only (6.2.1).
+// Flags: --occupancy-rate HZ.
+#include <chrono>
+#include <cmath>
+#include <deque>
+#include <iostream>
+#include <optional>
+#include <vector>
+
+#include "dds/convert.hpp"
+#include "dds/reader.hpp"
+#include "dds/shutdown.hpp"
+#include "dds/waitset.hpp"
+#include "dds/writer.hpp"
+#include "grid/obstacle_map_modeling.hpp"
+#include "grid/yaml_parameters.hpp"
+#include "service/options.hpp"
+#include "service/parameter_service.hpp"
+#include "service/status.hpp"
+
+namespace {
+
+namespace gdds = gridgaze::dds;
+using Clock = std::chrono::steady_clock;
+
+enum Tag : dds_attach_t { kStop, kPercepts, kState, kBall, kParams };
+
+void copyValues(const grid::GridMapBase& geometry, const auto& cells, std::vector<float>& out) {
+  out.resize(geometry.cellCount());
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    out[i] = cells[i].getValue();
+  }
+}
+
+class MapperService {
+ public:
+  MapperService(const gridgaze::service::ServiceOptions& options)
+      : id_{options.team, options.robot},
+        participant_({.domain = options.domain, .id = id_, .service = "mapper"}),
+        percepts_(gdds::makeReader<gdds::TopicId::Percepts>(participant_)),
+        states_(gdds::makeReader<gdds::TopicId::RobotState>(participant_)),
+        balls_(gdds::makeReader<gdds::TopicId::Ball>(participant_)),
+        obstacleMapWriter_(gdds::makeWriter<gdds::TopicId::ObstacleMap>(participant_)),
+        occupancyMapWriter_(gdds::makeWriter<gdds::TopicId::OccupancyMap>(participant_)),
+        rosMapWriter_(gdds::makeWriter<gdds::TopicId::RosMap>(participant_)),
+        status_(participant_, "mapper"),
+        parameters_(participant_, "mapper", modeling_.parameterTable(), status_),
+        stop_(participant_),
+        waitset_(participant_) {
+    if (!options.config.empty()) {
+      grid::loadParameterFile(modeling_.parameterTable(),
+                              gridgaze::service::configPath(options.config), "mapping");
+    }
+    const double rate = options.number("occupancy-rate", 2.0);
+    if (!(rate > 0.0) || rate > 30.0) {
+      throw gridgaze::service::UsageError("--occupancy-rate must be in (0, 30] Hz");
+    }
+    occupancyPeriod_ = 1.0 / rate;
+    waitset_.attach(stop_.handle(), kStop);
+    waitset_.attach(percepts_.dataCondition(), kPercepts);
+    waitset_.attach(states_.dataCondition(), kState);
+    waitset_.attach(balls_.dataCondition(), kBall);
+    waitset_.attach(parameters_.condition(), kParams);
+  }
+
+  gdds::GuardCondition& stop() { return stop_; }
+
+  void run() {
+    while (!stop_.triggered()) {
+      for (const dds_attach_t tag : waitset_.wait(std::chrono::milliseconds(200))) {
+        switch (tag) {
+          case kPercepts:
+            takePercepts();
+            break;
+          case kState:
+            takeStates();
+            break;
+          case kBall:
+            takeBalls();
+            break;
+          case kParams:
+            parameters_.handle(lastTime_);
+            break;
+          default:
+            break;
+        }
+      }
+      status_.publishIfDue(Clock::now());
+    }
+    status_.publish();
+  }
+
+ private:
+  void takePercepts() {
+    for (auto& received : percepts_.take()) {
+      if (!received.valid()) {
+        continue;
+      }
+      status_.received();
+      if (const gdds::Validation bad = gdds::validate(*received.sample)) {
+        status_.rejected(std::string(bad->reason), bad->detail);
+        continue;
+      }
+      pending_.push_back(gdds::fromDds(*received.sample));
+      while (pending_.size() > 4) {
+        pending_.pop_front();
+        status_.rejected("percepts_unmatched", "no robot_state of the same time arrived");
+      }
+    }
+  }
+
+  void takeBalls() {
+    for (auto& received : balls_.take()) {
+      if (!received.valid()) {
+        continue;
+      }
+      status_.received();
+      if (const gdds::Validation bad = gdds::validate(*received.sample)) {
+        status_.rejected(std::string(bad->reason), bad->detail);
+        continue;
+      }
+      if (!modeling_.updateBall(gdds::fromDds(*received.sample))) {
+        status_.rejected("bad_ball_model");
+      }
+    }
+  }
+
+  void takeStates() {
+    takePercepts();  // the frame's percepts were published before its state
+    for (auto& received : states_.take()) {
+      if (!received.valid()) {
+        continue;
+      }
+      status_.received();
+      if (const gdds::Validation bad = gdds::validate(*received.sample)) {
+        status_.rejected(std::string(bad->reason), bad->detail);
+        continue;
+      }
+      process(gdds::fromDds(*received.sample));
+    }
+  }
+
+  void process(const grid::RobotState& state) {
+    const auto started = Clock::now();
+    std::optional<grid::CameraFrame> frame;
+    while (!pending_.empty() && pending_.front().time <= state.time + 1e-9) {
+      if (std::abs(pending_.front().time - state.time) < 1e-9) {
+        frame = std::move(pending_.front());
+      }
+      pending_.pop_front();
+    }
+    const grid::FrameResult result =
+        frame ? modeling_.update(*frame, state) : modeling_.update(state);
+    if (result.status == grid::FrameStatus::Rejected) {
+      status_.rejected("frame_rejected", result.rejection != nullptr ? result.rejection : "");
+      return;
+    }
+    lastTime_ = state.time;
+    status_.setSourceTime(state.time);
+    publishObstacleMap(state.time);
+    if (state.time - lastOccupancy_ >= occupancyPeriod_ - 1e-9) {
+      lastOccupancy_ = state.time;
+      publishOccupancyMap(state.time);
+    }
+    status_.cycle(std::chrono::duration<double>(Clock::now() - started).count());
+  }
+
+  void publishObstacleMap(double time) {
+    const grid::ObstacleGridMap& map = modeling_.obstacleMap();
+    copyValues(map, map.cells(), values_);
+    obstacleMapWriter_.write(*gdds::toDds(gridgaze_GRID_OBSTACLE, map, values_, time, id_));
+  }
+
+  void publishOccupancyMap(double time) {
+    const grid::OccupancyGridMap& map = modeling_.occupancyMap();
+    copyValues(map, map.cells(), values_);
+    occupancyMapWriter_.write(*gdds::toDds(gridgaze_GRID_OCCUPANCY, map, values_, time, id_));
+    rosMapWriter_.write(*gdds::toRosMap(map, values_, time));
+    std::uint64_t occupied = 0;
+    for (const auto& c : modeling_.obstacleMap().cells()) {
+      occupied += c.isOccupied() ? 1 : 0;
+    }
+    status_.setExtra("occupied_cells", occupied);
+    status_.setExtra("frames_updated", modeling_.counters().updated);
+    status_.setExtra("frames_suspended", modeling_.counters().suspendedFallen +
+                                             modeling_.counters().suspendedPose +
+                                             modeling_.counters().suspendedNoCamera);
+  }
+
+  gdds::RobotId id_;
+  grid::ObstacleMapModeling modeling_;
+  gdds::Participant participant_;
+  gdds::Reader<gridgaze_Percepts> percepts_;
+  gdds::Reader<gridgaze_RobotState> states_;
+  gdds::Reader<gridgaze_BallModel> balls_;
+  gdds::Writer<gridgaze_Grid> obstacleMapWriter_;
+  gdds::Writer<gridgaze_Grid> occupancyMapWriter_;
+  gdds::Writer<nav_msgs_msg_dds__OccupancyGrid_> rosMapWriter_;
+  gridgaze::service::StatusReporter status_;
+  gridgaze::service::ParameterService parameters_;
+  gdds::GuardCondition stop_;
+  gdds::WaitSet waitset_;
+  std::deque<grid::CameraFrame> pending_;
+  std::vector<float> values_;
+  double occupancyPeriod_ = 0.5;
+  double lastOccupancy_ = -1e9;
+  double lastTime_ = 0.0;
+};
+
+int run(int argc, char** argv) {
+  const gridgaze::service::ServiceOptions options = gridgaze::service::parseServiceOptions(
+      argc, argv, "gridgaze-mapper",
+      {{"occupancy-rate", true, "OccupancyGridMap publication rate in Hz (default 2)"}});
+  gdds::blockStopSignals();
+  MapperService service(options);
+  gdds::StopOnSignal stopOnSignal(service.stop());
+  std::cerr << "gridgaze-mapper: robot " << options.robot << " of team " << options.team
+            << " running\n";
+  service.run();
+  std::cerr << "gridgaze-mapper: robot " << options.robot << " stopped\n";
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const gridgaze::service::UsageError& e) {
+    std::cerr << e.what() << "\n";
+    return 2;
+  } catch (const grid::ParameterError& e) {
+    std::cerr << "gridgaze-mapper: refused parameters:\n" << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "gridgaze-mapper: " << e.what() << "\n";
+    return 1;
+  }
+}

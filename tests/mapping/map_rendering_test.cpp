@@ -1,0 +1,219 @@
+// Pictures (figure 6.7 analogue) and the map_server export, written to a temporary directory and
+// checked for size and pixels.
+#include "grid/map_rendering.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <opencv2/imgcodecs.hpp>
+#include <sstream>
+
+#include "grid/map_server_export.hpp"
+#include "grid/obstacle_map_modeling.hpp"
+
+namespace grid {
+namespace {
+
+std::filesystem::path tempDir() {
+  const std::filesystem::path dir =
+      std::filesystem::path(::testing::TempDir()) / "gridgaze-mapping";
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+TEST(MapRendering, GreyValuesAndOrientation) {
+  // 3 × 2 cells of 0.1 m from (0, 0); values row-major, x fastest.
+  const GridMapBase geometry(3, 2, 0.1, Eigen::Isometry2d::Identity());
+  const std::vector<float> values{0.0F, 0.5F, 1.0F, 0.25F, std::nanf(""), 2.0F};
+  const MapImage image = renderValues(values, geometry, GreyScale{}, 2);
+  ASSERT_EQ(image.image().cols, 6);
+  ASSERT_EQ(image.image().rows, 4);
+  // Cell (0, 0) is at the bottom left: rows 2-3, columns 0-1.
+  const auto at = [&](int col, int row) { return image.image().at<cv::Vec3b>(row, col); };
+  EXPECT_EQ(at(0, 3), cv::Vec3b(255, 255, 255));  // p = 0: free, white
+  EXPECT_EQ(at(2, 3), cv::Vec3b(128, 128, 128));  // p = 0.5: lround(127.5) = 128
+  EXPECT_EQ(at(5, 2), cv::Vec3b(0, 0, 0));        // p = 1: black
+  EXPECT_EQ(at(0, 0), cv::Vec3b(191, 191, 191));  // cell (0, 1), p = 0.25: lround(191.25)
+  EXPECT_EQ(at(2, 1), cv::Vec3b(255, 0, 255));    // NaN: magenta
+  EXPECT_EQ(at(4, 0), cv::Vec3b(0, 0, 0));        // 2 clamps to black
+  // World (0, 0), the corner of cell (0, 0), is the bottom-left pixel corner.
+  const cv::Point2d corner = image.toPixel({0.0, 0.0});
+  EXPECT_DOUBLE_EQ(corner.x, 0.0);
+  EXPECT_DOUBLE_EQ(corner.y, 4.0);
+  EXPECT_DOUBLE_EQ(image.toPixels(0.1), 2.0);
+  // An entropy-like scale: 1 bit black, 0 white.
+  const MapImage entropy = renderValues(values, geometry, GreyScale{1.0F, 0.0F}, 1);
+  EXPECT_EQ(entropy.image().at<cv::Vec3b>(1, 2), cv::Vec3b(0, 0, 0));
+}
+
+TEST(MapRendering, OverlaysLandWhereTheWorldPointIs) {
+  const GridMapBase geometry(40, 40, 0.1, Eigen::Isometry2d::Identity());
+  MapImage image = renderValues(std::vector<float>(1600, 0.5F), geometry, GreyScale{}, 1);
+  drawPoint(image, {1.05, 3.05}, cv::Scalar(0, 0, 255), 1);  // cell (10, 30): row 40 − 30.5
+  EXPECT_EQ(image.image().at<cv::Vec3b>(10, 11)[2], 255);
+  // y = 0.12 m is 1.2 cells up: pixel row 40 − 1.2 = 38.8, drawn in row 39.
+  drawRay(image, {0.05, 0.12}, {3.95, 0.12}, cv::Scalar(0, 255, 0));
+  EXPECT_GT(image.image().at<cv::Vec3b>(39, 20)[1], 200);
+  const std::array<Eigen::Vector2d, 3> triangle{
+      Eigen::Vector2d(2.0, 2.0), Eigen::Vector2d(3.0, 2.0), Eigen::Vector2d(2.0, 3.0)};
+  drawPolygon(image, triangle, cv::Scalar(255, 0, 0), 1);
+  EXPECT_GT(image.image().at<cv::Vec3b>(20, 25)[0], 200);  // on the edge y = 2
+  drawRobot(image, Pose2{1.0, 1.0, 0.0}, 0.2);
+  EXPECT_GT(image.image().at<cv::Vec3b>(30, 11)[2], 200);  // the heading line
+  drawCircle(image, {2.0, 2.0}, 0.5, cv::Scalar(0, 255, 255));
+  EXPECT_GT(image.image().at<cv::Vec3b>(20, 15)[1], 200);  // 5 pixels left of the centre
+}
+
+// A modeling after a few frames: an obstacle at (1.025, 0.025), a teammate, the robot at the
+// centre looking ahead.
+void observe(ObstacleMapModeling& m, FieldOfView& fov) {
+  const CameraModel camera;
+  fov = camera.fieldOfView({0.0, 0.4});
+  m.updateTeammate(2, Pose2{-1.0, 1.0, 0.0}, 0.0, 0.9);
+  for (int i = 0; i < 5; ++i) {
+    CameraFrame f;
+    f.time = i / 30.0;
+    f.fieldOfView = fov;
+    for (int k = -10; k <= 10; ++k) {
+      const double angle = 0.02 * k;
+      const Eigen::Vector2d dir(std::cos(angle), std::sin(angle));
+      if (std::abs(k) <= 1) {
+        f.scanlines.push_back({PerceptClass::Obstacle, 0.6 * dir, 1.025 * dir});
+      } else {
+        f.scanlines.push_back({PerceptClass::Free, 0.6 * dir, 2.5 * dir});
+      }
+    }
+    RobotState s;
+    s.time = f.time;
+    m.update(f, s);
+  }
+}
+
+TEST(MapRendering, Figure6_7PanelsSideBySide) {
+  ObstacleMapModeling m;
+  FieldOfView fov;
+  observe(m, fov);
+  ASSERT_NE(m.lastFieldOfView(), nullptr);
+  EXPECT_EQ(m.lastFieldOfView()->corners[2], fov.corners[2]);
+  FigureOverlay overlay;        // the modeling's last field of view
+  overlay.perceptRays = false;  // checked below, they would cover the cells looked at
+  const cv::Mat figure = renderFigure67(m, overlay, 3);
+  // Four panels of 148·3 × 108·3 pixels and three gutters of 4.
+  ASSERT_EQ(figure.cols, 4 * 444 + 3 * 4);
+  ASSERT_EQ(figure.rows, 324);
+  const std::string path = (tempDir() / "figure-6.7.png").string();
+  ASSERT_TRUE(writeImage(figure, path));
+  const cv::Mat read = cv::imread(path, cv::IMREAD_COLOR);
+  ASSERT_EQ(read.cols, figure.cols);
+  ASSERT_EQ(read.rows, figure.rows);
+  // Pixel centre of a cell in panel k: x = k·448 + 3·i + 1, y = 3·(107 − j) + 1.
+  const auto pixel = [&](int panel, int i, int j) {
+    return read.at<cv::Vec3b>(3 * (107 - j) + 1, panel * 448 + 3 * i + 1);
+  };
+  // (a) ObstacleGridMap: the obstacle cell (94, 54) (centre (1.025, 0.025), next to the
+  // percepts) is black, an unseen cell mid-grey.
+  EXPECT_LT(pixel(0, 94, 54)[0], 40);
+  EXPECT_EQ(pixel(0, 20, 10), cv::Vec3b(128, 128, 128));
+  // (b) StaticMapObjectList: the own goal is black; (c) dynamic list: the teammate is dark;
+  // the obstacle is in neither.
+  EXPECT_EQ(pixel(1, 5, 54), cv::Vec3b(0, 0, 0));
+  EXPECT_EQ(pixel(1, 94, 54), cv::Vec3b(128, 128, 128));
+  EXPECT_LT(pixel(2, 54, 74)[0], 60);  // teammate cell (−1.025, 1.025)
+  EXPECT_EQ(pixel(2, 5, 54), cv::Vec3b(128, 128, 128));
+  // (d) OccupancyGridMap: all of them.
+  EXPECT_LT(pixel(3, 94, 54)[0], 40);
+  EXPECT_EQ(pixel(3, 5, 54), cv::Vec3b(0, 0, 0));
+  EXPECT_LT(pixel(3, 54, 74)[0], 60);
+  // The robot overlay (red) sits at the centre of every panel.
+  bool red = false;
+  for (int dy = -8; dy <= 8 && !red; ++dy) {
+    for (int dx = -8; dx <= 8 && !red; ++dx) {
+      const cv::Vec3b v = read.at<cv::Vec3b>(162 + dy, 3 * 448 + 222 + dx);
+      red = v[2] > 200 && v[0] < 80 && v[1] < 80;
+    }
+  }
+  EXPECT_TRUE(red);
+
+  // With the percept rays: green beams (5.2's colours) appear in panels (a) and (d) only.
+  overlay.perceptRays = true;
+  const cv::Mat rays = renderFigure67(m, overlay, 3);
+  ASSERT_TRUE(writeImage(rays, (tempDir() / "figure-6.7-rays.png").string()));
+  const auto greenPixels = [&](int panel) {
+    int n = 0;
+    for (int y = 0; y < rays.rows; ++y) {
+      for (int x = panel * 448; x < panel * 448 + 444; ++x) {
+        const cv::Vec3b v = rays.at<cv::Vec3b>(y, x);
+        n += (v[1] > 150 && v[0] < 140 && v[2] < 140) ? 1 : 0;
+      }
+    }
+    return n;
+  };
+  EXPECT_GT(greenPixels(0), 100);
+  EXPECT_GT(greenPixels(3), 100);
+  EXPECT_EQ(greenPixels(1), 0);
+  EXPECT_EQ(greenPixels(2), 0);
+}
+
+TEST(MapServerExport, PgmAndYamlAsMapServerReadsThem) {
+  ObstacleMapModeling m;
+  FieldOfView fov;
+  observe(m, fov);
+  const std::filesystem::path yamlPath = tempDir() / "occupancy.yaml";
+  ASSERT_FALSE(saveMapServer(m.occupancyMap(), yamlPath));
+
+  std::ifstream yaml(yamlPath);
+  std::stringstream text;
+  text << yaml.rdbuf();
+  EXPECT_NE(text.str().find("image: occupancy.pgm\n"), std::string::npos) << text.str();
+  EXPECT_NE(text.str().find("resolution: 0.05\n"), std::string::npos) << text.str();
+  EXPECT_NE(text.str().find("origin: [-3.7, -2.7, 0]\n"), std::string::npos) << text.str();
+  EXPECT_NE(text.str().find("occupied_thresh: 0.55\n"), std::string::npos) << text.str();
+  EXPECT_NE(text.str().find("free_thresh: 0.45\n"), std::string::npos) << text.str();
+  EXPECT_NE(text.str().find("negate: 0\n"), std::string::npos) << text.str();
+
+  std::ifstream pgm(tempDir() / "occupancy.pgm", std::ios::binary);
+  std::string magic;
+  std::string comment;
+  int width = 0;
+  int height = 0;
+  int maxval = 0;
+  pgm >> magic;
+  pgm.ignore(1);
+  std::getline(pgm, comment);
+  pgm >> width >> height >> maxval;
+  pgm.ignore(1);
+  EXPECT_EQ(magic, "P5");
+  EXPECT_EQ(width, 148);
+  EXPECT_EQ(height, 108);
+  EXPECT_EQ(maxval, 255);
+  std::vector<unsigned char> pixels(148 * 108);
+  pgm.read(reinterpret_cast<char*>(pixels.data()), static_cast<std::streamsize>(pixels.size()));
+  ASSERT_EQ(pgm.gcount(), static_cast<std::streamsize>(pixels.size()));
+  // map_server's trinary reading of every pixel gives gridgaze's classification of its cell,
+  // except within one grey level of a threshold.
+  int checked = 0;
+  for (int j = 0; j < 108; ++j) {
+    for (int i = 0; i < 148; ++i) {
+      const float p = m.occupancyMap().cell(i, j).getValue();
+      const unsigned char v = pixels[static_cast<std::size_t>((107 - j) * 148 + i)];
+      ASSERT_EQ(v, mapServerPixel(p));
+      const double occ = (255.0 - v) / 255.0;
+      if (std::abs(p - 0.55F) < 1.0F / 255.0F || std::abs(p - 0.45F) < 1.0F / 255.0F) {
+        continue;
+      }
+      ASSERT_EQ(occ > 0.55, p > kOccupiedThreshold) << i << ", " << j;
+      ASSERT_EQ(occ < 0.45, p < kFreeThreshold) << i << ", " << j;
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 15000);
+  EXPECT_EQ(mapServerPixel(0.5F), 128);  // (255 − 128)/255 = 0.498: unknown
+  EXPECT_EQ(mapServerPixel(1.0F), 0);
+  EXPECT_EQ(mapServerPixel(0.0F), 255);
+  // A directory that does not exist is reported, not thrown.
+  EXPECT_TRUE(saveMapServer(m.occupancyMap(), tempDir() / "missing" / "x.yaml"));
+}
+
+}  // namespace
+}  // namespace grid

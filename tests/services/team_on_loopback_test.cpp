@@ -1,0 +1,321 @@
+// The DDS services as separate processes on loopback (issue "DDS services"): gridgaze-world and
+// three robots' gridgaze-mapper and gridgaze-gaze in their own domain with the loopback XML.
+// One test program, run as one ctest test, so the team starts once: the checks run in order on
+// the same team, and every wait is bounded (a deadline on a DDS waitset, never a fixed sleep).
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "dds/convert.hpp"
+#include "dds/reader.hpp"
+#include "dds/waitset.hpp"
+#include "process.hpp"
+#include "world/world.hpp"
+
+namespace gridgaze::test {
+namespace {
+
+namespace fs = std::filesystem;
+namespace gdds = gridgaze::dds;
+using Clock = std::chrono::steady_clock;
+using namespace std::chrono_literals;
+
+constexpr std::uint32_t kDomain = 61;
+constexpr int kRobots = 3;
+const fs::path kBin = GRIDGAZE_BIN_DIR;
+const fs::path kConfig = GRIDGAZE_CONFIG_DIR;
+
+class TeamOnLoopback : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    setenv("CYCLONEDDS_URI", ("file://" + (kConfig / "cyclonedds-loopback.xml").string()).c_str(),
+           1);
+    logs_ = fs::temp_directory_path() / ("gridgaze-services-test-" + std::to_string(getpid()));
+    fs::create_directories(logs_);
+    participant_ = std::make_unique<gdds::Participant>(
+        gdds::ParticipantOptions{.domain = kDomain, .id = {1, 0}, .service = "test"});
+    auto common = [](std::vector<std::string> a) {
+      a.insert(a.end(), {"--team", "1", "--domain", std::to_string(kDomain)});
+      return a;
+    };
+    children_.push_back(std::make_unique<ChildProcess>(
+        "world",
+        common({(kBin / "gridgaze-world").string(), "--scenario",
+                (kConfig / "scenarios" / "services-test.yaml").string()}),
+        (logs_ / "world.log").string()));
+    for (int r = 1; r <= kRobots; ++r) {
+      const std::string robot = std::to_string(r);
+      children_.push_back(std::make_unique<ChildProcess>(
+          "mapper" + robot,
+          common({(kBin / "gridgaze-mapper").string(), "--robot", robot, "--config",
+                  (kConfig / "mapping.yaml").string()}),
+          (logs_ / ("mapper" + robot + ".log")).string()));
+      children_.push_back(std::make_unique<ChildProcess>(
+          "gaze" + robot,
+          common({(kBin / "gridgaze-gaze").string(), "--robot", robot, "--config",
+                  (kConfig / "gaze.yaml").string()}),
+          (logs_ / ("gaze" + robot + ".log")).string()));
+    }
+  }
+
+  static void TearDownTestSuite() {
+    children_.clear();  // kills whatever a failed test left running
+    participant_.reset();
+    std::error_code ec;
+    fs::remove_all(logs_, ec);
+  }
+
+  static ChildProcess& child(const std::string& name) {
+    for (auto& c : children_) {
+      if (c->name() == name) {
+        return *c;
+      }
+    }
+    throw std::out_of_range(name);
+  }
+
+  static std::string allLogs() {
+    std::string text;
+    for (auto& c : children_) {
+      text += "--- " + c->name() + " ---\n" + c->log();
+    }
+    return text;
+  }
+
+  // Latest status per (robot, service) until `done` holds or the deadline passes.
+  using Statuses = std::map<std::pair<int, std::string>, gdds::Sample<gridgaze_ServiceStatus>>;
+  template <class Done>
+  static bool waitForStatus(Statuses& statuses, std::chrono::seconds timeout, Done done) {
+    gdds::WaitSet waitset(*participant_);
+    waitset.attach(statusReader().dataCondition(), 1);
+    const auto deadline = Clock::now() + timeout;
+    while (Clock::now() < deadline) {
+      for (auto& r : statusReader().take(64)) {
+        if (r.valid()) {
+          const int robot = r.sample->robot;
+          const std::string service(gdds::stringOf(r.sample->service));
+          statuses.insert_or_assign({robot, service}, std::move(r.sample));
+        }
+      }
+      if (done(statuses)) {
+        return true;
+      }
+      waitset.wait(std::min<Clock::duration>(deadline - Clock::now(), 500ms));
+    }
+    return false;
+  }
+
+  static gdds::Reader<gridgaze_ServiceStatus>& statusReader() {
+    static gdds::Reader<gridgaze_ServiceStatus> reader =
+        gdds::makeTeamReader<gdds::TopicId::Status>(*participant_);
+    return reader;
+  }
+
+  static std::uint64_t extra(const gridgaze_ServiceStatus& s, const std::string& key) {
+    for (const auto& r : gdds::elements(s.rejections)) {
+      if (gdds::stringOf(r.reason) == "stat:" + key) {
+        return r.count;
+      }
+    }
+    return 0;
+  }
+
+  static int runParam(const std::vector<std::string>& args) {
+    std::vector<std::string> argv = {(kBin / "gridgaze-param").string(), "--team", "1", "--domain",
+                                     std::to_string(kDomain)};
+    argv.insert(argv.end(), args.begin(), args.end());
+    ChildProcess param("param", argv, (logs_ / "param.log").string());
+    const std::optional<int> code = param.stop(0, 20s);  // signal 0: just wait for the exit
+    return code.value_or(-1);
+  }
+
+  static inline fs::path logs_;
+  static inline std::unique_ptr<gdds::Participant> participant_;
+  static inline std::vector<std::unique_ptr<ChildProcess>> children_;
+};
+
+TEST_F(TeamOnLoopback, EveryServiceRunsAndReports) {
+  Statuses statuses;
+  const bool all = waitForStatus(statuses, 60s, [](const Statuses& s) {
+    int running = 0;
+    for (const auto& [key, status] : s) {
+      running += status->cycles > 30 ? 1 : 0;
+    }
+    return running == 1 + 2 * kRobots;
+  });
+  ASSERT_TRUE(all) << "not every service reported 30 cycles\n" << allLogs();
+}
+
+TEST_F(TeamOnLoopback, EveryRobotsOccupancyMapFindsItsObstacle) {
+  const world::World truthWorld(world::loadScenario(kConfig / "scenarios" / "services-test.yaml"));
+  auto maps = gdds::makeTeamReader<gdds::TopicId::OccupancyMap>(*participant_);
+  gdds::WaitSet waitset(*participant_);
+  waitset.attach(maps.dataCondition(), 1);
+  // The pole in front of each robot, from the scenario (world frame).
+  std::map<int, Eigen::Vector2d> poles;
+  for (const auto& object : truthWorld.objects()) {
+    if (object.name == "pole-1" || object.name == "pole-2" || object.name == "pole-3") {
+      poles[object.name.back() - '0'] = object.footprint.centre;
+    }
+  }
+  ASSERT_EQ(poles.size(), 3U);
+  std::set<int> found;
+  std::map<int, std::string> last;
+  const auto deadline = Clock::now() + 60s;
+  while (Clock::now() < deadline && found.size() < kRobots) {
+    waitset.wait(std::min<Clock::duration>(deadline - Clock::now(), 500ms));
+    for (auto& r : maps.take()) {
+      if (!r.valid() || gdds::validate(*r.sample)) {
+        continue;
+      }
+      const grid::GridMapBase geometry = gdds::gridGeometry(*r.sample);
+      const std::vector<float> values = gdds::gridValues(*r.sample);
+      const int robot = r.sample->robot;
+      const grid::CellIndex centre = geometry.worldToCell(poles[robot]);
+      float best = 0.0F;
+      for (int dy = -4; dy <= 4; ++dy) {
+        for (int dx = -4; dx <= 4; ++dx) {  // within 0.2 m of the pole's centre
+          const grid::CellIndex c = centre + grid::CellIndex(dx, dy);
+          if (geometry.contains(c)) {
+            best = std::max(best, values[geometry.linearIndex(c.x(), c.y())]);
+          }
+        }
+      }
+      last[robot] = "best p near its pole " + std::to_string(best);
+      if (best > grid::kOccupiedThreshold) {
+        found.insert(robot);
+      }
+    }
+  }
+  for (int r = 1; r <= kRobots; ++r) {
+    EXPECT_TRUE(found.count(r) > 0) << "robot " << r << ": " << last[r];
+  }
+  if (found.size() < kRobots) {
+    ADD_FAILURE() << allLogs();
+  }
+}
+
+TEST_F(TeamOnLoopback, GazeCommandsFlowAndMoveTheHeads) {
+  auto commands = gdds::makeTeamReader<gdds::TopicId::GazeCommand>(*participant_);
+  auto percepts = gdds::makeTeamReader<gdds::TopicId::Percepts>(*participant_);
+  gdds::WaitSet waitset(*participant_);
+  waitset.attach(commands.dataCondition(), 1);
+  waitset.attach(percepts.dataCondition(), 2);
+  std::map<int, int> commandCount;
+  std::map<int, std::pair<double, double>> panRange;  // min, max of the pan read with images
+  const auto deadline = Clock::now() + 30s;
+  auto done = [&] {
+    for (int r = 1; r <= kRobots; ++r) {
+      const auto it = panRange.find(r);
+      if (commandCount[r] < 30 || it == panRange.end() ||
+          it->second.second - it->second.first < 0.3) {
+        return false;
+      }
+    }
+    return true;
+  };
+  while (Clock::now() < deadline && !done()) {
+    waitset.wait(std::min<Clock::duration>(deadline - Clock::now(), 500ms));
+    for (auto& r : commands.take()) {
+      if (r.valid() && !gdds::validate(*r.sample)) {
+        ++commandCount[r.sample->robot];
+      }
+    }
+    for (auto& r : percepts.take()) {
+      if (r.valid() && !gdds::validate(*r.sample)) {
+        const double pan = r.sample->head.pan;
+        auto [it, inserted] = panRange.try_emplace(r.sample->robot, pan, pan);
+        it->second.first = std::min(it->second.first, pan);
+        it->second.second = std::max(it->second.second, pan);
+      }
+    }
+  }
+  for (int r = 1; r <= kRobots; ++r) {
+    EXPECT_GE(commandCount[r], 30) << "robot " << r;
+    ASSERT_TRUE(panRange.count(r) > 0) << "no percepts of robot " << r;
+    // Active gaze turns the head by more than 0.3 rad within 30 s (the world moves the head
+    // only on gaze commands: the scenario gives no head motion).
+    EXPECT_GT(panRange[r].second - panRange[r].first, 0.3) << "robot " << r;
+  }
+}
+
+TEST_F(TeamOnLoopback, ParameterChangesTakeEffectAndBadOnesAreRefused) {
+  EXPECT_EQ(runParam({"--robot", "2", "--service", "mapper", "max-age", "1500"}), 0);
+  EXPECT_EQ(runParam({"--robot", "2", "--service", "mapper", "max-age", "-5"}), 1);
+  EXPECT_EQ(runParam({"--robot", "2", "--service", "mapper", "no-such-parameter", "1"}), 1);
+  EXPECT_EQ(runParam({"--robot", "1", "--service", "gaze", "priority-ball", "0.5"}), 0);
+  // The accepted change shows in the mapper's status.
+  Statuses statuses;
+  const bool shown = waitForStatus(statuses, 10s, [](const Statuses& s) {
+    const auto it = s.find({2, "mapper"});
+    if (it == s.end()) {
+      return false;
+    }
+    for (const auto& change : gdds::elements(it->second->parameter_changes)) {
+      if (gdds::stringOf(change.name) == "max-age" && gdds::stringOf(change.value) == "1500") {
+        return true;
+      }
+    }
+    return false;
+  });
+  EXPECT_TRUE(shown);
+}
+
+TEST_F(TeamOnLoopback, AKilledGazeServiceIsReportedAndTheOthersGoOn) {
+  Statuses statuses;
+  ASSERT_TRUE(waitForStatus(statuses, 20s, [](const Statuses& s) {
+    const auto it = s.find({0, "world"});
+    return it != s.end() && extra(*it->second, "gaze_alive_robot2") == 1;
+  })) << allLogs();
+  ASSERT_TRUE(child("gaze2").stop(SIGKILL, 5s).has_value());
+  // The world notices within a bounded time (liveliness lease 1 s).
+  const auto killed = Clock::now();
+  EXPECT_TRUE(waitForStatus(statuses, 10s, [](const Statuses& s) {
+    const auto it = s.find({0, "world"});
+    return it != s.end() && extra(*it->second, "gaze_alive_robot2") == 0;
+  }));
+  std::cout << "gaze loss reported after "
+            << std::chrono::duration<double>(Clock::now() - killed).count() << " s\n";
+  // The other services keep cycling.
+  std::map<std::pair<int, std::string>, std::uint64_t> before;
+  for (const auto& [key, status] : statuses) {
+    before[key] = status->cycles;
+  }
+  EXPECT_TRUE(waitForStatus(statuses, 10s, [&](const Statuses& s) {
+    for (const auto& key : std::vector<std::pair<int, std::string>>{
+             {0, "world"}, {1, "gaze"}, {3, "gaze"}, {2, "mapper"}, {1, "mapper"}}) {
+      const auto it = s.find(key);
+      if (it == s.end() || it->second->cycles <= before[key] + 10) {
+        return false;
+      }
+    }
+    return true;
+  }));
+  for (auto& c : children_) {
+    if (c->name() != "gaze2") {
+      EXPECT_TRUE(c->running()) << c->name() << " ended\n" << c->log();
+    }
+  }
+}
+
+TEST_F(TeamOnLoopback, EveryProcessExitsZeroOnSigterm) {
+  for (auto& c : children_) {
+    if (c->name() == "gaze2") {
+      continue;  // killed above
+    }
+    const std::optional<int> code = c->stop(SIGTERM, 10s);
+    ASSERT_TRUE(code.has_value()) << c->name() << " did not stop on SIGTERM";
+    EXPECT_EQ(*code, 0) << c->name() << "\n" << c->log();
+  }
+}
+
+}  // namespace
+}  // namespace gridgaze::test

@@ -1,0 +1,259 @@
+// The team share's encoder and decoder (8.1): round trips within the quantisation error that
+// keep every obstacle, and every malformed, foreign or stale share refused with its reason.
+#include "team/share_codec.hpp"
+
+#include <gtest/gtest.h>
+#include <zstd.h>
+
+#include <functional>
+
+#include "synthetic_world.hpp"
+#include "team/team_fusion.hpp"
+
+namespace team {
+namespace {
+
+const grid::GridMapBase& carpet() {
+  static const grid::GridMapBase geometry = grid::FieldGeometry().carpetGrid(0.05);
+  return geometry;
+}
+
+ShareSender sender() {
+  ShareSender s;
+  s.team = 1;
+  s.robot = 2;
+  s.sourceTime = 10.0;
+  s.pose = {-1.5, 0.3, 0.1};
+  s.localizationReliability = 0.9;
+  return s;
+}
+
+DecodeContext receiverContext(double now = 10.2) {
+  DecodeContext c;
+  c.team = 1;
+  c.robot = 1;
+  c.now = now;
+  c.maxAge = 3.0;
+  c.maxClockSkew = 0.1;
+  c.receiver = &carpet();
+  return c;
+}
+
+int classOf(float p) {
+  return p > grid::kOccupiedThreshold ? 2 : (p < grid::kFreeThreshold ? 0 : 1);
+}
+
+// A zstd frame of `content` compressed with the given frame options (without the content size
+// flag the frame header leaves the size out).
+std::vector<std::uint8_t> frame(const std::vector<std::uint8_t>& content, bool checksum = true,
+                                bool contentSize = true) {
+  ZSTD_CCtx* context = ZSTD_createCCtx();
+  ZSTD_CCtx_setParameter(context, ZSTD_c_checksumFlag, checksum ? 1 : 0);
+  ZSTD_CCtx_setParameter(context, ZSTD_c_contentSizeFlag, contentSize ? 1 : 0);
+  std::vector<std::uint8_t> out(ZSTD_compressBound(content.size()));
+  const std::size_t n =
+      ZSTD_compress2(context, out.data(), out.size(), content.data(), content.size());
+  ZSTD_freeCCtx(context);
+  EXPECT_FALSE(ZSTD_isError(n));
+  out.resize(n);
+  return out;
+}
+
+class ShareCodecTest : public ::testing::Test {
+ protected:
+  ShareCodecTest() : map_(testing::realisticMap()) { share_ = encoder_.encode(map_, 4, sender()); }
+
+  grid::ObstacleGridMap map_;
+  ShareEncoder encoder_;
+  TeamShare share_;
+  ShareDecoder decoder_;
+};
+
+TEST_F(ShareCodecTest, HeaderCarriesSenderDimensionsAndEncoding) {
+  EXPECT_EQ(share_.version, kShareVersion);
+  EXPECT_EQ(share_.team, 1);
+  EXPECT_EQ(share_.robot, 2);
+  EXPECT_EQ(share_.sequenceNumber, 0U);
+  EXPECT_DOUBLE_EQ(share_.sourceTime, 10.0);
+  EXPECT_DOUBLE_EQ(share_.pose.theta, 0.1);
+  EXPECT_DOUBLE_EQ(share_.localizationReliability, 0.9);
+  EXPECT_EQ(share_.width, 37U);
+  EXPECT_EQ(share_.height, 27U);
+  EXPECT_DOUBLE_EQ(share_.resolution, 0.2);
+  // worldTmap: the carpet corner at (−3.7, −2.7).
+  EXPECT_NEAR(share_.origin.x, -3.7, 1e-12);
+  EXPECT_NEAR(share_.origin.y, -2.7, 1e-12);
+  EXPECT_EQ(share_.encoding, static_cast<std::uint32_t>(ShareEncoding::Levels11Zstd));
+  EXPECT_EQ(share_.wireSize(), 108 + share_.payload.size());
+  EXPECT_EQ(encoder_.encode(map_, 4, sender()).sequenceNumber, 1U);
+}
+
+TEST_F(ShareCodecTest, RoundTripStaysWithinTheQuantisationErrorAndKeepsEveryObstacle) {
+  for (const ShareEncoding e : {ShareEncoding::Levels11Zstd, ShareEncoding::Uint8Zstd}) {
+    ShareEncoder encoder(e);
+    const TeamShare share = encoder.encode(map_, 4, sender());
+    const DecodeResult r = decoder_.decode(share, receiverContext());
+    ASSERT_TRUE(r.ok()) << toString(r.reason) << ": " << r.detail;
+    const ValueGrid expected = downsample(map_, 4);
+    const ValueGrid& got = r.share->grid;
+    ASSERT_TRUE(got.sameGeometry(expected));
+    const float bound = encoder.quantiser().maxError() + 1e-6F;
+    int known = 0;
+    for (std::size_t i = 0; i < expected.cellCount(); ++i) {
+      const float want = expected.cells()[i].getValue();
+      const float have = got.cells()[i].getValue();
+      ASSERT_LE(std::abs(have - want), bound) << toString(e) << " cell " << i;
+      ASSERT_EQ(classOf(have), classOf(want)) << toString(e) << " cell " << i;
+      // Unknown stays unknown; a known value within the error of 0.5 may become unknown.
+      if (want == grid::kUnknown) {
+        ASSERT_EQ(have, grid::kUnknown) << toString(e) << " cell " << i;
+      }
+      known += want != grid::kUnknown ? 1 : 0;
+    }
+    EXPECT_GT(known, 100) << "the realistic map should have a seen region";
+    // Every occupied fine cell is occupied after up-sampling back to 5 cm.
+    std::vector<float> back;
+    upsample(got, map_, back);
+    int obstacles = 0;
+    for (std::size_t i = 0; i < map_.cellCount(); ++i) {
+      if (map_.cells()[i].isOccupied()) {
+        ++obstacles;
+        ASSERT_GT(back[i], grid::kOccupiedThreshold) << toString(e) << " fine cell " << i;
+      }
+    }
+    EXPECT_GT(obstacles, 10) << "the realistic map should contain obstacles";
+  }
+}
+
+TEST_F(ShareCodecTest, DecodedHeaderHasNoPayloadAndCountsAccepted) {
+  const DecodeResult r = decoder_.decode(share_, receiverContext());
+  ASSERT_TRUE(r.ok());
+  EXPECT_TRUE(r.share->header.payload.empty());
+  EXPECT_EQ(r.share->header.robot, 2);
+  EXPECT_EQ(decoder_.counters().accepted(), 1U);
+  EXPECT_EQ(decoder_.counters().rejected(), 0U);
+}
+
+// Each case: how to spoil the share, what the decoder must say.
+struct Spoiled {
+  const char* name;
+  std::function<void(TeamShare&)> spoil;
+  RejectReason reason;
+  double now = 10.2;
+};
+
+std::vector<std::uint8_t> codes(std::size_t n, std::uint8_t value) {
+  return std::vector<std::uint8_t>(n, value);
+}
+
+std::vector<Spoiled> spoiledShares() {
+  using R = RejectReason;
+  constexpr std::size_t kCells = 37 * 27;
+  return {
+      {"version", [](TeamShare& s) { s.version = 2; }, R::UnsupportedVersion},
+      {"other team", [](TeamShare& s) { s.team = 2; }, R::ForeignTeam},
+      {"own share", [](TeamShare& s) { s.robot = 1; }, R::OwnShare},
+      {"robot 0", [](TeamShare& s) { s.robot = 0; }, R::InvalidHeader},
+      {"NaN pose", [](TeamShare& s) { s.pose.x = std::nan(""); }, R::InvalidHeader},
+      {"infinite time", [](TeamShare& s) { s.sourceTime = HUGE_VAL; }, R::InvalidHeader},
+      {"reliability 1.5", [](TeamShare& s) { s.localizationReliability = 1.5; }, R::InvalidHeader},
+      {"from the future", [](TeamShare& s) { s.sourceTime = 10.31; }, R::FromFuture},
+      {"older than max-teammodel-age", [](TeamShare&) {}, R::TooOld, 13.01},
+      {"float32 encoding", [](TeamShare& s) { s.encoding = 0; }, R::UnsupportedEncoding},
+      {"unknown encoding", [](TeamShare& s) { s.encoding = 77; }, R::UnsupportedEncoding},
+      {"zero width", [](TeamShare& s) { s.width = 0; }, R::BadDimensions},
+      {"one column short", [](TeamShare& s) { s.width = 36; }, R::BadDimensions},
+      {"huge", [](TeamShare& s) { s.width = s.height = 65535; }, R::BadDimensions},
+      {"finer than the receiver",
+       [](TeamShare& s) {
+         s.resolution = 0.025;
+         s.width = 296;
+         s.height = 216;
+       },
+       R::BadDimensions},
+      {"shifted origin", [](TeamShare& s) { s.origin.x += 0.1; }, R::BadDimensions},
+      {"rotated origin", [](TeamShare& s) { s.origin.theta = 0.01; }, R::BadDimensions},
+      {"oversized payload", [](TeamShare& s) { s.payload.resize(4096, 0); }, R::OversizedFrame},
+      {"empty payload", [](TeamShare& s) { s.payload.clear(); }, R::TruncatedFrame},
+      {"cut in the header", [](TeamShare& s) { s.payload.resize(6); }, R::TruncatedFrame},
+      {"cut in the blocks", [](TeamShare& s) { s.payload.resize(s.payload.size() / 2); },
+       R::TruncatedFrame},
+      {"no magic number", [](TeamShare& s) { s.payload[0] ^= 0xFFU; }, R::CorruptFrame},
+      {"flipped bit in the blocks", [](TeamShare& s) { s.payload[s.payload.size() - 8] ^= 0x10U; },
+       R::CorruptFrame},
+      {"trailing octets", [](TeamShare& s) { s.payload.push_back(0); }, R::CorruptFrame},
+      {"no checksum", [](TeamShare& s) { s.payload = frame(codes(kCells, 5), false); },
+       R::CorruptFrame},
+      {"undeclared size", [](TeamShare& s) { s.payload = frame(codes(kCells, 5), true, false); },
+       R::UndeclaredSize},
+      {"decompression bomb", [](TeamShare& s) { s.payload = frame(codes(kCells * 1000, 5)); },
+       R::DecompressionBomb},
+      {"one cell short", [](TeamShare& s) { s.payload = frame(codes(kCells - 1, 5)); },
+       R::SizeMismatch},
+      {"code 11 in 11 levels",
+       [](TeamShare& s) {
+         auto c = codes(kCells, 5);
+         c[500] = 11;
+         s.payload = frame(c);
+       },
+       R::InvalidCell},
+  };
+}
+
+TEST_F(ShareCodecTest, RefusesEveryMalformedForeignOrStaleShareWithItsReason) {
+  std::size_t refused = 0;
+  for (const Spoiled& c : spoiledShares()) {
+    TeamShare bad = share_;
+    c.spoil(bad);
+    const DecodeResult r = decoder_.decode(bad, receiverContext(c.now));
+    EXPECT_EQ(r.reason, c.reason) << c.name << ": got " << toString(r.reason) << " (" << r.detail
+                                  << ")";
+    EXPECT_FALSE(r.share.has_value()) << c.name;
+    EXPECT_FALSE(r.detail.empty()) << c.name;
+    ++refused;
+    EXPECT_EQ(decoder_.counters().rejected(), refused) << c.name;
+  }
+  EXPECT_EQ(decoder_.counters()[RejectReason::BadDimensions], 6U);
+  EXPECT_EQ(decoder_.counters().accepted(), 0U);
+  // The unspoiled share still decodes with the same decoder (no state was left behind).
+  EXPECT_TRUE(decoder_.decode(share_, receiverContext()).ok());
+}
+
+TEST_F(ShareCodecTest, RefusedSharesChangeNothingInAnyMap) {
+  FusionSettings settings;
+  settings.team = 1;
+  settings.robot = 1;
+  TeamFusion fusion(settings, carpet());
+  grid::DynamicMapObjectList list;
+  grid::OccupancyGridMap before(carpet());
+  before.copyValuesFrom(map_);
+  for (const Spoiled& c : spoiledShares()) {
+    TeamShare bad = share_;
+    c.spoil(bad);
+    EXPECT_EQ(fusion.receive(bad, c.now, list).reason, c.reason) << c.name;
+    EXPECT_TRUE(list.empty()) << c.name;
+    EXPECT_TRUE(fusion.teammates().empty()) << c.name;
+    grid::OccupancyGridMap after(carpet());
+    after.copyValuesFrom(map_);
+    fusion.refresh(c.now, list);
+    EXPECT_EQ(list.drawInto(after), 0) << c.name;
+    for (std::size_t i = 0; i < after.cellCount(); ++i) {
+      ASSERT_EQ(after.cells()[i].getValue(), before.cells()[i].getValue()) << c.name;
+    }
+  }
+  EXPECT_EQ(fusion.counters().rejected(), spoiledShares().size());
+  EXPECT_TRUE(fusion.receive(share_, 10.2, list).ok());
+  EXPECT_EQ(list.size(), 2U);  // the share and the teammate's pose
+}
+
+TEST(RejectReason, NamesAreStableKeys) {
+  EXPECT_STREQ(toString(RejectReason::DecompressionBomb), "decompression_bomb");
+  EXPECT_STREQ(toString(RejectReason::CorruptFrame), "bad_zstd_frame");
+  EXPECT_STREQ(toString(RejectReason::BadDimensions), "bad_dimensions");
+  for (std::size_t i = 0; i < kRejectReasonCount; ++i) {
+    EXPECT_STRNE(toString(static_cast<RejectReason>(i)), "unknown") << i;
+  }
+}
+
+}  // namespace
+}  // namespace team
