@@ -32,4 +32,4 @@ opponent-acceleration-std-dev: 500 # mm/s², white acceleration of the opponent 
 opponent-diameter: 400             # mm, footprint of an opponent object
 
 # --- Ball prediction -----------------------------------------------------------------------
-ball-acceleration-std-dev: 600     # mm/s², white acceleration of the ball model
+ball-acceleration-std-dev: 1000    # mm/s², white acceleration of the ball model

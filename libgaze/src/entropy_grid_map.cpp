@@ -146,7 +146,11 @@ void EntropyGridMap::collectObjects(const EntropySources& sources,
 void EntropyGridMap::drawObjects() {
   const MergeAddThisFrame merge{currentUpdateIndex()};
   for (const ObjectEntropy& o : objects_) {
-    if (o.source == EntropySource::Inhibition) {
+    const Eigen::Matrix2d& c = o.gaussian.covariance;
+    const bool isotropic = std::abs(c(0, 1)) <= 1e-9 * c(0, 0) &&
+                           std::abs(c(1, 0)) <= 1e-9 * c(0, 0) &&
+                           std::abs(c(0, 0) - c(1, 1)) <= 1e-9 * c(0, 0);
+    if (isotropic) {
       drawIsotropic(o, merge);
     } else {
       grid::drawGaussian(*this, o.gaussian, o.peak, merge);
@@ -154,10 +158,11 @@ void EntropyGridMap::drawObjects() {
   }
 }
 
-// The same Gaussian profile as grid::drawGaussian (peak·exp(−Δ²/2) within the quantile), for the
-// isotropic inhibition marks: exp(−(dx² + dy²)/2σ²) = exp(−dx²/2σ²)·exp(−dy²/2σ²) is computed
-// once per column and row instead of once per cell. A dozen marks of a metre across are live at
-// a time, and a per-cell exp would cost more than the rest of the map.
+// The same Gaussian profile as grid::drawGaussian (peak·exp(−Δ²/2) within the quantile) for an
+// isotropic covariance — the inhibition marks, and the landmarks and teammates, whose generated
+// covariances (6.22-6.24 with a = b) are round: exp(−(dx² + dy²)/2σ²) = exp(−dx²/2σ²)·
+// exp(−dy²/2σ²) is computed once per column and row instead of once per cell. A dozen marks of a
+// metre across are live at a time, and a per-cell exp would cost more than the rest of the map.
 void EntropyGridMap::drawIsotropic(const ObjectEntropy& o, const MergeAddThisFrame& merge) {
   const double sigma = std::sqrt(o.gaussian.covariance(0, 0)) / resolution();
   if (!(sigma > 0.0) || !o.gaussian.mean.allFinite()) {
@@ -178,16 +183,16 @@ void EntropyGridMap::drawIsotropic(const ObjectEntropy& o, const MergeAddThisFra
     const double d = x + 0.5 - m.x();
     expX_[static_cast<std::size_t>(x)] = static_cast<float>(std::exp(scale * d * d));
   }
-  const auto bound = static_cast<float>(reach2 * sigma * sigma);
+  const double reachCells2 = reach2 * sigma * sigma;
   for (int y = y0; y <= y1; ++y) {
     const double dy = y + 0.5 - m.y();
+    // The row's chord of the circle Δ ≤ reach, so that the loop below has no test per cell.
+    const double half = std::sqrt(std::max(0.0, reachCells2 - dy * dy));
+    const int xa = std::max(x0, static_cast<int>(std::ceil(m.x() - 0.5 - half)));
+    const int xb = std::min(x1, static_cast<int>(std::floor(m.x() - 0.5 + half)));
     const auto ey = static_cast<float>(std::exp(scale * dy * dy)) * o.peak;
-    const auto dy2 = static_cast<float>(dy * dy);
-    for (int x = x0; x <= x1; ++x) {
-      const auto dx = static_cast<float>(x + 0.5 - m.x());
-      if (dx * dx + dy2 <= bound) {
-        merge(cell(x, y), ey * expX_[static_cast<std::size_t>(x)]);
-      }
+    for (int x = xa; x <= xb; ++x) {
+      merge(cell(x, y), ey * expX_[static_cast<std::size_t>(x)]);
     }
   }
 }

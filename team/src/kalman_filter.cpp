@@ -114,4 +114,19 @@ grid::MapObjectModel BallPredictor::model(double time, double diameter) const {
   return m;
 }
 
+grid::BallModel BallPredictor::ballModel(double time) const {
+  grid::BallModel b;
+  b.time = filter_.initialised() ? filter_.time() : time;
+  if (!filter_.initialised()) {
+    b.validity = 0.0;
+    return b;
+  }
+  const ConstantVelocityKalmanFilter::Prediction p = filter_.predicted(time);
+  b.position = p.position();
+  b.velocity = p.velocity();
+  b.covariance = p.positionCovariance();
+  b.validity = predictionConfidence(p.positionCovariance(), lastMeasurement_);
+  return b;
+}
+
 }  // namespace team

@@ -235,11 +235,14 @@ DecodeResult ShareDecoder::check(const TeamShare& s, const DecodeContext& c) con
     return result(R::UnsupportedEncoding, "encoding " + std::to_string(s.encoding));
   }
   const std::uint64_t cells = std::uint64_t{s.width} * s.height;
-  const std::string size = std::to_string(s.width) + " x " + std::to_string(s.height) +
-                           " cells of " + std::to_string(s.resolution) + " m";
+  // Text for the refusals only, so that an accepted share formats nothing.
+  const auto size = [&s] {
+    return std::to_string(s.width) + " x " + std::to_string(s.height) + " cells of " +
+           std::to_string(s.resolution) + " m";
+  };
   if (s.width == 0 || s.height == 0 || cells > limits_.maxCells || !(s.resolution > 0.0) ||
       s.resolution > limits_.maxResolution) {
-    return result(R::BadDimensions, size);
+    return result(R::BadDimensions, size());
   }
   if (c.receiver != nullptr) {
     const grid::GridMapBase& r = *c.receiver;
@@ -254,7 +257,7 @@ DecodeResult ShareDecoder::check(const TeamShare& s, const DecodeContext& c) con
         std::abs(s.height * s.resolution - r.sizeY() * r.resolution()) < s.resolution;
     if (!sameOrigin || !sameExtent || s.resolution < r.resolution() * (1.0 - 1e-9)) {
       return result(R::BadDimensions,
-                    size + " at (" + std::to_string(s.origin.x) + ", " +
+                    size() + " at (" + std::to_string(s.origin.x) + ", " +
                         std::to_string(s.origin.y) + ") does not cover this robot's map of " +
                         std::to_string(r.sizeX()) + " x " + std::to_string(r.sizeY()) +
                         " cells of " + std::to_string(r.resolution()) + " m");

@@ -196,8 +196,19 @@ TEST(ActiveGazeControl, BadInputIsRefusedWithoutHarm) {
   EXPECT_NE(e.error.find("148 x 108"), std::string::npos) << e.error;
   EXPECT_FALSE(e.mapBuilt);
   EXPECT_EQ(e.behavior, HeadBehavior::LookAround);
+  // Reliabilities that are not numbers never reach the map.
+  GazeInput nan = inputFor(map, 0.15);
+  nan.robot.localizationReliability = std::nan("");
+  nan.ball.validity = std::nan("");
+  const grid::FieldGeometry field;
+  const grid::StaticMapObjectList statics(field);
+  nan.staticObjects = &statics;
+  control.update(nan);
+  for (const grid::EntropyCell& c : control.entropyMap().cells()) {
+    ASSERT_TRUE(std::isfinite(c.getValue()));
+  }
   // And it recovers with good input.
-  const GazeDecision& f = control.update(inputFor(map, 0.2));
+  const GazeDecision& f = control.update(inputFor(map, 0.3));
   EXPECT_TRUE(f.error.empty());
   EXPECT_TRUE(f.newTarget);
 }

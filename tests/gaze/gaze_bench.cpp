@@ -4,7 +4,9 @@
 // candidate, the choice. The robot turns and walks a little every frame and the head follows the
 // target at once, so that search space, particles and candidates change as in a game and a new
 // target is chosen every target-dwell-time (about 4 a second, each leaving an inhibition mark).
-// Run: build/bin/gaze_bench  (min/median/max per frame are reported as counters)
+// Run: cmake --build build --target gaze_bench && taskset -c 1 build/bin/gaze_bench
+// (min/median/max microseconds per frame are reported as counters; wall clock, so a max on a
+// shared machine includes preemption).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -26,7 +28,8 @@ void report(benchmark::State& state, std::vector<double>& micros) {
 }
 
 void run(benchmark::State& state, bool lookupTable, bool fove, int particles,
-         double dwell = gaze::GazeParameters{}.targetDwellTime) {
+         double dwell = gaze::GazeParameters{}.targetDwellTime,
+         double block = gaze::GazeParameters{}.particleBlockSize) {
   const grid::ObstacleGridMap map = gaze::test::realisticMap();
   const grid::FieldGeometry field;
   const grid::StaticMapObjectList statics(field);
@@ -44,6 +47,7 @@ void run(benchmark::State& state, bool lookupTable, bool fove, int particles,
   params.useFove = fove;
   params.numberOfParticles = particles;
   params.targetDwellTime = dwell;
+  params.particleBlockSize = block;
   gaze::ActiveGazeControl control(map, camera, params);
   gaze::GazeInput in;
   in.obstacles = &map;
@@ -79,6 +83,10 @@ void BM_GazeFrame(benchmark::State& state) {
 // A new target in every frame (and so a new inhibition mark: 32 live, the buffer's capacity).
 void BM_GazeFrameChoiceEveryFrame(benchmark::State& state) {
   run(state, true, true, 10, 0.0);
+}
+// Every cell offered to the particles (particle-block-size 0), as the thesis does.
+void BM_GazeFrameEveryCell(benchmark::State& state) {
+  run(state, true, true, 10, gaze::GazeParameters{}.targetDwellTime, 0.0);
 }
 void BM_GazeFrameExactEntropy(benchmark::State& state) {
   run(state, false, true, 10);
@@ -117,6 +125,7 @@ void BM_EntropyMapPass(benchmark::State& state) {
 
 BENCHMARK(BM_GazeFrame)->MinTime(2.0);
 BENCHMARK(BM_GazeFrameChoiceEveryFrame)->MinTime(1.0);
+BENCHMARK(BM_GazeFrameEveryCell)->MinTime(1.0);
 BENCHMARK(BM_GazeFrameExactEntropy)->MinTime(1.0);
 BENCHMARK(BM_GazeFrameWithoutFove)->MinTime(1.0);
 BENCHMARK(BM_GazeFrame30Particles)->MinTime(1.0);

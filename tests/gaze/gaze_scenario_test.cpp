@@ -7,7 +7,10 @@
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <map>
 #include <opencv2/core.hpp>
+#include <span>
+#include <string>
 
 #include "gaze/gaze_image.hpp"
 #include "scenario_harness.hpp"
@@ -22,13 +25,15 @@ world::Scenario scenario(const std::string& name) {
 // Seeds of experiment 1 whose ball is in front of the robot and not hidden behind the obstacle
 // (figure 7.4: the robot "observing the scenario"); seed 6, for one, hides the ball behind the
 // obstacle from every head angle.
-constexpr std::uint64_t kExperiment1Seeds[] = {5, 8, 9};
-constexpr std::uint64_t kExperiment2Seeds[] = {742, 2};
-
-// Sanitizer builds run about ten times slower; they check the same bounds on shorter runs.
+// Sanitizer builds run about ten times slower; they check the same bounds on shorter runs of
+// fewer seeds.
 #ifdef GRIDGAZE_SHORT_SCENARIOS
+constexpr std::uint64_t kExperiment1Seeds[] = {5, 9};
+constexpr std::uint64_t kExperiment2Seeds[] = {742};
 constexpr double kDuration = 20.0;
 #else
+constexpr std::uint64_t kExperiment1Seeds[] = {5, 8, 9};
+constexpr std::uint64_t kExperiment2Seeds[] = {742, 2};
 constexpr double kDuration = 60.0;
 #endif
 
@@ -38,8 +43,17 @@ struct Mean {
   double panEntropy = 0.0;
 };
 
+// Runs are deterministic, so a run that two tests of one process need is made once (the tests
+// vary only these two parameters).
 Mean run(const world::Scenario& s, std::span<const std::uint64_t> seeds, HeadBehavior behavior,
          const GazeParameters& parameters = {}) {
+  static std::map<std::string, Mean> done;
+  const std::string key = s.name + "/" + toString(behavior) + "/" +
+                          std::to_string(parameters.useFove) + "/" +
+                          std::to_string(parameters.inhibitionOfReturn);
+  if (const auto it = done.find(key); it != done.end()) {
+    return it->second;
+  }
   Mean m;
   for (const std::uint64_t seed : seeds) {
     test::RunOptions o;
@@ -55,6 +69,7 @@ Mean run(const world::Scenario& s, std::span<const std::uint64_t> seeds, HeadBeh
     m.staring += test::staringShare(r.pan) / n;
     m.panEntropy += test::panEntropy(r.pan) / n;
   }
+  done.emplace(key, m);
   return m;
 }
 
@@ -90,6 +105,8 @@ TEST(Experiment74, OneRobotOnTheCentreCircle) {
   EXPECT_GT(active.coverage.fieldObserved, sweep.coverage.fieldObserved - 0.03);
   EXPECT_GT(active.coverage.ballValidity, 0.7);
   EXPECT_GT(active.coverage.ballValidity, sweep.coverage.ballValidity - 0.05);
+  // 7.5 with the inhibition marks on: the gaze spreads at least as well as the sweep's.
+  EXPECT_LT(active.staring, sweep.staring + 0.02);
 }
 
 TEST(Experiment74, RobotWalkingARectangleAroundTheBall) {
@@ -120,21 +137,16 @@ TEST(Experiment75, WithFoveTheGazeDoesNotStare) {
   withoutFove.useFove = false;
   const Mean fove = run(s, kExperiment1Seeds, HeadBehavior::ActiveGaze, withFove);
   const Mean noFove = run(s, kExperiment1Seeds, HeadBehavior::ActiveGaze, withoutFove);
-  const Mean defaults = run(s, kExperiment1Seeds, HeadBehavior::ActiveGaze);
-  const Mean sweep = run(s, kExperiment1Seeds, HeadBehavior::LookAround);
-  std::cout << "Figure 7.5 (staring: largest share of frames within a 20 deg pan window):\n";
-  print("(a) fixed trajectory (look_around)", sweep);
+  std::cout << "Figure 7.5 (staring: largest share of frames within a 20 deg pan window; the"
+               " sweep and active gaze with inhibition marks are in table 7.6's lines):\n";
   print("(b) active gaze without FOVE", noFove);
   print("(c) active gaze with FOVE", fove);
-  print("active gaze, FOVE + inhibition", defaults);
   // With FOVE the head spends no more time in any 20° window than the sweep does (0.26) ...
   EXPECT_LT(fove.staring, 0.32);
   EXPECT_GT(fove.panEntropy, 3.6);
   // ... without it, it stares measurably more.
   EXPECT_GT(noFove.staring, fove.staring + 0.08);
   EXPECT_LT(noFove.panEntropy, fove.panEntropy - 0.3);
-  // Inhibition of return on top keeps the spread.
-  EXPECT_LT(defaults.staring, 0.32);
 }
 
 TEST(Figures, EntropyMapPictures) {

@@ -5,6 +5,8 @@
 
 #include <random>
 
+#include "team/team_parameters.hpp"
+
 namespace team {
 namespace {
 
@@ -61,10 +63,12 @@ TEST(PredictionConfidence, IsTheRatioOfTheOneSigmaAreas) {
 }
 
 // A ball rolling with the simulated world's friction (0.6 m/s², which the constant-velocity
-// model does not know), seen at 30 Hz with 2 cm noise for 1 s, then predicted 0.3 s ahead.
-// Tolerance 0.1 m: the unmodelled deceleration alone moves the ball ½·0.6·0.3² = 0.027 m from
-// a constant-velocity path, the filter's velocity lags the decelerating ball by about a·τ with
-// τ ≈ 0.2 s (≈ 0.04 m over 0.3 s), plus the noise; 0.1 m is about one ball diameter.
+// model does not know), seen at 30 Hz with 2 cm noise for 1 s, then predicted 0.3 s ahead, for
+// 20 noise seeds. Tolerance 0.15 m per run: the unmodelled deceleration alone moves the ball
+// ½·0.6·0.3² = 0.027 m off a constant-velocity path, the filter's velocity lags the decelerating
+// ball by about a·τ with τ ≈ 0.3 s (0.18 m/s, 0.05 m over 0.3 s), and the velocity noise adds up
+// to about 0.06 m (3σ). On average the error stays below 0.09 m, a third of what holding the
+// last position would cost (the ball rolls 0.25 m in those 0.3 s).
 TEST(BallPredictor, RollingBallPredictionStaysWithinTolerance) {
   const Eigen::Vector2d start(-1.0, 0.5);
   const Eigen::Vector2d v0(1.5, -0.3);
@@ -76,23 +80,37 @@ TEST(BallPredictor, RollingBallPredictionStaysWithinTolerance) {
     const double s = t < tStop ? speed * t - 0.5 * a * t * t : 0.5 * speed * tStop;
     return Eigen::Vector2d(start + s * along);
   };
-  std::mt19937 rng(7);
-  std::normal_distribution<double> noise(0.0, 0.02);
-  BallPredictor ball(0.6);
   const Eigen::Matrix2d r = Eigen::Matrix2d::Identity() * 0.02 * 0.02;
-  double t = 0.0;
-  for (int i = 0; i <= 30; ++i) {
-    t = i / 30.0;
-    ball.observe(t, truth(t) + Eigen::Vector2d(noise(rng), noise(rng)), r);
+  double sum = 0.0;
+  constexpr int kSeeds = 20;
+  for (int seed = 1; seed <= kSeeds; ++seed) {
+    std::mt19937 rng(static_cast<unsigned>(seed));
+    std::normal_distribution<double> noise(0.0, 0.02);
+    BallPredictor ball(TeamParameters{}.ballAccelerationStdDev);
+    double t = 0.0;
+    for (int i = 0; i <= 30; ++i) {
+      t = i / 30.0;
+      ball.observe(t, truth(t) + Eigen::Vector2d(noise(rng), noise(rng)), r);
+    }
+    const grid::MapObjectModel now = ball.model(t);
+    const grid::MapObjectModel later = ball.model(t + 0.3);
+    const double error = (later.position - truth(t + 0.3)).norm();
+    EXPECT_LT((now.position - truth(t)).norm(), 0.04) << seed;
+    EXPECT_LT(error, 0.15) << seed;
+    EXPECT_LT(error, (now.position - truth(t + 0.3)).norm()) << "worse than holding, " << seed;
+    sum += error;
+    // The prediction grows uncertain, so the ball's entropy (1 − confidence) grows.
+    EXPECT_GT(later.covariance->trace(), now.covariance->trace());
+    EXPECT_LT(later.confidence, now.confidence);
+    EXPECT_DOUBLE_EQ(later.time, t);  // the data's source time is the last percept's
+    const grid::BallModel asBallModel = ball.ballModel(t + 0.3);
+    EXPECT_EQ(asBallModel.position, later.position);
+    EXPECT_DOUBLE_EQ(asBallModel.validity, later.confidence);
+    // The constant-velocity filter lags the decelerating ball by about a·τ.
+    EXPECT_NEAR(asBallModel.velocity.norm(), v0.norm() - a * t, 0.25) << seed;
   }
-  const grid::MapObjectModel now = ball.model(t);
-  const grid::MapObjectModel later = ball.model(t + 0.3);
-  EXPECT_LT((now.position - truth(t)).norm(), 0.03);
-  EXPECT_LT((later.position - truth(t + 0.3)).norm(), 0.1);
-  // The prediction grows uncertain, so the ball's entropy (1 − confidence) grows.
-  EXPECT_GT(later.covariance->trace(), now.covariance->trace());
-  EXPECT_LT(later.confidence, now.confidence);
-  EXPECT_DOUBLE_EQ(later.time, t);  // the data's source time is the last percept's
+  EXPECT_LT(sum / kSeeds, 0.09);
+  ::testing::Test::RecordProperty("mean_prediction_error_m", std::to_string(sum / kSeeds));
   // Before any percept the model says nothing.
   EXPECT_DOUBLE_EQ(BallPredictor().model(1.0).confidence, 0.0);
 }

@@ -1,9 +1,5 @@
-// ActiveGazeControl: the call a gaze service makes once per camera frame (thesis 6.3). From the
-// robot's ObstacleGridMap, map object lists, pose, ball model and head state it builds the
-// EntropyGridMap with its particles (6.3.1, 6.3.3), ranks the candidates by field of view
-// entropy (6.3.4) under the search space and movement costs (6.3.2), keeps a gaze target until
-// the head has reached it, and hands over to the fixed head behaviours of 4.4 when localization
-// or the ball is lost (6.3.1) or when another behaviour is requested.
+// ActiveGazeControl: the once-per-frame call of a gaze service — entropy map, particles, FOVE
+// ranking, target switching and the fallback head behaviours (thesis 6.3, 4.4).
 #pragma once
 
 #include <Eigen/Core>

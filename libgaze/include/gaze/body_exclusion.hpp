@@ -1,6 +1,5 @@
-// Gaze directions the robot's own body spoils (8.1: "generating gaze points where the resulting
-// image contains primarily parts of the body such as the shoulder"): regions of head angles
-// that get weight 0 as gaze targets, with an equivalent cheap test for ground points.
+// BodyExclusion: head-angle regions where the image shows mostly the robot's own body (the
+// shoulders), excluded as gaze targets (thesis 8.1).
 #pragma once
 
 #include <string>

@@ -1,11 +1,9 @@
-// EntropyGridMap (thesis 6.1.1, 6.3.1, 6.3.3): the entropy of every cell of the ObstacleGridMap
-// (2.20, through the look-up table of 7.1), plus the entropy of the StaticMapObjectList's and
-// DynamicMapObjectList's objects (Gaussian estimators, priorities, landmark entropy coupled to
-// the self-localization reliability, ball entropy to the ball model's validity) and the
-// inhibition-of-return marks; the particles that mark its best cells are moved while the cells
-// are written, so that no second pass over the map is needed.
+// EntropyGridMap: the ObstacleGridMap's entropy plus the map objects' and inhibition marks',
+// with the best cells tracked by particles while it is written (thesis 6.1.1, 6.3.1, 6.3.3).
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <random>
 #include <span>
@@ -73,12 +71,14 @@ struct ObjectEntropy {
 // 6.3.1's coupling: a landmark is as "known" as the robot's localization is reliable, the ball
 // as its model is valid; simulator-mode inverts both (table 6.2). The estimator then puts
 // 1 − confidence bits at the object (4.1: importance = need · (1 − confidence)).
+// A value that is not a number reads as 0 (nothing known), so that it cannot reach the map.
 inline double landmarkConfidence(double localizationReliability, bool simulatorMode) {
-  const double r = std::clamp(localizationReliability, 0.0, 1.0);
+  const double r =
+      std::isfinite(localizationReliability) ? std::clamp(localizationReliability, 0.0, 1.0) : 0.0;
   return simulatorMode ? 1.0 - r : r;
 }
 inline double ballConfidence(double validity, bool simulatorMode) {
-  const double v = std::clamp(validity, 0.0, 1.0);
+  const double v = std::isfinite(validity) ? std::clamp(validity, 0.0, 1.0) : 0.0;
   return simulatorMode ? 1.0 - v : v;
 }
 // A ball model that is certain still has the ball's extent on the map: its covariance is widened
@@ -86,6 +86,13 @@ inline double ballConfidence(double validity, bool simulatorMode) {
 // entropy covers a few cells instead of falling between cell centres.
 inline constexpr double kBallMinStdDev = 0.1;
 
+// Every cell holds max(0, H(p) + Σ objects): the entropy 2.20 of the ObstacleGridMap cell's
+// probability (through the look-up table of 7.1, or exactly), plus the Gaussians of the
+// StaticMapObjectList's landmarks (coupled to the localization reliability), the
+// DynamicMapObjectList's teammates and opponents, the ball model (coupled to its validity), each
+// times its class priority, and the negative inhibition marks (6.3.1). The objects are drawn
+// first; the one pass that writes the cells then adds them and offers the cells to the particles
+// (6.3.3), so the map is read once. Inherits GridMapBase through GridMap as 6.1.1 describes.
 class EntropyGridMap : public grid::EntropyCellMap {
  public:
   // `seed` seeds the scatter of the particles around the ball (deterministic runs).

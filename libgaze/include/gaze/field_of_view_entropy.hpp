@@ -1,7 +1,5 @@
-// Field of view entropy, FOVE (thesis 6.3.4, equation 6.36): the camera is simulated pointing at
-// a candidate, its new field of view on the ground approximated by an ellipse from the camera's
-// opening angles (radial semi-axis to the lower image edge), and the entropy inside weighted by
-// the Mahalanobis distance from the centre and averaged.
+// FieldOfViewEntropy (FOVE): the weighted mean entropy of the view a candidate gaze would give,
+// approximated by an ellipse from the camera's opening angles (thesis 6.3.4, equation 6.36).
 #pragma once
 
 #include <Eigen/Core>
@@ -42,6 +40,9 @@ struct FoveResult {
   double weightSum = 0.0;  // Σ w(Δ) over the samples
 };
 
+// The camera is simulated pointing at a candidate (CameraModel::lookAt), its new field of view on
+// the ground approximated by an ellipse whose radial semi-axis reaches the lower image edge, and
+// the entropy inside weighted by the Mahalanobis distance from the centre and averaged (6.36).
 class FieldOfViewEntropy {
  public:
   // Ellipses with more cells than `maxSamples` are sampled on a regular sub-lattice (every k-th

@@ -1,6 +1,5 @@
-// The parameters of active gaze control: table 6.2 of the thesis (6.3.5) under its names and
-// units, plus the choices the thesis leaves open (FOVE weight, target switching, inhibition of
-// return, body exclusion, fallback thresholds), each with its default and why.
+// GazeParameters: table 6.2 (thesis 6.3.5) under its names and units, plus the choices the
+// thesis leaves open, each with its default and why.
 #pragma once
 
 #include <string>

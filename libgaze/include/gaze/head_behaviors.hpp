@@ -1,8 +1,5 @@
-// Head behaviours (thesis 4.4 and 6.3.1): the fixed, experiment-made head motions of the
-// Darmstadt Dribblers — look_straight, look_lateral, look_around (the localization sweep),
-// look_in_front_of, look_at, look_for_ball, ball tracking — kept as baselines for chapter 7's
-// comparisons and as the fallbacks of active gaze, with the rule that picks a fallback when
-// self-localization is unreliable or the ball is lost (6.3.1).
+// HeadBehaviors: the fixed head motions of thesis 4.4 (baselines and fallbacks) and the
+// FallbackRule that takes over from active gaze when localization or the ball is lost (6.3.1).
 #pragma once
 
 #include <Eigen/Core>

@@ -1,6 +1,5 @@
-// Inhibition of return (IOR) as the end of thesis 6.3.4 proposes, after the "activation
-// dynamics" of [38] (4.3): every used gaze target gets a mark of negative entropy that ages out
-// over time, so that attention does not keep returning to a place it has just seen.
+// InhibitionOfReturn: negative-entropy marks at used gaze targets that age out, as the end of
+// thesis 6.3.4 proposes after the "activation dynamics" of [38] (4.3).
 #pragma once
 
 #include <Eigen/Core>

@@ -1,7 +1,5 @@
-// Particles of the maximum search for the best gaze (thesis 6.3.3): the n best cells of the
-// EntropyGridMap, tracked in a sorted list while the map is written, kept at least
-// min-particle-dist apart, seeded around the ball at every rebuild, plus the forced particles
-// on the ball (when the ball model is reliable) and in front of the robot.
+// ParticleList: the n best cells of the EntropyGridMap in the order of 6.34/6.35, kept
+// min-particle-dist apart, with the forced ball and front particles (thesis 6.3.3).
 #pragma once
 
 #include <cstdint>

@@ -1,7 +1,5 @@
-// Search space and movement costs of active gaze control (thesis 6.3.2, equations 6.26-6.33):
-// the weight w ∈ [0, 1] of a ground point as a gaze target, relative to the robot (search
-// space: distance d_space, opening angle β_space) and to the current head state (movement
-// cost: focus distance change d_cost, pan change β_cost), times 0 where the body is in view.
+// SearchSpace: the weight of a ground point as a gaze target from the search space and the
+// movement costs relative to robot and head (thesis 6.3.2, equations 6.26-6.33).
 #pragma once
 
 #include <Eigen/Geometry>

@@ -82,9 +82,11 @@ struct TeamParameters {
   double opponentDiameter = 0.4;  // m
 
   // --- Ball prediction (8.1: "predict future states ... based on a system model") ------------
-  // ball-acceleration-std-dev: white acceleration of the constant-velocity ball model. 0.6 m/s²,
-  // the rolling friction of the simulated ball, which the constant-velocity model does not know.
-  double ballAccelerationStdDev = 0.6;  // m/s²
+  // ball-acceleration-std-dev: white acceleration of the constant-velocity ball model. 1 m/s²:
+  // it has to cover the ball's rolling friction (0.6 m/s² in the simulated world), which the
+  // model does not know; with 0.6 the velocity lags a rolling ball more and a 0.3 s prediction
+  // is 2 cm worse on average (kalman_filter_test); the world's own ball model uses 1 m/s² too.
+  double ballAccelerationStdDev = 1.0;  // m/s²
 };
 
 // Binds every field of `parameters` to its name, unit and range; the table stores pointers into

@@ -1,8 +1,5 @@
-// Pictures of active gaze control like thesis figures 6.9-6.11 (OpenCV, on grid_image's
-// MapImage): the EntropyGridMap in grey (white = nothing to learn, black = max-bits or more),
-// the particles in orange, the best candidate green, the current focus red, the search space
-// (6.3.2, blue) and movement-cost region (yellow) outlined, optionally the candidates' FOVE
-// ellipses; and the figure 6.9 panels of the map's sources.
+// Pictures of active gaze control like thesis figures 6.9-6.11 (OpenCV, on grid_image): the
+// EntropyGridMap in grey with particles, best candidate, focus and the search regions.
 #pragma once
 
 #include <opencv2/core.hpp>
