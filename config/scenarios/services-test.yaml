@@ -1,6 +1,10 @@
 # The multi-process test of the DDS services (tests/services): three robots of team 1 that
-# stand still, each with a pole 1.3 m in front of it, and a ball lying off to the side, so that
-# every robot's map has an obstacle it must find and the ground truth does not move.
+# stand still, each with a pole in front of it, and a ball lying off to the side, so that every
+# robot's map has an obstacle it must find and the ground truth does not move. pole-3 stands
+# 0.7 m straight behind robot-1, where robot-1's camera can never look (pan limit 1.9 rad plus
+# half the opening angle), but 1.5 m in front of robot-3: it reaches robot-1's OccupancyGridMap
+# only through robot-3's team share. robot-4 of team 2 (id 1, like robot-1) is the other team
+# on the same network: its own gridgaze-world (--team 2) and mapper must never mix with team 1.
 # Format: services/world/include/world/scenario.hpp. Units: mm, ms, rad.
 name: services-test
 seed: 7
@@ -19,8 +23,13 @@ robots:
   - name: robot-3
     team: 1
     id: 3
-    pose: [1200, 0, 3.14159]
+    pose: [-2700, -500, 1.5708]
+  - name: robot-4
+    team: 2
+    id: 1
+    pose: [1500, -1200, 3.14159]
 objects:
   - {type: pole, name: pole-1, relative-to: robot-1, position: [1300, 0]}
   - {type: pole, name: pole-2, relative-to: robot-2, position: [1300, 200]}
-  - {type: pole, name: pole-3, relative-to: robot-3, position: [1300, -300]}
+  - {type: pole, name: pole-3, relative-to: robot-3, position: [1500, 0]}
+  - {type: pole, name: pole-4, relative-to: robot-4, position: [1300, 0]}

@@ -208,6 +208,10 @@ const GazeDecision& ActiveGazeControl::update(const GazeInput& in) {
                 std::to_string(in.obstacles->sizeY()) + " cells, expected " +
                 std::to_string(map_.sizeX()) + " x " + std::to_string(map_.sizeY()) +
                 " at the same resolution and placement";
+    } else if (!in.teamCoverage.empty() && in.teamCoverage.size() != map_.cellCount()) {
+      d.error = "gaze input refused: the team coverage has " +
+                std::to_string(in.teamCoverage.size()) + " cells, the map " +
+                std::to_string(map_.cellCount());
     } else {
       EntropySources sources;
       sources.obstacles = in.obstacles;
@@ -217,6 +221,7 @@ const GazeDecision& ActiveGazeControl::update(const GazeInput& in) {
       sources.localizationReliability = in.robot.localizationReliability;
       sources.inhibition = params_.inhibitionOfReturn ? &inhibition_ : nullptr;
       sources.time = in.time;
+      sources.teamCoverage = in.teamCoverage;
       map_.build(sources, mapOptionsOf(params_), d.space, particleOptionsOf(params_));
       d.mapBuilt = true;
       rankCandidates(in.robot.pose);

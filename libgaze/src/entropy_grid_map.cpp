@@ -203,6 +203,9 @@ float EntropyGridMap::finalEntropy(std::size_t index, const grid::ObstacleGridMa
   if (obstacles != nullptr) {
     const float p = obstacles->cells()[index].getValue();
     h = useLookupTable ? grid::EntropyLookupTable::instance()(p) : grid::cellEntropy(p);
+    if (coverage_ != nullptr) {
+      h *= coverage_[index];
+    }
   }
   const grid::EntropyCell& c = cells()[index];
   if (c.getUpdateIndex() == currentUpdateIndex()) {
@@ -287,6 +290,7 @@ void EntropyGridMap::pass(const grid::ObstacleGridMap* obstacles, const SearchSp
     in = obstacles->cells().data();
   }
   const grid::EntropyLookupTable& lut = grid::EntropyLookupTable::instance();
+  const float* coverage = coverage_;
   const int nx = sizeX();
   const int ny = sizeY();
   float maxH = 0.0F;
@@ -300,6 +304,9 @@ void EntropyGridMap::pass(const grid::ObstacleGridMap* obstacles, const SearchSp
         h = lut(p);
       } else {
         h = grid::cellEntropy(p);
+      }
+      if (coverage != nullptr) {
+        h *= coverage[i];
       }
     }
     if (c.getUpdateIndex() == frame) {
@@ -374,12 +381,22 @@ void EntropyGridMap::pass(const grid::ObstacleGridMap* obstacles, const SearchSp
   maxEntropy_ = maxH;
 }
 
+void EntropyGridMap::setCoverage(std::span<const float> coverage) {
+  if (!coverage.empty() && coverage.size() != cellCount()) {
+    throw std::invalid_argument("EntropyGridMap: the team coverage has " +
+                                std::to_string(coverage.size()) + " cells, the map " +
+                                std::to_string(cellCount()));
+  }
+  coverage_ = coverage.empty() ? nullptr : coverage.data();
+}
+
 void EntropyGridMap::build(const EntropySources& sources, const EntropyMapOptions& options,
                            const SearchSpace& space, const ParticleOptions& particles) {
   const grid::ObstacleGridMap* obstacles = options.addObstaclesMap ? sources.obstacles : nullptr;
   if (obstacles != nullptr && !sameGeometry(*obstacles)) {
     throw std::invalid_argument("EntropyGridMap: the ObstacleGridMap differs in size or placement");
   }
+  setCoverage(sources.teamCoverage);
   beginFrame();
   collectObjects(sources, options);
   drawObjects();
@@ -404,6 +421,7 @@ void EntropyGridMap::build(const EntropySources& sources, const EntropyMapOption
   if (obstacles != nullptr && !sameGeometry(*obstacles)) {
     throw std::invalid_argument("EntropyGridMap: the ObstacleGridMap differs in size or placement");
   }
+  setCoverage(sources.teamCoverage);
   beginFrame();
   collectObjects(sources, options);
   drawObjects();

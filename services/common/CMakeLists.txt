@@ -3,8 +3,10 @@ add_library(gridgaze_service
   src/options.cpp
   src/status.cpp
   src/parameter_service.cpp
+  src/team_link.cpp
 )
 target_include_directories(gridgaze_service PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(gridgaze_service PUBLIC gridgaze::dds gridgaze::grid)
+target_link_libraries(gridgaze_service PUBLIC gridgaze::dds gridgaze::grid gridgaze::team
+                                             PRIVATE gridgaze::grid_yaml)
 gridgaze_warnings(gridgaze_service)
 add_library(gridgaze::service ALIAS gridgaze_service)

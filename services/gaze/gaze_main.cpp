@@ -4,8 +4,14 @@
 //               gridgaze/param_request (live parameters)
 //   publishes   gridgaze/gaze_command  every frame: the head target and the ranked candidates
 //               gridgaze/status        once a second (service "gaze")
+//               gridgaze/team_share   (team partition) the teammates' shares: their poses become
+//                                     teammate objects (priority-teammodel), their grids the
+//                                     team coverage that lowers the entropy of cells they see
 // Each obstacle map triggers one decision: the EntropyGridMap is built from it and from the
-// StaticMapObjectList (field) and DynamicMapObjectList (ball), and ActiveGazeControl chooses.
+// StaticMapObjectList (field) and DynamicMapObjectList (ball, teammates), and
+// ActiveGazeControl chooses. A ball model older than the map (a lost best-effort sample) is
+// predicted to the map's time by a constant-velocity Kalman filter (8.1), its covariance grown.
+// Flags: --team-config PATH (default config/team.yaml), --no-team (no teammates, no coverage).
 #include <chrono>
 #include <iostream>
 #include <optional>
@@ -17,17 +23,21 @@
 #include "dds/waitset.hpp"
 #include "dds/writer.hpp"
 #include "gaze/active_gaze_control.hpp"
+#include "grid/mapping_parameters.hpp"
 #include "grid/yaml_parameters.hpp"
 #include "service/options.hpp"
 #include "service/parameter_service.hpp"
 #include "service/status.hpp"
+#include "service/team_link.hpp"
+#include "team/kalman_filter.hpp"
+#include "team/team_coverage.hpp"
 
 namespace {
 
 namespace gdds = gridgaze::dds;
 using Clock = std::chrono::steady_clock;
 
-enum Tag : dds_attach_t { kStop, kMap, kState, kBall, kPercepts, kParams };
+enum Tag : dds_attach_t { kStop, kMap, kState, kBall, kPercepts, kParams, kShares };
 
 gridgaze_HeadBehavior toDdsBehavior(gaze::HeadBehavior behavior) {
   switch (behavior) {
@@ -63,13 +73,26 @@ class GazeService {
         percepts_(gdds::makeReader<gdds::TopicId::Percepts>(participant_)),
         commands_(gdds::makeWriter<gdds::TopicId::GazeCommand>(participant_)),
         status_(participant_, "gaze"),
-        parameters_(participant_, "gaze", control_.parameterTable(), status_),
+        teamTable_(team::teamParameterTable(teamParameters_)),
+        parameters_(participant_, "gaze", {&control_.parameterTable(), &teamTable_}, status_),
         stop_(participant_),
         waitset_(participant_) {
     if (!options.config.empty()) {
       grid::loadParameterFile(control_.parameterTable(),
                               gridgaze::service::configPath(options.config));
     }
+    if (!options.has("no-team")) {
+      grid::loadParameterFile(teamTable_, gridgaze::service::configPath(
+                                              options.value("team-config").value_or("team.yaml")));
+      receiver_.emplace(participant_, fusionSettings(), geometry_);
+      coverage_.emplace(geometry_, teamParameters_.teamCoverageWeight);
+      waitset_.attach(receiver_->condition(), kShares);
+      teamTable_.onChange([this](const std::string&) {
+        receiver_->reconfigure(fusionSettings(), dynamicObjects_);
+        coverage_->setWeight(teamParameters_.teamCoverageWeight);
+      });
+    }
+    ballPredictor_ = team::BallPredictor(teamParameters_.ballAccelerationStdDev);
     waitset_.attach(stop_.handle(), kStop);
     waitset_.attach(maps_.dataCondition(), kMap);
     waitset_.attach(states_.dataCondition(), kState);
@@ -92,12 +115,20 @@ class GazeService {
             break;
           case kBall:
             takeLatest(balls_, ball_);
+            if (ball_ && ball_->validity > 0.0) {
+              ballPredictor_.observe(ball_->time, ball_->position, ball_->covariance);
+            }
             break;
           case kPercepts:
             takeHead();
             break;
           case kParams:
             parameters_.handle(lastTime_);
+            break;
+          case kShares:
+            if (receiver_->take(lastTime_, dynamicObjects_, status_) > 0) {
+              coverageTime_.reset();  // new grids: recompute the coverage at the next decision
+            }
             break;
           default:
             break;
@@ -171,7 +202,23 @@ class GazeService {
     for (std::size_t i = 0; i < cells.size(); ++i) {
       cells[i].setValue(values[i]);
     }
-    const grid::BallModel ball = ball_.value_or(grid::BallModel{});
+    const double now = map.source_time;
+    grid::BallModel ball = ball_.value_or(grid::BallModel{});
+    if (ball_ && ball.time + 1e-6 < now && ballPredictor_.filter().initialised()) {
+      const grid::BallModel predicted = ballPredictor_.ballModel(now);
+      ball.position = predicted.position;
+      ball.velocity = predicted.velocity;
+      ball.covariance = predicted.covariance;
+      status_.setExtra("ball_predictions", ++ballPredictions_);
+    }
+    if (receiver_) {
+      receiver_->refresh(now, dynamicObjects_);
+      // Weights fall with the shares' age: recomputed with each new share and every 100 ms.
+      if (!coverageTime_ || now - *coverageTime_ >= 0.1 || now < *coverageTime_) {
+        coverage_->update(receiver_->fusion(), now);
+        coverageTime_ = now;
+      }
+    }
     dynamicObjects_.upsert(grid::makeGuid(grid::MapObjectKind::Ball, 0), ballObject(ball));
     gaze::GazeInput input;
     input.time = map.source_time;
@@ -181,6 +228,9 @@ class GazeService {
     input.robot = *robot_;
     input.ball = ball;
     input.head = head_.value_or(grid::HeadState{});
+    if (coverage_ && !receiver_->fusion().teammates().empty()) {
+      input.teamCoverage = coverage_->factors();
+    }
     const gaze::GazeDecision& decision = control_.update(input);
     if (!decision.error.empty()) {
       status_.rejected("gaze_input_refused", decision.error);
@@ -189,7 +239,18 @@ class GazeService {
     lastTime_ = map.source_time;
     status_.setSourceTime(map.source_time);
     status_.setExtra("targets_chosen", decision.targetCount);
+    if (receiver_) {
+      status_.setExtra("teammates_alive", static_cast<std::uint64_t>(receiver_->teammatesAlive()));
+      status_.setExtra("shares_fused", receiver_->fusion().counters().accepted());
+    }
     status_.cycle(std::chrono::duration<double>(Clock::now() - started).count());
+  }
+
+  // The gaze fuses only what it needs of the shares: the poses as teammate objects and the grids
+  // for the coverage (the grids are not drawn: the gaze has no OccupancyGridMap).
+  team::FusionSettings fusionSettings() const {
+    return team::FusionSettings::from(teamParameters_, grid::MappingParameters{}, id_.team,
+                                      id_.robot);
   }
 
   static grid::MapObject ballObject(const grid::BallModel& ball) {
@@ -242,19 +303,28 @@ class GazeService {
   gdds::Reader<gridgaze_Percepts> percepts_;
   gdds::Writer<gridgaze_GazeCommand> commands_;
   gridgaze::service::StatusReporter status_;
+  team::TeamParameters teamParameters_;
+  grid::ParameterTable teamTable_;
   gridgaze::service::ParameterService parameters_;
   gdds::GuardCondition stop_;
   gdds::WaitSet waitset_;
   std::optional<grid::RobotState> robot_;
   std::optional<grid::BallModel> ball_;
   std::optional<grid::HeadState> head_;
+  std::optional<gridgaze::service::TeamShareReceiver> receiver_;
+  std::optional<team::TeamCoverage> coverage_;
+  std::optional<double> coverageTime_;
+  team::BallPredictor ballPredictor_;
+  std::uint64_t ballPredictions_ = 0;
   std::uint32_t sequence_ = 0;
   double lastTime_ = 0.0;
 };
 
 int run(int argc, char** argv) {
-  const gridgaze::service::ServiceOptions options =
-      gridgaze::service::parseServiceOptions(argc, argv, "gridgaze-gaze", {});
+  const gridgaze::service::ServiceOptions options = gridgaze::service::parseServiceOptions(
+      argc, argv, "gridgaze-gaze",
+      {{"team-config", true, "team parameters (default config/team.yaml)"},
+       {"no-team", false, "no teammates' poses and no team coverage"}});
   gdds::blockStopSignals();
   GazeService service(options);
   gdds::StopOnSignal stopOnSignal(service.stop());

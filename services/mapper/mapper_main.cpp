@@ -5,10 +5,19 @@
 //               gridgaze/occupancy_map  at occupancy-rate (default 2 Hz)
 //               rt/team<T>/robot<R>/map the same map as nav_msgs/OccupancyGrid for ROS 2 tools
 //               gridgaze/status         once a second (service "mapper")
+//               gridgaze/team_share     its own ObstacleGridMap, down-sampled and compressed, at
+//                                       the rate and factor the bandwidth budget allows (8.1)
+//   and reads   gridgaze/team_share     of its teammates (team partition), fused by the Bayes
+//                                       MapMerger into its DynamicMapObjectList (team/)
 // A frame is processed when its robot_state arrives (the world publishes percepts first); a
 // robot_state without percepts of the same time (fallen, or percepts lost on a best-effort
 // link) runs the pipeline without an image: aging and composition only (6.2.1).
-// Flags: --occupancy-rate HZ.
+// Opponents (8.1): every third frame the ObstacleGridMap with the teammates' shares drawn in is
+// searched for occupied clusters that neither the robot, its teammates nor the static objects
+// explain; the OpponentTracker's confirmed tracks become map objects (10 Hz is plenty for
+// robots walking at 0.3 m/s and keeps the copy of the map off most frames).
+// Flags: --occupancy-rate HZ, --team-config PATH (default config/team.yaml), --no-team (no
+// sharing: a robot on its own, e.g. for comparisons).
 #include <chrono>
 #include <cmath>
 #include <deque>
@@ -26,13 +35,15 @@
 #include "service/options.hpp"
 #include "service/parameter_service.hpp"
 #include "service/status.hpp"
+#include "service/team_link.hpp"
+#include "team/opponent_tracker.hpp"
 
 namespace {
 
 namespace gdds = gridgaze::dds;
 using Clock = std::chrono::steady_clock;
 
-enum Tag : dds_attach_t { kStop, kPercepts, kState, kBall, kParams };
+enum Tag : dds_attach_t { kStop, kPercepts, kState, kBall, kParams, kShares };
 
 void copyValues(const grid::GridMapBase& geometry, const auto& cells, std::vector<float>& out) {
   out.resize(geometry.cellCount());
@@ -53,12 +64,25 @@ class MapperService {
         occupancyMapWriter_(gdds::makeWriter<gdds::TopicId::OccupancyMap>(participant_)),
         rosMapWriter_(gdds::makeWriter<gdds::TopicId::RosMap>(participant_)),
         status_(participant_, "mapper"),
-        parameters_(participant_, "mapper", modeling_.parameterTable(), status_),
+        teamTable_(team::teamParameterTable(teamParameters_)),
+        parameters_(participant_, "mapper", {&modeling_.parameterTable(), &teamTable_}, status_),
         stop_(participant_),
-        waitset_(participant_) {
+        waitset_(participant_),
+        explanations_(modeling_.obstacleMap()),
+        opponentMap_(modeling_.obstacleMap()) {
     if (!options.config.empty()) {
       grid::loadParameterFile(modeling_.parameterTable(),
                               gridgaze::service::configPath(options.config), "mapping");
+    }
+    if (!options.has("no-team")) {
+      grid::loadParameterFile(teamTable_, gridgaze::service::configPath(
+                                              options.value("team-config").value_or("team.yaml")));
+      sender_.emplace(participant_, teamParameters_, modeling_.obstacleMap());
+      receiver_.emplace(participant_, fusionSettings(), modeling_.obstacleMap());
+      opponents_.emplace(teamParameters_);
+      waitset_.attach(receiver_->condition(), kShares);
+      // Live team parameters: sharing and fusion restart with the new values.
+      teamTable_.onChange([this](const std::string&) { reconfigureTeam(); });
     }
     const double rate = options.number("occupancy-rate", 2.0);
     if (!(rate > 0.0) || rate > 30.0) {
@@ -89,6 +113,9 @@ class MapperService {
             break;
           case kParams:
             parameters_.handle(lastTime_);
+            break;
+          case kShares:
+            receiver_->take(lastTime_, modeling_.dynamicObjects(), status_);
             break;
           default:
             break;
@@ -158,6 +185,9 @@ class MapperService {
       }
       pending_.pop_front();
     }
+    if (receiver_ && std::isfinite(state.time)) {
+      receiver_->refresh(state.time, modeling_.dynamicObjects());
+    }
     const grid::FrameResult result =
         frame ? modeling_.update(*frame, state) : modeling_.update(state);
     if (result.status == grid::FrameStatus::Rejected) {
@@ -167,11 +197,58 @@ class MapperService {
     lastTime_ = state.time;
     status_.setSourceTime(state.time);
     publishObstacleMap(state.time);
+    if (sender_) {
+      shareAndTrack(state);
+    }
     if (state.time - lastOccupancy_ >= occupancyPeriod_ - 1e-9) {
       lastOccupancy_ = state.time;
       publishOccupancyMap(state.time);
     }
     status_.cycle(std::chrono::duration<double>(Clock::now() - started).count());
+  }
+
+  team::FusionSettings fusionSettings() const {
+    return team::FusionSettings::from(teamParameters_, modeling_.parameters(), id_.team, id_.robot);
+  }
+
+  void reconfigureTeam() {
+    sender_->reconfigure(teamParameters_);
+    receiver_->reconfigure(fusionSettings(), modeling_.dynamicObjects());
+    opponents_.emplace(teamParameters_);
+  }
+
+  void shareAndTrack(const grid::RobotState& state) {
+    team::ShareSender sender;
+    sender.team = id_.team;
+    sender.robot = id_.robot;
+    sender.sourceTime = state.time;
+    sender.pose = state.pose;
+    sender.localizationReliability = state.localizationReliability;
+    sender_->maybeSend(modeling_.obstacleMap(), sender);
+    if (++framesSinceTracking_ >= 3) {
+      framesSinceTracking_ = 0;
+      trackOpponents(state);
+    }
+  }
+
+  // Opponents are searched in the obstacle map with the teammates' shares, never in the
+  // OccupancyGridMap, which holds the opponents' own drawings (a track would feed on itself).
+  void trackOpponents(const grid::RobotState& state) {
+    const double now = state.time;
+    opponentMap_.copyValuesFrom(modeling_.obstacleMap());
+    receiver_->fusion().drawSharesInto(opponentMap_, now);
+    const double radius =
+        0.5 * modeling_.parameters().teammateDiameter + teamParameters_.opponentExplainedMargin;
+    explanations_.clear();
+    explanations_.addDisc({state.pose.x, state.pose.y}, radius);
+    for (const team::TeamFusion::TeammateView& mate : receiver_->fusion().teammates()) {
+      if (mate.hasPose) {
+        explanations_.addDisc({mate.pose.x, mate.pose.y}, radius);
+      }
+    }
+    explanations_.addObjects(modeling_.staticObjects(), teamParameters_.opponentExplainedMargin);
+    opponents_->update(opponentMap_, explanations_, now);
+    opponents_->writeTo(modeling_.dynamicObjects(), now);
   }
 
   void publishObstacleMap(double time) {
@@ -194,6 +271,21 @@ class MapperService {
     status_.setExtra("frames_suspended", modeling_.counters().suspendedFallen +
                                              modeling_.counters().suspendedPose +
                                              modeling_.counters().suspendedNoCamera);
+    if (sender_) {
+      status_.setExtra("share_bytes_per_second",
+                       static_cast<std::uint64_t>(std::lround(sender_->bytesPerSecond(time))));
+      status_.setExtra("share_bytes_last", sender_->lastShareBytes());
+      status_.setExtra("share_factor", static_cast<std::uint64_t>(sender_->lastFactor()));
+      status_.setExtra("shares_sent", sender_->sharesSent());
+      status_.setExtra("shares_fused", receiver_->fusion().counters().accepted());
+      status_.setExtra("teammates_alive", static_cast<std::uint64_t>(receiver_->teammatesAlive()));
+      status_.setExtra("teammate_losses", receiver_->livelinessLosses());
+      std::uint64_t confirmed = 0;
+      for (const auto& track : opponents_->tracks()) {
+        confirmed += opponents_->confirmed(track) ? 1 : 0;
+      }
+      status_.setExtra("opponent_tracks", confirmed);
+    }
   }
 
   gdds::RobotId id_;
@@ -206,9 +298,17 @@ class MapperService {
   gdds::Writer<gridgaze_Grid> occupancyMapWriter_;
   gdds::Writer<nav_msgs_msg_dds__OccupancyGrid_> rosMapWriter_;
   gridgaze::service::StatusReporter status_;
+  team::TeamParameters teamParameters_;
+  grid::ParameterTable teamTable_;
   gridgaze::service::ParameterService parameters_;
   gdds::GuardCondition stop_;
   gdds::WaitSet waitset_;
+  std::optional<gridgaze::service::TeamShareSender> sender_;
+  std::optional<gridgaze::service::TeamShareReceiver> receiver_;
+  std::optional<team::OpponentTracker> opponents_;
+  team::Explanations explanations_;
+  grid::OccupancyGridMap opponentMap_;
+  int framesSinceTracking_ = 0;
   std::deque<grid::CameraFrame> pending_;
   std::vector<float> values_;
   double occupancyPeriod_ = 0.5;
@@ -219,7 +319,9 @@ class MapperService {
 int run(int argc, char** argv) {
   const gridgaze::service::ServiceOptions options = gridgaze::service::parseServiceOptions(
       argc, argv, "gridgaze-mapper",
-      {{"occupancy-rate", true, "OccupancyGridMap publication rate in Hz (default 2)"}});
+      {{"occupancy-rate", true, "OccupancyGridMap publication rate in Hz (default 2)"},
+       {"team-config", true, "team sharing parameters (default config/team.yaml)"},
+       {"no-team", false, "do not share maps with teammates nor fuse theirs"}});
   gdds::blockStopSignals();
   MapperService service(options);
   gdds::StopOnSignal stopOnSignal(service.stop());

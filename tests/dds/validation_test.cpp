@@ -111,6 +111,21 @@ TEST(Validation, ReliabilitiesOutsideTheUnitIntervalAreRejected) {
   expectRejected(validate(*s), reason::kReliabilityOutOfRange, "localization_reliability");
 }
 
+TEST(Validation, CompressedGridSamplesAreRefusedTeamSharesAccepted) {
+  // A Grid's reader decodes raw cells only (gridValues); a zstd Grid must stop at validation.
+  auto g = grid2x2();
+  g->encoding = gridgaze_GRID_ENCODING_FLOAT32_ZSTD;
+  const std::vector<std::uint8_t> frame{0x28, 0xB5, 0x2F, 0xFD, 0, 0, 0, 0};
+  assignSequence(g->data, std::span<const std::uint8_t>(frame));
+  expectRejected(validate(*g), reason::kUnsupportedEncoding, "compressed");
+  // The team share's default encoding (eleven levels) is known to the DDS layer.
+  auto s = share();
+  s->encoding = gridgaze_GRID_ENCODING_LEVELS11_ZSTD;
+  EXPECT_FALSE(validate(*s));
+  s->encoding = static_cast<gridgaze_GridEncoding>(5);
+  expectRejected(validate(*s), reason::kUnknownEncoding, "encoding 5");
+}
+
 TEST(Validation, GridDataThatDoesNotMatchTheDimensionsIsRejected) {
   auto g = grid2x2();
   g->width = 3;  // 3 x 2 float cells need 24 octets, there are 16

@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
+#include <vector>
 
 #include "grid/entropy.hpp"
 #include "test_maps.hpp"
@@ -47,6 +49,37 @@ TEST(EntropyGridMap, CellsFollowEquation220) {
     EXPECT_NEAR(map.cell(12, 10).getValue(), 0.0F, tolerance);
     EXPECT_NEAR(map.maxEntropy(), 1.0F, tolerance);
   }
+}
+
+TEST(EntropyGridMap, TeamCoverageScalesOnlyTheMapEntropy) {
+  // Team-aware gaze: H'(i) = H(p_i) · factor(i), objects added afterwards. Cell (10, 10) at
+  // p = 0.25 (0.811278 bit) under factor 0.5 holds 0.405639 bit; a factor-1 cell keeps 1 bit
+  // (p = 0.5); a factor-0.6 cell at p = 0.5 holds 0.6 bit.
+  grid::ObstacleGridMap obstacles = uniformMap(0.5F);
+  obstacles.cell(10, 10).setValue(0.25F);
+  std::vector<float> coverage(obstacles.cellCount(), 1.0F);
+  coverage[obstacles.linearIndex(10, 10)] = 0.5F;
+  coverage[obstacles.linearIndex(11, 10)] = 0.6F;
+  for (const bool lut : {false, true}) {
+    EntropyGridMap map(obstacles);
+    EntropyMapOptions options = noObjects();
+    options.useLookupTable = lut;
+    EntropySources sources;
+    sources.obstacles = &obstacles;
+    sources.teamCoverage = coverage;
+    map.build(sources, options);
+    const float tolerance = lut ? grid::EntropyLookupTable::kMaxError : 1e-6F;
+    EXPECT_NEAR(map.cell(10, 10).getValue(), 0.405639F, tolerance);
+    EXPECT_NEAR(map.cell(11, 10).getValue(), 0.6F, tolerance);
+    EXPECT_NEAR(map.cell(12, 10).getValue(), 1.0F, tolerance);
+  }
+  // A coverage of another size is refused before anything is written.
+  EntropyGridMap map(obstacles);
+  EntropySources sources;
+  sources.obstacles = &obstacles;
+  std::vector<float> wrong(7, 1.0F);
+  sources.teamCoverage = wrong;
+  EXPECT_THROW(map.build(sources, noObjects()), std::invalid_argument);
 }
 
 TEST(EntropyGridMap, EveryCellIsTheEntropyOfItsObstacleCell) {

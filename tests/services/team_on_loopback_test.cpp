@@ -2,9 +2,12 @@
 // three robots' gridgaze-mapper and gridgaze-gaze in their own domain with the loopback XML.
 // One test program, run as one ctest test, so the team starts once: the checks run in order on
 // the same team, and every wait is bounded (a deadline on a DDS waitset, never a fixed sleep).
+// A second team (gridgaze-world --team 2 and one mapper) runs on the same domain at the same
+// time, with the same robot id as team 1's robot 1, to show that two teams never mix.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -54,21 +57,46 @@ class TeamOnLoopback : public ::testing::Test {
     for (int r = 1; r <= kRobots; ++r) {
       const std::string robot = std::to_string(r);
       children_.push_back(std::make_unique<ChildProcess>(
-          "mapper" + robot,
-          common({(kBin / "gridgaze-mapper").string(), "--robot", robot, "--config",
-                  (kConfig / "mapping.yaml").string()}),
-          (logs_ / ("mapper" + robot + ".log")).string()));
+          "mapper" + robot, mapperArgv(r), (logs_ / ("mapper" + robot + ".log")).string()));
       children_.push_back(std::make_unique<ChildProcess>(
           "gaze" + robot,
           common({(kBin / "gridgaze-gaze").string(), "--robot", robot, "--config",
                   (kConfig / "gaze.yaml").string()}),
           (logs_ / ("gaze" + robot + ".log")).string()));
     }
+    // The other team: same scenario, same domain, robot id 1 again.
+    participant2_ = std::make_unique<gdds::Participant>(
+        gdds::ParticipantOptions{.domain = kDomain, .id = {2, 0}, .service = "test"});
+    children_.push_back(std::make_unique<ChildProcess>(
+        "team2-world",
+        std::vector<std::string>{(kBin / "gridgaze-world").string(), "--team", "2", "--domain",
+                                 std::to_string(kDomain), "--scenario",
+                                 (kConfig / "scenarios" / "services-test.yaml").string()},
+        (logs_ / "team2-world.log").string()));
+    children_.push_back(std::make_unique<ChildProcess>(
+        "team2-mapper1",
+        std::vector<std::string>{(kBin / "gridgaze-mapper").string(), "--team", "2", "--robot", "1",
+                                 "--domain", std::to_string(kDomain), "--config",
+                                 (kConfig / "mapping.yaml").string()},
+        (logs_ / "team2-mapper1.log").string()));
+  }
+
+  static std::vector<std::string> mapperArgv(int robot) {
+    return {(kBin / "gridgaze-mapper").string(),
+            "--team",
+            "1",
+            "--domain",
+            std::to_string(kDomain),
+            "--robot",
+            std::to_string(robot),
+            "--config",
+            (kConfig / "mapping.yaml").string()};
   }
 
   static void TearDownTestSuite() {
     children_.clear();  // kills whatever a failed test left running
     participant_.reset();
+    participant2_.reset();
     std::error_code ec;
     fs::remove_all(logs_, ec);
   }
@@ -119,6 +147,58 @@ class TeamOnLoopback : public ::testing::Test {
     return reader;
   }
 
+  // The ground-truth centre of a scenario object.
+  static Eigen::Vector2d objectCentre(const std::string& name) {
+    static const world::World truth(
+        world::loadScenario(kConfig / "scenarios" / "services-test.yaml"));
+    for (const auto& object : truth.objects()) {
+      if (object.name == name) {
+        return object.footprint.centre;
+      }
+    }
+    throw std::out_of_range(name);
+  }
+
+  // Highest cell value of a grid sample within 0.2 m (4 cells) of `centre`.
+  static float maxNear(const gridgaze_Grid& sample, const Eigen::Vector2d& centre) {
+    const grid::GridMapBase geometry = gdds::gridGeometry(sample);
+    const std::vector<float> values = gdds::gridValues(sample);
+    const grid::CellIndex c0 = geometry.worldToCell(centre);
+    float best = 0.0F;
+    for (int dy = -4; dy <= 4; ++dy) {
+      for (int dx = -4; dx <= 4; ++dx) {
+        const grid::CellIndex c = c0 + grid::CellIndex(dx, dy);
+        if (geometry.contains(c)) {
+          best = std::max(best, values[geometry.linearIndex(c.x(), c.y())]);
+        }
+      }
+    }
+    return best;
+  }
+
+  // Waits until robot 1's OccupancyGridMap shows pole-3 occupied (`shown`) or not; returns the
+  // last value seen near it, or nothing when the deadline passed first.
+  static std::optional<float> waitForPole3InRobot1(bool shown, std::chrono::seconds timeout) {
+    auto maps = gdds::makeReader<gdds::TopicId::OccupancyMap>(*participant_, {1, 1});
+    gdds::WaitSet waitset(*participant_);
+    waitset.attach(maps.dataCondition(), 1);
+    const Eigen::Vector2d pole = objectCentre("pole-3");
+    const auto deadline = Clock::now() + timeout;
+    while (Clock::now() < deadline) {
+      waitset.wait(std::min<Clock::duration>(deadline - Clock::now(), 500ms));
+      for (auto& r : maps.take()) {
+        if (!r.valid() || gdds::validate(*r.sample)) {
+          continue;
+        }
+        const float p = maxNear(*r.sample, pole);
+        if ((p > grid::kOccupiedThreshold) == shown) {
+          return p;
+        }
+      }
+    }
+    return std::nullopt;
+  }
+
   static std::uint64_t extra(const gridgaze_ServiceStatus& s, const std::string& key) {
     for (const auto& r : gdds::elements(s.rejections)) {
       if (gdds::stringOf(r.reason) == "stat:" + key) {
@@ -139,6 +219,7 @@ class TeamOnLoopback : public ::testing::Test {
 
   static inline fs::path logs_;
   static inline std::unique_ptr<gdds::Participant> participant_;
+  static inline std::unique_ptr<gdds::Participant> participant2_;
   static inline std::vector<std::unique_ptr<ChildProcess>> children_;
 };
 
@@ -200,6 +281,105 @@ TEST_F(TeamOnLoopback, EveryRobotsOccupancyMapFindsItsObstacle) {
   }
   if (found.size() < kRobots) {
     ADD_FAILURE() << allLogs();
+  }
+}
+
+TEST_F(TeamOnLoopback, ATeammatesShareShowsRobotOneWhatItCannotSee) {
+  // pole-3 is straight behind robot 1: its own ObstacleGridMap never holds it occupied, its
+  // OccupancyGridMap does once robot 3's shares are fused (thesis 8.1).
+  const std::optional<float> fused = waitForPole3InRobot1(true, 60s);
+  ASSERT_TRUE(fused.has_value()) << "pole-3 never showed in robot 1's OccupancyGridMap\n"
+                                 << allLogs();
+  auto own = gdds::makeReader<gdds::TopicId::ObstacleMap>(*participant_, {1, 1});
+  gdds::WaitSet waitset(*participant_);
+  waitset.attach(own.dataCondition(), 1);
+  int seen = 0;
+  float ownMax = 0.0F;
+  const auto deadline = Clock::now() + 10s;
+  while (Clock::now() < deadline && seen < 30) {
+    waitset.wait(std::min<Clock::duration>(deadline - Clock::now(), 500ms));
+    for (auto& r : own.take()) {
+      if (r.valid() && !gdds::validate(*r.sample)) {
+        ownMax = std::max(ownMax, maxNear(*r.sample, objectCentre("pole-3")));
+        ++seen;
+      }
+    }
+  }
+  ASSERT_GE(seen, 30) << "robot 1's obstacle maps stopped";
+  EXPECT_LE(ownMax, grid::kOccupiedThreshold) << "robot 1 saw pole-3 itself: the test proves "
+                                                 "nothing about sharing";
+  std::cout << "pole-3 in robot 1's OccupancyGridMap: p = " << *fused
+            << ", in its own ObstacleGridMap at most " << ownMax << "\n";
+  // The mapper reports its sharing: two teammates, shares fused, bytes within the budget.
+  Statuses statuses;
+  EXPECT_TRUE(waitForStatus(statuses, 10s, [](const Statuses& st) {
+    const auto it = st.find({1, "mapper"});
+    return it != st.end() && extra(*it->second, "teammates_alive") == 2 &&
+           extra(*it->second, "shares_fused") > 0 && extra(*it->second, "shares_sent") > 0;
+  }));
+  const auto it = statuses.find({1, "mapper"});
+  ASSERT_NE(it, statuses.end());
+  const std::uint64_t bytesPerSecond = extra(*it->second, "share_bytes_per_second");
+  EXPECT_GT(bytesPerSecond, 0U);
+  EXPECT_LE(bytesPerSecond, 1250U);  // team.yaml's bandwidth-budget
+  std::cout << "robot 1 sends " << bytesPerSecond << " B/s of shares, "
+            << extra(*it->second, "share_bytes_last") << " B per share\n";
+}
+
+TEST_F(TeamOnLoopback, TwoTeamsOnOneDomainNeverMix) {
+  // Team 2's robot 1 maps from its own world: its mapper cycles, sees no teammate (team 1's
+  // three robots share on the same domain) and rejects nothing.
+  auto status2 = gdds::makeTeamReader<gdds::TopicId::Status>(*participant2_);
+  gdds::WaitSet waitset(*participant2_);
+  waitset.attach(status2.dataCondition(), 1);
+  std::optional<gdds::Sample<gridgaze_ServiceStatus>> mapper2;
+  const auto deadline = Clock::now() + 30s;
+  while (Clock::now() < deadline) {
+    waitset.wait(std::min<Clock::duration>(deadline - Clock::now(), 500ms));
+    for (auto& r : status2.take()) {
+      if (r.valid() && gdds::stringOf(r.sample->service) == "mapper") {
+        mapper2 = std::move(r.sample);
+      }
+    }
+    if (mapper2 && (*mapper2)->cycles > 60) {
+      break;
+    }
+  }
+  ASSERT_TRUE(mapper2 && (*mapper2)->cycles > 60) << "team 2's mapper does not cycle\n"
+                                                  << allLogs();
+  EXPECT_EQ((*mapper2)->team, 2);
+  EXPECT_EQ(extra(**mapper2, "teammates_alive"), 0U);
+  EXPECT_EQ(extra(**mapper2, "shares_fused"), 0U);
+  EXPECT_GT(extra(**mapper2, "shares_sent"), 0U);  // it shares, into its own team only
+  EXPECT_EQ((*mapper2)->samples_rejected, 0U) << "team 2's mapper rejected samples";
+  EXPECT_GT(extra(**mapper2, "frames_updated"), 30U);
+  // Team 1 sees its three robots' shares and nothing of team 2: no share of team 2 reaches a
+  // team-1 reader at all (partitions), so none is even dropped by the key check.
+  auto shares1 = gdds::makeTeamReader<gdds::TopicId::TeamShare>(*participant_);
+  gdds::WaitSet waitset1(*participant_);
+  waitset1.attach(shares1.dataCondition(), 1);
+  std::set<int> robots;
+  const auto deadline1 = Clock::now() + 10s;
+  while (Clock::now() < deadline1 && robots.size() < kRobots) {
+    waitset1.wait(std::min<Clock::duration>(deadline1 - Clock::now(), 500ms));
+    for (auto& r : shares1.take()) {
+      if (r.valid()) {
+        EXPECT_EQ(r.sample->team, 1);
+        robots.insert(r.sample->robot);
+      }
+    }
+  }
+  EXPECT_EQ(robots, (std::set<int>{1, 2, 3}));
+  EXPECT_EQ(shares1.foreignSamples(), 0U);
+  Statuses statuses;
+  ASSERT_TRUE(waitForStatus(statuses, 10s, [](const Statuses& st) {
+    const auto it = st.find({1, "mapper"});
+    return it != st.end() && extra(*it->second, "teammates_alive") == 2;
+  }));
+  for (const auto& r : gdds::elements(statuses.at({1, "mapper"})->rejections)) {
+    const std::string reason(gdds::stringOf(r.reason));
+    EXPECT_EQ(reason.find("foreign"), std::string::npos) << reason;
+    EXPECT_EQ(reason.find("percepts_unmatched"), std::string::npos) << reason;
   }
 }
 
@@ -304,6 +484,36 @@ TEST_F(TeamOnLoopback, AKilledGazeServiceIsReportedAndTheOthersGoOn) {
       EXPECT_TRUE(c->running()) << c->name() << " ended\n" << c->log();
     }
   }
+}
+
+TEST_F(TeamOnLoopback, AKilledTeammatesContributionAgesOutAndReturnsWithIt) {
+  ASSERT_TRUE(waitForPole3InRobot1(true, 30s).has_value()) << allLogs();
+  auto index = std::find_if(children_.begin(), children_.end(),
+                            [](const auto& c) { return c->name() == "mapper3"; });
+  ASSERT_NE(index, children_.end());
+  ASSERT_TRUE((*index)->stop(SIGKILL, 5s).has_value());
+  const auto killed = Clock::now();
+  // Lease (about 1 s), then the share fades over max-teammodel-age (3 s), then the next
+  // OccupancyGridMap (2 Hz): gone within 10 s.
+  const std::optional<float> gone = waitForPole3InRobot1(false, 15s);
+  const double goneAfter = std::chrono::duration<double>(Clock::now() - killed).count();
+  ASSERT_TRUE(gone.has_value()) << "robot 3's share never left robot 1's map\n" << allLogs();
+  EXPECT_LT(goneAfter, 10.0);
+  Statuses statuses;
+  EXPECT_TRUE(waitForStatus(statuses, 10s, [](const Statuses& st) {
+    const auto it = st.find({1, "mapper"});
+    return it != st.end() && extra(*it->second, "teammate_losses") >= 1 &&
+           extra(*it->second, "teammates_alive") == 1;
+  }));
+  // Restarted, robot 3 is fused again.
+  *index = std::make_unique<ChildProcess>("mapper3", mapperArgv(3),
+                                          (logs_ / "mapper3-restarted.log").string());
+  const auto restarted = Clock::now();
+  const std::optional<float> back = waitForPole3InRobot1(true, 30s);
+  ASSERT_TRUE(back.has_value()) << "robot 3's share did not come back\n" << allLogs();
+  std::cout << "robot 3 killed: its share left robot 1's map after " << goneAfter
+            << " s; restarted: back after "
+            << std::chrono::duration<double>(Clock::now() - restarted).count() << " s\n";
 }
 
 TEST_F(TeamOnLoopback, EveryProcessExitsZeroOnSigterm) {

@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -34,6 +35,8 @@ struct GazeInput {
   grid::RobotState robot;
   grid::BallModel ball;
   grid::HeadState head;  // the head angles read with the image
+  // Team-aware gaze: team::TeamCoverage::factors() for the obstacle map's cells, or empty.
+  std::span<const float> teamCoverage;
 };
 
 // A particle as a gaze candidate: where, with which head angles, its cell's entropy and weight

@@ -28,6 +28,10 @@ struct EntropySources {
   double localizationReliability = 1.0;  // [0, 1]
   const InhibitionOfReturn* inhibition = nullptr;
   double time = 0.0;  // s, for the inhibition marks' age
+  // Team-aware gaze (beyond the thesis, team/team_coverage.hpp): per cell of the obstacle map a
+  // factor in [0, 1] the cell's map entropy H(p) is multiplied by before the objects are added,
+  // lower where teammates observe. Empty: no teammates, factor 1 everywhere.
+  std::span<const float> teamCoverage;
 };
 
 // 6.3.1's switches and priorities (table 6.2 names in GazeParameters).
@@ -113,6 +117,9 @@ class EntropyGridMap : public grid::EntropyCellMap {
   float maxEntropy() const { return maxEntropy_; }
 
  private:
+  // Takes the team coverage of this build (checked against the map's size); used by the pass and
+  // by finalEntropy while build runs, never after.
+  void setCoverage(std::span<const float> coverage);
   void collectObjects(const EntropySources& sources, const EntropyMapOptions& options);
   void drawObjects();
   struct MergeAddThisFrame;
@@ -135,6 +142,7 @@ class EntropyGridMap : public grid::EntropyCellMap {
   std::vector<float> blockEntropy_;  // per block of the current block row: highest entropy
   std::vector<int> blockCell_;       // ... and the linear index of its cell
   std::vector<float> expX_;          // per column: the inhibition marks' exp factor
+  const float* coverage_ = nullptr;  // EntropySources::teamCoverage of the running build
   std::mt19937 rng_;
   float maxEntropy_ = 0.0F;
   grid::MapObjectEntropyEstimatorGaussian ballEstimator_;

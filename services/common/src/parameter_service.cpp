@@ -8,11 +8,26 @@ namespace gridgaze::service {
 
 ParameterService::ParameterService(dds::Participant& participant, std::string service,
                                    grid::ParameterTable& table, StatusReporter& status)
+    : ParameterService(participant, std::move(service), std::vector<grid::ParameterTable*>{&table},
+                       status) {}
+
+ParameterService::ParameterService(dds::Participant& participant, std::string service,
+                                   std::vector<grid::ParameterTable*> tables,
+                                   StatusReporter& status)
     : requests_(dds::makeReader<dds::TopicId::ParamRequest>(participant)),
       replies_(dds::makeWriter<dds::TopicId::ParamReply>(participant)),
       service_(std::move(service)),
-      table_(table),
+      tables_(std::move(tables)),
       status_(status) {}
+
+grid::ParameterTable& ParameterService::tableOf(const std::string& name) {
+  for (grid::ParameterTable* table : tables_) {
+    if (table->contains(name)) {
+      return *table;
+    }
+  }
+  return *tables_.front();  // refuses the unknown name with its own message
+}
 
 int ParameterService::handle(double now) {
   int changed = 0;
@@ -34,7 +49,7 @@ int ParameterService::handle(double now) {
         error = lastMessage_;
       }
     } else {
-      error = table_.setFromString(name, value);
+      error = tableOf(name).setFromString(name, value);
       lastRequester_ = requester;
       lastRequestId_ = request.request_id;
       lastAccepted_ = !error;
@@ -48,7 +63,7 @@ int ParameterService::handle(double now) {
     dds::assignString(reply->service, service_);
     dds::assignString(reply->name, name);
     reply->accepted = !error;
-    dds::assignString(reply->value, table_.valueText(name).value_or(""));
+    dds::assignString(reply->value, tableOf(name).valueText(name).value_or(""));
     dds::assignString(reply->message, error.value_or(""));
     replies_.write(*reply);
     if (repeat) {

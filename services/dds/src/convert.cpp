@@ -196,6 +196,7 @@ bool isKnownEncoding(const gridgaze_GridEncoding& encoding) {
     case gridgaze_GRID_ENCODING_UINT8:
     case gridgaze_GRID_ENCODING_FLOAT32_ZSTD:
     case gridgaze_GRID_ENCODING_UINT8_ZSTD:
+    case gridgaze_GRID_ENCODING_LEVELS11_ZSTD:
       return true;
   }
   return false;
@@ -304,7 +305,18 @@ Validation validate(const gridgaze_Grid& s) {
     default:
       return reject(reason::kUnknownEnum, "kind is " + std::to_string(enumValue(s.kind)));
   }
-  return checkGridPayload(s.width, s.height, s.resolution, s.origin, s.encoding, s.data, "data");
+  if (auto bad =
+          checkGridPayload(s.width, s.height, s.resolution, s.origin, s.encoding, s.data, "data")) {
+    return bad;
+  }
+  // Grid topics carry raw cells (services read them every frame, where a decompression would
+  // cost more than the bytes it saves on loopback); compression is the team share's.
+  if (bytesPerCell(s.encoding) == 0) {
+    return reject(reason::kUnsupportedEncoding, "a grid sample carries raw cells, encoding " +
+                                                    std::to_string(enumValue(s.encoding)) +
+                                                    " is compressed");
+  }
+  return std::nullopt;
 }
 
 Validation validate(const gridgaze_TeamShare& s) {

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "dds/participant.hpp"
 #include "dds/reader.hpp"
@@ -17,6 +18,10 @@ class ParameterService {
  public:
   ParameterService(dds::Participant& participant, std::string service, grid::ParameterTable& table,
                    StatusReporter& status);
+  // A service with several tables (the mapper's mapping and team keys): a name is looked up in
+  // each in turn; the names of the tables must not overlap.
+  ParameterService(dds::Participant& participant, std::string service,
+                   std::vector<grid::ParameterTable*> tables, StatusReporter& status);
 
   // For the service's waitset.
   dds_entity_t condition() const { return requests_.dataCondition(); }
@@ -27,7 +32,9 @@ class ParameterService {
   dds::Reader<gridgaze_ParamRequest> requests_;
   dds::Writer<gridgaze_ParamReply> replies_;
   std::string service_;
-  grid::ParameterTable& table_;
+  grid::ParameterTable& tableOf(const std::string& name);
+
+  std::vector<grid::ParameterTable*> tables_;
   StatusReporter& status_;
   // The last request answered, so that a repeated request gets the same reply again.
   std::string lastRequester_;
