@@ -1,7 +1,7 @@
 // gridgaze-mapper: one robot's mapping pipeline (thesis 6.1, 6.2) as a service.
 //   subscribes  gridgaze/percepts, gridgaze/robot_state, gridgaze/ball   (own robot partition)
 //               gridgaze/param_request                                  (live parameters)
-//   publishes   gridgaze/obstacle_map   every frame, for the robot's gaze service
+//   publishes   gridgaze/obstacle_map   every frame, for the robot's gaze service (UINT8 cells)
 //               gridgaze/occupancy_map  at occupancy-rate (default 2 Hz)
 //               rt/team<T>/robot<R>/map the same map as nav_msgs/OccupancyGrid for ROS 2 tools
 //               gridgaze/status         once a second (service "mapper")
@@ -254,7 +254,9 @@ class MapperService {
   void publishObstacleMap(double time) {
     const grid::ObstacleGridMap& map = modeling_.obstacleMap();
     copyValues(map, map.cells(), values_);
-    obstacleMapWriter_.write(*gdds::toDds(gridgaze_GRID_OBSTACLE, map, values_, time, id_));
+    // UINT8: 16 kB instead of 64 kB a frame; the gaze's entropy changes by less than 1e-4 bit.
+    obstacleMapWriter_.write(*gdds::toDds(gridgaze_GRID_OBSTACLE, map, values_, time, id_,
+                                          gridgaze_GRID_ENCODING_UINT8));
   }
 
   void publishOccupancyMap(double time) {

@@ -184,6 +184,9 @@ int run(int argc, char** argv) {
       }
       if (tag > kStatusTag) {
         RobotLink& watched = *robots[static_cast<std::size_t>(tag - kStatusTag) - 1];
+        // Both statuses of the condition must be read, or it stays triggered and the loop spins
+        // (the subscription-matched one is set whenever a gaze service comes or goes).
+        (void)watched.commands.matchedWriters();
         const gdds::LivelinessStatus live = watched.commands.liveliness();
         if (live.alive != watched.gazeAlive) {
           std::cerr << "gridgaze-world: gaze service of robot " << watched.id.robot

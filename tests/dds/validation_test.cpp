@@ -111,6 +111,28 @@ TEST(Validation, ReliabilitiesOutsideTheUnitIntervalAreRejected) {
   expectRejected(validate(*s), reason::kReliabilityOutOfRange, "localization_reliability");
 }
 
+TEST(Conversion, Uint8GridsRoundTheValuesTo255Levels) {
+  // round(255·p): 0 → 0, 0.25 → 63.75 → 64, 0.5 → 127.5 → 128, 1 → 255; back: 64/255 =
+  // 0.250980, 128/255 = 0.501961, each within 1/510 = 0.00196 of the value sent.
+  const grid::GridMapBase geometry = grid::GridMapBase::covering({0, 0}, {1, 1}, 0.5);
+  const std::vector<float> cells{0.0F, 0.25F, 0.5F, 1.0F};
+  const auto g =
+      toDds(gridgaze_GRID_OBSTACLE, geometry, cells, 1.0, kWho, gridgaze_GRID_ENCODING_UINT8);
+  ASSERT_FALSE(validate(*g));
+  const auto octets = elements(g->data);
+  ASSERT_EQ(octets.size(), 4U);
+  EXPECT_EQ(octets[0], 0);
+  EXPECT_EQ(octets[1], 64);
+  EXPECT_EQ(octets[2], 128);
+  EXPECT_EQ(octets[3], 255);
+  const std::vector<float> back = gridValues(*g);
+  EXPECT_NEAR(back[1], 0.250980F, 1e-6F);
+  EXPECT_NEAR(back[2], 0.501961F, 1e-6F);
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    EXPECT_LE(std::abs(back[i] - cells[i]), 1.0F / 510.0F + 1e-7F);
+  }
+}
+
 TEST(Validation, CompressedGridSamplesAreRefusedTeamSharesAccepted) {
   // A Grid's reader decodes raw cells only (gridValues); a zstd Grid must stop at validation.
   auto g = grid2x2();

@@ -2,6 +2,7 @@
 
 #include <zstd.h>  // ZSTD_MAGICNUMBER and ZSTD_COMPRESSBOUND only (macros)
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstring>
@@ -620,9 +621,13 @@ grid::BallModel fromDds(const gridgaze_BallModel& s) {
 }
 
 Sample<gridgaze_Grid> toDds(gridgaze_GridKind kind, const grid::GridMapBase& geometry,
-                            std::span<const float> values, double sourceTime, RobotId who) {
+                            std::span<const float> values, double sourceTime, RobotId who,
+                            gridgaze_GridEncoding encoding) {
   if (values.size() != geometry.cellCount()) {
     throw std::invalid_argument("grid values do not match the geometry");
+  }
+  if (encoding != gridgaze_GRID_ENCODING_FLOAT32 && encoding != gridgaze_GRID_ENCODING_UINT8) {
+    throw std::invalid_argument("toDds writes grids as FLOAT32 or UINT8 only");
   }
   Sample<gridgaze_Grid> sample;
   gridgaze_Grid& s = *sample;
@@ -634,7 +639,15 @@ Sample<gridgaze_Grid> toDds(gridgaze_GridKind kind, const grid::GridMapBase& geo
   s.height = static_cast<std::uint32_t>(geometry.sizeY());
   s.resolution = geometry.resolution();
   s.origin = poseOf(geometry);
-  s.encoding = gridgaze_GRID_ENCODING_FLOAT32;
+  s.encoding = encoding;
+  if (encoding == gridgaze_GRID_ENCODING_UINT8) {
+    const auto octets = resizeSequence(s.data, static_cast<std::uint32_t>(values.size()));
+    for (std::size_t i = 0; i < values.size(); ++i) {
+      const float v = std::isfinite(values[i]) ? std::clamp(values[i], 0.0F, 1.0F) : 0.5F;
+      octets[i] = static_cast<std::uint8_t>(std::lround(v * 255.0F));
+    }
+    return sample;
+  }
   const auto bytes = std::as_bytes(values);
   const auto octets = resizeSequence(s.data, static_cast<std::uint32_t>(bytes.size()));
   std::memcpy(octets.data(), bytes.data(), bytes.size());

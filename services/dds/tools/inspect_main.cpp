@@ -7,6 +7,10 @@
 //   gridgaze-inspect [--domain D] [--team T] echo TOPIC [--robot R] [--count N] [--seconds S]
 //       Samples of one of our topics as JSON lines. TOPIC is "gridgaze/ball", "ball" or a ROS
 //       map "rt/team1/robot2/map". Without --robot, robot topics of every robot of the team.
+//   gridgaze-inspect [--domain D] [--team T] rates [--seconds S] [--robots N]
+//       Traffic per topic over S seconds (default 10): samples and bytes per second of the
+//       serialized samples (CDR, as DDS puts them into RTPS messages, without the RTPS and UDP
+//       headers), for the whole team and per robot (robots 1..N, default 3, for the ROS maps).
 //
 // Reads: everything (as a tool it asks for no liveliness lease, so it matches any writer).
 // Writes: nothing. Honours CYCLONEDDS_URI. Stops on SIGINT / SIGTERM, after --count samples
@@ -22,6 +26,7 @@
 #include <tuple>
 #include <vector>
 
+#include "dds/ddsi/ddsi_serdata.h"
 #include "dds/error.hpp"
 #include "dds/participant.hpp"
 #include "dds/reader.hpp"
@@ -45,6 +50,7 @@ struct Options {
   double seconds = -1.0;  // < 0: the command's default
   bool all = false;
   bool json = false;
+  std::uint16_t robots = 3;
 };
 
 [[noreturn]] void usage(const std::string& problem) {
@@ -52,7 +58,8 @@ struct Options {
             << "usage: gridgaze-inspect [--domain D] [--team T] list [--seconds S] [--all] "
                "[--json]\n"
             << "       gridgaze-inspect [--domain D] [--team T] echo TOPIC [--robot R] "
-               "[--count N] [--seconds S]\n";
+               "[--count N] [--seconds S]\n"
+            << "       gridgaze-inspect [--domain D] [--team T] rates [--seconds S] [--robots N]\n";
   std::exit(2);
 }
 
@@ -87,6 +94,8 @@ Options parse(int argc, char** argv) {
       o.count = number<std::uint64_t>(next(), arg);
     } else if (arg == "--seconds") {
       o.seconds = number<double>(next(), arg);
+    } else if (arg == "--robots") {
+      o.robots = number<std::uint16_t>(next(), arg);
     } else if (arg == "--all") {
       o.all = true;
     } else if (arg == "--json") {
@@ -108,7 +117,7 @@ Options parse(int argc, char** argv) {
       usage("echo needs one TOPIC");
     }
     o.topic = positional[1];
-  } else if (o.command != "list" || positional.size() != 1) {
+  } else if ((o.command != "list" && o.command != "rates") || positional.size() != 1) {
     usage("unknown command " + o.command);
   }
   return o;
@@ -414,6 +423,114 @@ int echo(const Options& o, Participant& participant, GuardCondition& stop) {
   return 1;
 }
 
+// ---- rates -------------------------------------------------------------------------------
+
+// One reader per topic of the team (and per robot for the ROS maps), taking serialized samples
+// so that the count is the bytes DDS sends, not the size of the C structs.
+template <TopicId Id>
+Reader<TopicType_t<Id>> rateReader(Participant& participant, const Options& o, RobotId robot) {
+  ReaderOptions options;
+  options.lease = std::nullopt;
+  const Endpoint endpoint =
+      topicInfo(Id).scope == Scope::Ros ? endpointFor(Id, robot) : teamWideEndpointFor(Id, o.team);
+  return Reader<TopicType_t<Id>>(participant, endpoint, options);
+}
+
+struct Traffic {
+  std::string topic;
+  dds_entity_t reader = 0;
+  bool perRobot = true;  // a robot topic (bytes per robot = total / robots)
+  std::uint64_t samples = 0;
+  std::uint64_t bytes = 0;
+};
+
+void takeSerialized(Traffic& t) {
+  constexpr std::uint32_t kMax = 64;
+  ddsi_serdata* data[kMax];
+  dds_sample_info_t infos[kMax];
+  for (;;) {
+    const dds_return_t n = dds_takecdr(t.reader, data, kMax, infos, DDS_ANY_STATE);
+    if (n <= 0) {
+      return;
+    }
+    for (dds_return_t i = 0; i < n; ++i) {
+      if (infos[i].valid_data) {
+        ++t.samples;
+        t.bytes += ddsi_serdata_size(data[i]);
+      }
+      ddsi_serdata_unref(data[i]);
+    }
+    if (n < static_cast<dds_return_t>(kMax)) {
+      return;
+    }
+  }
+}
+
+int rates(const Options& o, Participant& participant, GuardCondition& stop) {
+  auto percepts = rateReader<TopicId::Percepts>(participant, o, {});
+  auto states = rateReader<TopicId::RobotState>(participant, o, {});
+  auto balls = rateReader<TopicId::Ball>(participant, o, {});
+  auto obstacle = rateReader<TopicId::ObstacleMap>(participant, o, {});
+  auto occupancy = rateReader<TopicId::OccupancyMap>(participant, o, {});
+  auto commands = rateReader<TopicId::GazeCommand>(participant, o, {});
+  auto status = rateReader<TopicId::Status>(participant, o, {});
+  auto shares = rateReader<TopicId::TeamShare>(participant, o, {});
+  std::vector<Reader<TopicType_t<TopicId::RosMap>>> rosMaps;
+  for (std::uint16_t r = 1; r <= o.robots; ++r) {
+    rosMaps.push_back(rateReader<TopicId::RosMap>(participant, o, {o.team, r}));
+  }
+  std::vector<Traffic> traffic{
+      {"gridgaze/percepts", percepts.handle()},
+      {"gridgaze/robot_state", states.handle()},
+      {"gridgaze/ball", balls.handle()},
+      {"gridgaze/obstacle_map", obstacle.handle()},
+      {"gridgaze/occupancy_map", occupancy.handle()},
+      {"gridgaze/gaze_command", commands.handle()},
+      {"gridgaze/status", status.handle()},
+      {"gridgaze/team_share", shares.handle()},
+  };
+  for (std::uint16_t r = 1; r <= o.robots; ++r) {
+    traffic.push_back({rosMapTopicName(o.team, r), rosMaps[r - 1].handle(), false});
+  }
+  WaitSet waitset(participant);
+  waitset.attach(stop.handle(), 0);
+  for (std::size_t i = 0; i < traffic.size(); ++i) {
+    const dds_entity_t condition = dds_create_readcondition(traffic[i].reader, DDS_ANY_STATE);
+    check(condition, "dds_create_readcondition");
+    waitset.attach(condition, static_cast<dds_attach_t>(i + 1));
+  }
+  // Samples already stored (transient local) belong to the past: start counting afresh.
+  for (Traffic& t : traffic) {
+    takeSerialized(t);
+    t.samples = 0;
+    t.bytes = 0;
+  }
+  const double seconds = o.seconds < 0.0 ? 10.0 : o.seconds;
+  const Clock::time_point started = Clock::now();
+  const Clock::time_point deadline = deadlineAfter(seconds);
+  while (!stop.triggered() && waitFor(waitset, deadline)) {
+    for (Traffic& t : traffic) {
+      takeSerialized(t);
+    }
+  }
+  const double elapsed = std::chrono::duration<double>(Clock::now() - started).count();
+  std::printf("%-26s %10s %12s %12s %14s\n", "topic", "samples/s", "bytes/s", "B/sample",
+              "bytes/s/robot");
+  double total = 0.0;
+  for (const Traffic& t : traffic) {
+    const double bps = static_cast<double>(t.bytes) / elapsed;
+    total += bps;
+    std::printf("%-26s %10.1f %12.0f %12.0f %14.0f\n", t.topic.c_str(),
+                static_cast<double>(t.samples) / elapsed, bps,
+                t.samples > 0 ? static_cast<double>(t.bytes) / static_cast<double>(t.samples) : 0.0,
+                t.perRobot ? bps / o.robots : bps);
+  }
+  std::printf("%-26s %10s %12.0f %12s %14.0f\n", "all", "", total, "", total / o.robots);
+  std::printf("(%.1f s, team %u, serialized sample bytes; robot topics divided by %u robots)\n",
+              elapsed, static_cast<unsigned>(o.team), static_cast<unsigned>(o.robots));
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -424,8 +541,13 @@ int main(int argc, char** argv) {
         {.domain = options.domain, .id = {options.team, 0}, .service = "gridgaze-inspect"});
     GuardCondition stop(participant);
     const StopOnSignal stopOnSignal(stop);
-    return options.command == "list" ? list(options, participant, stop)
-                                     : echo(options, participant, stop);
+    if (options.command == "list") {
+      return list(options, participant, stop);
+    }
+    if (options.command == "rates") {
+      return rates(options, participant, stop);
+    }
+    return echo(options, participant, stop);
   } catch (const std::exception& e) {
     std::cerr << "gridgaze-inspect: " << e.what() << "\n";
     return 1;

@@ -80,10 +80,12 @@ grid::CameraFrame fromDds(const gridgaze_Percepts& sample);
 grid::RobotState fromDds(const gridgaze_RobotState& sample);
 grid::BallModel fromDds(const gridgaze_BallModel& sample);
 
-// A grid map's geometry and cell values (row-major, x fastest, one float per cell) as a Grid
-// sample in GRID_ENCODING_FLOAT32.
+// A grid map's geometry and cell values (row-major, x fastest, one float per cell in [0, 1]) as
+// a Grid sample in GRID_ENCODING_FLOAT32, or in GRID_ENCODING_UINT8 (round(255·p), a quarter of
+// the bytes, error ≤ 1/510: what the gaze needs of the ObstacleGridMap every frame).
 Sample<gridgaze_Grid> toDds(gridgaze_GridKind kind, const grid::GridMapBase& geometry,
-                            std::span<const float> values, double sourceTime, RobotId who);
+                            std::span<const float> values, double sourceTime, RobotId who,
+                            gridgaze_GridEncoding encoding = gridgaze_GRID_ENCODING_FLOAT32);
 // The geometry of a Grid or TeamShare sample (validated).
 grid::GridMapBase gridGeometry(const gridgaze_Grid& sample);
 grid::GridMapBase gridGeometry(const gridgaze_TeamShare& sample);
