@@ -256,4 +256,15 @@ const GazeDecision& ActiveGazeControl::update(const GazeInput& in) {
   return d;
 }
 
+void ActiveGazeControl::restartClock() {
+  inhibition_.clear();
+  behaviors_.reset();
+  fallback_.reset();
+  hasTarget_ = false;
+  targetSince_ = 0.0;
+  reachedSince_.reset();
+  lastBehavior_ = HeadBehavior::Hold;
+  decision_ = GazeDecision{};
+}
+
 }  // namespace gaze

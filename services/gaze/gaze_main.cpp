@@ -36,6 +36,8 @@ namespace {
 
 namespace gdds = gridgaze::dds;
 using Clock = std::chrono::steady_clock;
+// A map this much older than the last one means a new time base, not a late sample (s).
+constexpr double kClockRestart = 1.0;
 
 enum Tag : dds_attach_t { kStop, kMap, kState, kBall, kPercepts, kParams, kShares };
 
@@ -203,6 +205,16 @@ class GazeService {
       cells[i].setValue(values[i]);
     }
     const double now = map.source_time;
+    if (now + kClockRestart < lastTime_) {
+      // A new time base (the perception process restarted): targets, inhibition marks and the
+      // ball filter belong to the old clock.
+      std::cerr << "gridgaze-gaze robot " << id_.robot << ": clock went back from " << lastTime_
+                << " s to " << now << " s, gaze state restarted\n";
+      control_.restartClock();
+      ballPredictor_ = team::BallPredictor(teamParameters_.ballAccelerationStdDev);
+      coverageTime_.reset();
+      status_.setExtra("clock_restarts", ++clockRestarts_);
+    }
     grid::BallModel ball = ball_.value_or(grid::BallModel{});
     if (ball_ && ball.time + 1e-6 < now && ballPredictor_.filter().initialised()) {
       const grid::BallModel predicted = ballPredictor_.ballModel(now);
@@ -316,6 +328,7 @@ class GazeService {
   std::optional<double> coverageTime_;
   team::BallPredictor ballPredictor_;
   std::uint64_t ballPredictions_ = 0;
+  std::uint64_t clockRestarts_ = 0;
   std::uint32_t sequence_ = 0;
   double lastTime_ = 0.0;
 };

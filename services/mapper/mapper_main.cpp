@@ -42,6 +42,8 @@ namespace {
 
 namespace gdds = gridgaze::dds;
 using Clock = std::chrono::steady_clock;
+// A frame this much older than the last one means a new time base, not a late sample (s).
+constexpr double kClockRestart = 1.0;
 
 enum Tag : dds_attach_t { kStop, kPercepts, kState, kBall, kParams, kShares };
 
@@ -178,6 +180,9 @@ class MapperService {
 
   void process(const grid::RobotState& state) {
     const auto started = Clock::now();
+    if (state.time + kClockRestart < lastTime_) {
+      restartClock(state.time);
+    }
     std::optional<grid::CameraFrame> frame;
     while (!pending_.empty() && pending_.front().time <= state.time + 1e-9) {
       if (std::abs(pending_.front().time - state.time) < 1e-9) {
@@ -205,6 +210,25 @@ class MapperService {
       publishOccupancyMap(state.time);
     }
     status_.cycle(std::chrono::duration<double>(Clock::now() - started).count());
+  }
+
+  // The robot's time base restarted (its perception process, here gridgaze-world, came back
+  // with a new clock): every cell's age and every object's time belong to the old clock, and the
+  // pipeline would refuse the new frames as going backwards. Start afresh; teammates' shares
+  // fill the map again within a share period.
+  void restartClock(double now) {
+    std::cerr << "gridgaze-mapper robot " << id_.robot << ": clock went back from " << lastTime_
+              << " s to " << now << " s, maps restarted\n";
+    modeling_.reset();
+    pending_.clear();
+    lastOccupancy_ = -1e9;
+    lastTime_ = now;
+    framesSinceTracking_ = 0;
+    if (sender_) {
+      sender_->reconfigure(teamParameters_);  // the bandwidth plan's last share is in the past
+      opponents_.emplace(teamParameters_);
+    }
+    status_.setExtra("clock_restarts", ++clockRestarts_);
   }
 
   team::FusionSettings fusionSettings() const {
@@ -311,6 +335,7 @@ class MapperService {
   team::Explanations explanations_;
   grid::OccupancyGridMap opponentMap_;
   int framesSinceTracking_ = 0;
+  std::uint64_t clockRestarts_ = 0;
   std::deque<grid::CameraFrame> pending_;
   std::vector<float> values_;
   double occupancyPeriod_ = 0.5;

@@ -122,6 +122,31 @@ TEST(ActiveGazeControl, TargetIsKeptUntilReachedAndDwelt) {
   EXPECT_TRUE(control.update(in).newTarget);
 }
 
+TEST(ActiveGazeControl, ARestartedClockChoosesAFreshTargetAtOnce) {
+  // A target chosen at t = 100 s, not reached: without restartClock a clock that restarts at 0
+  // would keep it until 100 + target-timeout; after restartClock the first frame chooses anew
+  // and the inhibition marks of the old time base are gone.
+  const grid::ObstacleGridMap map = test::realisticMap();
+  ActiveGazeControl control(map, kCamera);
+  GazeInput in = inputFor(map, 100.0);
+  ASSERT_TRUE(control.update(in).newTarget);
+  in.head.pan = control.decision().target.angles.pan;
+  in.head.tilt = control.decision().target.angles.tilt;
+  in.time = 100.2;
+  ASSERT_FALSE(control.update(in).newTarget);  // reached
+  in.time = 100.31;
+  ASSERT_TRUE(control.update(in).newTarget);  // and dwelt 0.1 s: marked, a second target
+  ASSERT_EQ(control.inhibition().marks().size(), 1U);
+  in.head.pan = -1.5;
+  in.time = 0.0;
+  EXPECT_FALSE(control.update(in).newTarget) << "the old target should still block";
+  control.restartClock();
+  EXPECT_TRUE(control.inhibition().marks().empty());
+  in.time = 0.033;
+  EXPECT_TRUE(control.update(in).newTarget);
+  EXPECT_EQ(control.decision().targetCount, 1U);
+}
+
 TEST(ActiveGazeControl, FallbackBehavioursRunUntilRecovery) {
   const grid::ObstacleGridMap map = test::realisticMap();
   ActiveGazeControl control(map, kCamera);

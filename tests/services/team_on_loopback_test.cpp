@@ -21,206 +21,84 @@
 #include "dds/reader.hpp"
 #include "dds/waitset.hpp"
 #include "process.hpp"
+#include "team_harness.hpp"
 #include "world/world.hpp"
 
 namespace gridgaze::test {
 namespace {
 
-namespace fs = std::filesystem;
 namespace gdds = gridgaze::dds;
 using Clock = std::chrono::steady_clock;
 using namespace std::chrono_literals;
 
 constexpr std::uint32_t kDomain = 61;
 constexpr int kRobots = 3;
-const fs::path kBin = GRIDGAZE_BIN_DIR;
-const fs::path kConfig = GRIDGAZE_CONFIG_DIR;
 
 class TeamOnLoopback : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    setenv("CYCLONEDDS_URI", ("file://" + (kConfig / "cyclonedds-loopback.xml").string()).c_str(),
-           1);
-    logs_ = fs::temp_directory_path() / ("gridgaze-services-test-" + std::to_string(getpid()));
-    fs::create_directories(logs_);
-    participant_ = std::make_unique<gdds::Participant>(
-        gdds::ParticipantOptions{.domain = kDomain, .id = {1, 0}, .service = "test"});
-    auto common = [](std::vector<std::string> a) {
-      a.insert(a.end(), {"--team", "1", "--domain", std::to_string(kDomain)});
-      return a;
-    };
-    children_.push_back(std::make_unique<ChildProcess>(
-        "world",
-        common({(kBin / "gridgaze-world").string(), "--scenario",
-                (kConfig / "scenarios" / "services-test.yaml").string()}),
-        (logs_ / "world.log").string()));
-    for (int r = 1; r <= kRobots; ++r) {
-      const std::string robot = std::to_string(r);
-      children_.push_back(std::make_unique<ChildProcess>(
-          "mapper" + robot, mapperArgv(r), (logs_ / ("mapper" + robot + ".log")).string()));
-      children_.push_back(std::make_unique<ChildProcess>(
-          "gaze" + robot,
-          common({(kBin / "gridgaze-gaze").string(), "--robot", robot, "--config",
-                  (kConfig / "gaze.yaml").string()}),
-          (logs_ / ("gaze" + robot + ".log")).string()));
-    }
+    team_ = std::make_unique<LoopbackTeam>(
+        LoopbackTeam::Options{.domain = kDomain, .team = 1, .robots = kRobots, .name = "team1"});
+    team_->startAll();
     // The other team: same scenario, same domain, robot id 1 again.
-    participant2_ = std::make_unique<gdds::Participant>(
-        gdds::ParticipantOptions{.domain = kDomain, .id = {2, 0}, .service = "test"});
-    children_.push_back(std::make_unique<ChildProcess>(
-        "team2-world",
-        std::vector<std::string>{(kBin / "gridgaze-world").string(), "--team", "2", "--domain",
-                                 std::to_string(kDomain), "--scenario",
-                                 (kConfig / "scenarios" / "services-test.yaml").string()},
-        (logs_ / "team2-world.log").string()));
-    children_.push_back(std::make_unique<ChildProcess>(
-        "team2-mapper1",
-        std::vector<std::string>{(kBin / "gridgaze-mapper").string(), "--team", "2", "--robot", "1",
-                                 "--domain", std::to_string(kDomain), "--config",
-                                 (kConfig / "mapping.yaml").string()},
-        (logs_ / "team2-mapper1.log").string()));
-  }
-
-  static std::vector<std::string> mapperArgv(int robot) {
-    return {(kBin / "gridgaze-mapper").string(),
-            "--team",
-            "1",
-            "--domain",
-            std::to_string(kDomain),
-            "--robot",
-            std::to_string(robot),
-            "--config",
-            (kConfig / "mapping.yaml").string()};
+    team2_ = std::make_unique<LoopbackTeam>(
+        LoopbackTeam::Options{.domain = kDomain, .team = 2, .robots = 1, .name = "team2"});
+    team2_->start("world");
+    team2_->start("mapper", 1);
   }
 
   static void TearDownTestSuite() {
-    children_.clear();  // kills whatever a failed test left running
-    participant_.reset();
-    participant2_.reset();
-    std::error_code ec;
-    fs::remove_all(logs_, ec);
+    team2_.reset();
+    team_.reset();
   }
 
-  static ChildProcess& child(const std::string& name) {
-    for (auto& c : children_) {
-      if (c->name() == name) {
-        return *c;
-      }
-    }
-    throw std::out_of_range(name);
-  }
+  static ChildProcess& child(const std::string& name) { return team_->child(name); }
+  static std::string allLogs() { return team_->allLogs() + team2_->allLogs(); }
+  static gdds::Participant& participant() { return team_->participant(); }
 
-  static std::string allLogs() {
-    std::string text;
-    for (auto& c : children_) {
-      text += "--- " + c->name() + " ---\n" + c->log();
-    }
-    return text;
-  }
-
-  // Latest status per (robot, service) until `done` holds or the deadline passes.
-  using Statuses = std::map<std::pair<int, std::string>, gdds::Sample<gridgaze_ServiceStatus>>;
   template <class Done>
   static bool waitForStatus(Statuses& statuses, std::chrono::seconds timeout, Done done) {
-    gdds::WaitSet waitset(*participant_);
-    waitset.attach(statusReader().dataCondition(), 1);
-    const auto deadline = Clock::now() + timeout;
-    while (Clock::now() < deadline) {
-      for (auto& r : statusReader().take(64)) {
-        if (r.valid()) {
-          const int robot = r.sample->robot;
-          const std::string service(gdds::stringOf(r.sample->service));
-          statuses.insert_or_assign({robot, service}, std::move(r.sample));
-        }
-      }
-      if (done(statuses)) {
-        return true;
-      }
-      waitset.wait(std::min<Clock::duration>(deadline - Clock::now(), 500ms));
-    }
-    return false;
-  }
-
-  static gdds::Reader<gridgaze_ServiceStatus>& statusReader() {
-    static gdds::Reader<gridgaze_ServiceStatus> reader =
-        gdds::makeTeamReader<gdds::TopicId::Status>(*participant_);
-    return reader;
-  }
-
-  // The ground-truth centre of a scenario object.
-  static Eigen::Vector2d objectCentre(const std::string& name) {
-    static const world::World truth(
-        world::loadScenario(kConfig / "scenarios" / "services-test.yaml"));
-    for (const auto& object : truth.objects()) {
-      if (object.name == name) {
-        return object.footprint.centre;
-      }
-    }
-    throw std::out_of_range(name);
-  }
-
-  // Highest cell value of a grid sample within 0.2 m (4 cells) of `centre`.
-  static float maxNear(const gridgaze_Grid& sample, const Eigen::Vector2d& centre) {
-    const grid::GridMapBase geometry = gdds::gridGeometry(sample);
-    const std::vector<float> values = gdds::gridValues(sample);
-    const grid::CellIndex c0 = geometry.worldToCell(centre);
-    float best = 0.0F;
-    for (int dy = -4; dy <= 4; ++dy) {
-      for (int dx = -4; dx <= 4; ++dx) {
-        const grid::CellIndex c = c0 + grid::CellIndex(dx, dy);
-        if (geometry.contains(c)) {
-          best = std::max(best, values[geometry.linearIndex(c.x(), c.y())]);
-        }
-      }
-    }
-    return best;
-  }
-
-  // Waits until robot 1's OccupancyGridMap shows pole-3 occupied (`shown`) or not; returns the
-  // last value seen near it, or nothing when the deadline passed first.
-  static std::optional<float> waitForPole3InRobot1(bool shown, std::chrono::seconds timeout) {
-    auto maps = gdds::makeReader<gdds::TopicId::OccupancyMap>(*participant_, {1, 1});
-    gdds::WaitSet waitset(*participant_);
-    waitset.attach(maps.dataCondition(), 1);
-    const Eigen::Vector2d pole = objectCentre("pole-3");
-    const auto deadline = Clock::now() + timeout;
-    while (Clock::now() < deadline) {
-      waitset.wait(std::min<Clock::duration>(deadline - Clock::now(), 500ms));
-      for (auto& r : maps.take()) {
-        if (!r.valid() || gdds::validate(*r.sample)) {
-          continue;
-        }
-        const float p = maxNear(*r.sample, pole);
-        if ((p > grid::kOccupiedThreshold) == shown) {
-          return p;
-        }
-      }
-    }
-    return std::nullopt;
+    return team_->waitForStatus(statuses, timeout, done);
   }
 
   static std::uint64_t extra(const gridgaze_ServiceStatus& s, const std::string& key) {
-    for (const auto& r : gdds::elements(s.rejections)) {
-      if (gdds::stringOf(r.reason) == "stat:" + key) {
-        return r.count;
+    return statusExtra(s, key);
+  }
+
+  static Eigen::Vector2d objectCentre(const std::string& name) {
+    return test::objectCentre(team_->scenarioPath(), name);
+  }
+
+  // Waits until robot 1's OccupancyGridMap shows pole-3 occupied (`shown`) or not; returns the
+  // value seen near it, or nothing when the deadline passed first.
+  static std::optional<float> waitForPole3InRobot1(bool shown, std::chrono::seconds timeout) {
+    const Eigen::Vector2d pole = objectCentre("pole-3");
+    std::optional<float> seen;
+    team_->waitForGrid(true, 1, timeout, [&](const gridgaze_Grid& g) {
+      const float p = maxNear(g, pole);
+      if ((p > grid::kOccupiedThreshold) != shown) {
+        return false;
       }
-    }
-    return 0;
+      seen = p;
+      return true;
+    });
+    return seen;
   }
 
   static int runParam(const std::vector<std::string>& args) {
     std::vector<std::string> argv = {(kBin / "gridgaze-param").string(), "--team", "1", "--domain",
                                      std::to_string(kDomain)};
     argv.insert(argv.end(), args.begin(), args.end());
-    ChildProcess param("param", argv, (logs_ / "param.log").string());
+    ChildProcess param("param", argv,
+                       (std::filesystem::temp_directory_path() /
+                        ("gridgaze-param-" + std::to_string(getpid()) + ".log"))
+                           .string());
     const std::optional<int> code = param.stop(0, 20s);  // signal 0: just wait for the exit
     return code.value_or(-1);
   }
 
-  static inline fs::path logs_;
-  static inline std::unique_ptr<gdds::Participant> participant_;
-  static inline std::unique_ptr<gdds::Participant> participant2_;
-  static inline std::vector<std::unique_ptr<ChildProcess>> children_;
+  static inline std::unique_ptr<LoopbackTeam> team_;
+  static inline std::unique_ptr<LoopbackTeam> team2_;
 };
 
 TEST_F(TeamOnLoopback, EveryServiceRunsAndReports) {
@@ -236,9 +114,9 @@ TEST_F(TeamOnLoopback, EveryServiceRunsAndReports) {
 }
 
 TEST_F(TeamOnLoopback, EveryRobotsOccupancyMapFindsItsObstacle) {
-  const world::World truthWorld(world::loadScenario(kConfig / "scenarios" / "services-test.yaml"));
-  auto maps = gdds::makeTeamReader<gdds::TopicId::OccupancyMap>(*participant_);
-  gdds::WaitSet waitset(*participant_);
+  const world::World truthWorld(world::loadScenario(team_->scenarioPath()));
+  auto maps = gdds::makeTeamReader<gdds::TopicId::OccupancyMap>(participant());
+  gdds::WaitSet waitset(participant());
   waitset.attach(maps.dataCondition(), 1);
   // The pole in front of each robot, from the scenario (world frame).
   std::map<int, Eigen::Vector2d> poles;
@@ -290,8 +168,8 @@ TEST_F(TeamOnLoopback, ATeammatesShareShowsRobotOneWhatItCannotSee) {
   const std::optional<float> fused = waitForPole3InRobot1(true, 60s);
   ASSERT_TRUE(fused.has_value()) << "pole-3 never showed in robot 1's OccupancyGridMap\n"
                                  << allLogs();
-  auto own = gdds::makeReader<gdds::TopicId::ObstacleMap>(*participant_, {1, 1});
-  gdds::WaitSet waitset(*participant_);
+  auto own = gdds::makeReader<gdds::TopicId::ObstacleMap>(participant(), {1, 1});
+  gdds::WaitSet waitset(participant());
   waitset.attach(own.dataCondition(), 1);
   int seen = 0;
   float ownMax = 0.0F;
@@ -329,8 +207,8 @@ TEST_F(TeamOnLoopback, ATeammatesShareShowsRobotOneWhatItCannotSee) {
 TEST_F(TeamOnLoopback, TwoTeamsOnOneDomainNeverMix) {
   // Team 2's robot 1 maps from its own world: its mapper cycles, sees no teammate (team 1's
   // three robots share on the same domain) and rejects nothing.
-  auto status2 = gdds::makeTeamReader<gdds::TopicId::Status>(*participant2_);
-  gdds::WaitSet waitset(*participant2_);
+  auto status2 = gdds::makeTeamReader<gdds::TopicId::Status>(team2_->participant());
+  gdds::WaitSet waitset(team2_->participant());
   waitset.attach(status2.dataCondition(), 1);
   std::optional<gdds::Sample<gridgaze_ServiceStatus>> mapper2;
   const auto deadline = Clock::now() + 30s;
@@ -355,8 +233,8 @@ TEST_F(TeamOnLoopback, TwoTeamsOnOneDomainNeverMix) {
   EXPECT_GT(extra(**mapper2, "frames_updated"), 30U);
   // Team 1 sees its three robots' shares and nothing of team 2: no share of team 2 reaches a
   // team-1 reader at all (partitions), so none is even dropped by the key check.
-  auto shares1 = gdds::makeTeamReader<gdds::TopicId::TeamShare>(*participant_);
-  gdds::WaitSet waitset1(*participant_);
+  auto shares1 = gdds::makeTeamReader<gdds::TopicId::TeamShare>(participant());
+  gdds::WaitSet waitset1(participant());
   waitset1.attach(shares1.dataCondition(), 1);
   std::set<int> robots;
   const auto deadline1 = Clock::now() + 10s;
@@ -384,9 +262,9 @@ TEST_F(TeamOnLoopback, TwoTeamsOnOneDomainNeverMix) {
 }
 
 TEST_F(TeamOnLoopback, GazeCommandsFlowAndMoveTheHeads) {
-  auto commands = gdds::makeTeamReader<gdds::TopicId::GazeCommand>(*participant_);
-  auto percepts = gdds::makeTeamReader<gdds::TopicId::Percepts>(*participant_);
-  gdds::WaitSet waitset(*participant_);
+  auto commands = gdds::makeTeamReader<gdds::TopicId::GazeCommand>(participant());
+  auto percepts = gdds::makeTeamReader<gdds::TopicId::Percepts>(participant());
+  gdds::WaitSet waitset(participant());
   waitset.attach(commands.dataCondition(), 1);
   waitset.attach(percepts.dataCondition(), 2);
   std::map<int, int> commandCount;
@@ -479,7 +357,7 @@ TEST_F(TeamOnLoopback, AKilledGazeServiceIsReportedAndTheOthersGoOn) {
     }
     return true;
   }));
-  for (auto& c : children_) {
+  for (auto& c : team_->children()) {
     if (c->name() != "gaze2") {
       EXPECT_TRUE(c->running()) << c->name() << " ended\n" << c->log();
     }
@@ -488,10 +366,7 @@ TEST_F(TeamOnLoopback, AKilledGazeServiceIsReportedAndTheOthersGoOn) {
 
 TEST_F(TeamOnLoopback, AKilledTeammatesContributionAgesOutAndReturnsWithIt) {
   ASSERT_TRUE(waitForPole3InRobot1(true, 30s).has_value()) << allLogs();
-  auto index = std::find_if(children_.begin(), children_.end(),
-                            [](const auto& c) { return c->name() == "mapper3"; });
-  ASSERT_NE(index, children_.end());
-  ASSERT_TRUE((*index)->stop(SIGKILL, 5s).has_value());
+  ASSERT_TRUE(child("mapper3").stop(SIGKILL, 5s).has_value());
   const auto killed = Clock::now();
   // Lease (about 1 s), then the share fades over max-teammodel-age (3 s), then the next
   // OccupancyGridMap (2 Hz): gone within 10 s.
@@ -506,8 +381,7 @@ TEST_F(TeamOnLoopback, AKilledTeammatesContributionAgesOutAndReturnsWithIt) {
            extra(*it->second, "teammates_alive") == 1;
   }));
   // Restarted, robot 3 is fused again.
-  *index = std::make_unique<ChildProcess>("mapper3", mapperArgv(3),
-                                          (logs_ / "mapper3-restarted.log").string());
+  team_->start("mapper", 3);
   const auto restarted = Clock::now();
   const std::optional<float> back = waitForPole3InRobot1(true, 30s);
   ASSERT_TRUE(back.has_value()) << "robot 3's share did not come back\n" << allLogs();
@@ -517,14 +391,9 @@ TEST_F(TeamOnLoopback, AKilledTeammatesContributionAgesOutAndReturnsWithIt) {
 }
 
 TEST_F(TeamOnLoopback, EveryProcessExitsZeroOnSigterm) {
-  for (auto& c : children_) {
-    if (c->name() == "gaze2") {
-      continue;  // killed above
-    }
-    const std::optional<int> code = c->stop(SIGTERM, 10s);
-    ASSERT_TRUE(code.has_value()) << c->name() << " did not stop on SIGTERM";
-    EXPECT_EQ(*code, 0) << c->name() << "\n" << c->log();
-  }
+  std::string why;
+  EXPECT_TRUE(team_->stopAll(&why)) << why;  // all but gaze2, killed above
+  EXPECT_TRUE(team2_->stopAll(&why)) << why;
 }
 
 }  // namespace

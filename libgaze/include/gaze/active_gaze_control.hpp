@@ -93,6 +93,10 @@ class ActiveGazeControl {
   // return and takes the best candidate of this frame. The map and candidates are rebuilt
   // every frame regardless, for pictures and for the team.
   const GazeDecision& update(const GazeInput& input);
+  // Forgets everything tied to the clock (the current target and its timers, the inhibition
+  // marks, the fallback rule's and the fixed behaviours' state) and keeps the parameters: for a
+  // time base that restarted (the robot's perception process came back with a new clock).
+  void restartClock();
   const GazeDecision& decision() const { return decision_; }
 
   const EntropyGridMap& entropyMap() const { return map_; }

@@ -30,8 +30,11 @@ std::string_view presetName(QosPreset preset);
 // Writers offer this lease; a killed writer is reported not-alive 0.2-1.0 s later. Readers of
 // services request the same lease, which a writer must not exceed to match (offered <= asked).
 inline constexpr std::chrono::milliseconds kLivelinessLease{1000};
-// History depth of the Commands preset.
-inline constexpr std::int32_t kCommandDepth = 16;
+// History depth of the Commands preset: two seconds of gaze commands at 30 Hz. A reliable
+// KEEP_LAST writer drops its oldest unacknowledged sample when the history is full; with 16 (half
+// a second) one command in 50 was lost for good on a link dropping 30 % of the packets
+// (tests/services/lossy_links_test.cpp), with 64 the repairs always finish first.
+inline constexpr std::int32_t kCommandDepth = 64;
 
 // Owns a dds_qos_t.
 class Qos {
