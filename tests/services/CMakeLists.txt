@@ -8,29 +8,19 @@ target_compile_definitions(services_test_harness PUBLIC
   GRIDGAZE_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
 gridgaze_warnings(services_test_harness)
 
-add_executable(services_team_tests team_on_loopback_test.cpp)
-target_link_libraries(services_team_tests PRIVATE GTest::gtest GTest::gtest_main
-                                                  services_test_harness)
-gridgaze_warnings(services_team_tests)
-add_dependencies(services_team_tests gridgaze_world_service gridgaze_mapper gridgaze_gaze
-                 gridgaze_param)
-add_test(NAME services_team_on_loopback COMMAND services_team_tests)
-set_tests_properties(services_team_on_loopback PROPERTIES TIMEOUT 300 LABELS multiprocess)
+# One program, one ctest test (label multiprocess), built after the services it starts.
+function(gridgaze_services_test test target source)
+  add_executable(${target} ${source})
+  target_link_libraries(${target} PRIVATE GTest::gtest GTest::gtest_main services_test_harness)
+  gridgaze_warnings(${target})
+  add_dependencies(${target} gridgaze_world_service gridgaze_mapper gridgaze_gaze gridgaze_param)
+  add_test(NAME ${test} COMMAND ${target})
+  set_tests_properties(${test} PROPERTIES TIMEOUT 300 LABELS multiprocess)
+endfunction()
 
+# The team of three robots and a second team: maps, gaze, sharing, parameters, a kill, SIGTERM.
+gridgaze_services_test(services_team_on_loopback services_team_tests team_on_loopback_test.cpp)
 # Each kind of service killed and restarted (issue "Reliability and security").
-add_executable(services_faults_tests faults_test.cpp)
-target_link_libraries(services_faults_tests PRIVATE GTest::gtest GTest::gtest_main
-                                                    services_test_harness)
-gridgaze_warnings(services_faults_tests)
-add_dependencies(services_faults_tests gridgaze_world_service gridgaze_mapper gridgaze_gaze)
-add_test(NAME services_faults COMMAND services_faults_tests)
-set_tests_properties(services_faults PROPERTIES TIMEOUT 300 LABELS multiprocess)
-
+gridgaze_services_test(services_faults services_faults_tests faults_test.cpp)
 # The team on links that drop 10 % and 30 % of each process's packets.
-add_executable(services_lossy_tests lossy_links_test.cpp)
-target_link_libraries(services_lossy_tests PRIVATE GTest::gtest GTest::gtest_main
-                                                   services_test_harness)
-gridgaze_warnings(services_lossy_tests)
-add_dependencies(services_lossy_tests gridgaze_world_service gridgaze_mapper gridgaze_gaze)
-add_test(NAME services_lossy_links COMMAND services_lossy_tests)
-set_tests_properties(services_lossy_links PROPERTIES TIMEOUT 300 LABELS multiprocess)
+gridgaze_services_test(services_lossy_links services_lossy_tests lossy_links_test.cpp)
