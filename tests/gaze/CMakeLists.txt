@@ -16,10 +16,11 @@ gridgaze_benchmark(gaze_bench gaze_bench.cpp)
 target_link_libraries(gaze_bench PRIVATE gridgaze::gaze)
 
 # 7.4/7.5 on the simulated world with the mapping pipeline, and the pictures of 6.9-6.11.
-if(TARGET gridgaze::world)
+# The harness is the evaluation's (services/eval, issue 8).
+if(TARGET gridgaze::world AND TARGET gridgaze::eval)
   gridgaze_test(gaze_scenario_tests gaze_scenario_test.cpp)
   target_link_libraries(gaze_scenario_tests PRIVATE gridgaze::gaze gridgaze::gaze_image
-                        gridgaze::world)
+                        gridgaze::world gridgaze::eval)
   target_compile_definitions(gaze_scenario_tests PRIVATE
     GAZE_FIGURE_DIR="${CMAKE_BINARY_DIR}/gaze-figures")
   if(GRIDGAZE_SANITIZE)

@@ -12,11 +12,12 @@ target_link_libraries(mapping_tests PRIVATE gridgaze::grid gridgaze::grid_yaml g
   yaml-cpp)
 target_compile_definitions(mapping_tests PRIVATE GRIDGAZE_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
 
-# Scenario tests need the simulated world (services/world); skipped while it is left out.
-if(TARGET gridgaze::world)
+# Scenario tests need the simulated world (services/world) and the evaluation's experiment
+# runners (services/eval, issue 8); skipped while either is left out.
+if(TARGET gridgaze::world AND TARGET gridgaze::eval)
   gridgaze_test(mapping_scenario_tests scenario_test.cpp)
   target_link_libraries(mapping_scenario_tests PRIVATE gridgaze::grid gridgaze::grid_image
-    gridgaze::world)
+    gridgaze::world gridgaze::eval)
 endif()
 
 gridgaze_benchmark(mapping_bench mapping_bench.cpp)

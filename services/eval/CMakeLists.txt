@@ -1,0 +1,28 @@
+# gridgaze::eval: the measurement code of thesis chapter 7 (issue 8) — experiment runners and
+# metrics on the simulated world, the OctoMap comparison, the report — used by gridgaze-eval and
+# by the scenario tests of tests/mapping and tests/gaze. No DDS.
+add_library(gridgaze_eval
+  src/mapped_robot.cpp
+  src/mapping_experiments.cpp
+  src/coverage.cpp
+  src/team_experiment.cpp
+  src/octomap_comparison.cpp
+  src/plot.cpp
+  src/report.cpp
+  src/evaluation.cpp
+)
+add_library(gridgaze::eval ALIAS gridgaze_eval)
+target_include_directories(gridgaze_eval PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(gridgaze_eval
+  PUBLIC gridgaze::world gridgaze::grid gridgaze::gaze gridgaze::team gridgaze::grid_image
+         gridgaze::opencv
+  PRIVATE ${OCTOMAP_LIBRARIES})
+# OctoMap's headers are not ours: no warnings-as-errors from them.
+target_include_directories(gridgaze_eval SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
+gridgaze_warnings(gridgaze_eval)
+
+# gridgaze-eval: lands in build/bin with every other executable (CMAKE_RUNTIME_OUTPUT_DIRECTORY).
+add_executable(gridgaze_eval_main eval_main.cpp)
+target_link_libraries(gridgaze_eval_main PRIVATE gridgaze::eval)
+set_target_properties(gridgaze_eval_main PROPERTIES OUTPUT_NAME gridgaze-eval)
+gridgaze_warnings(gridgaze_eval_main)

@@ -1,0 +1,27 @@
+// gridgaze-eval's work (issue 8): reruns thesis chapter 7's experiments on the simulated world
+// (7.1 runtime, 7.2 validity, 7.3 accuracy, 7.4 observation coverage, 7.5 inhibition of return),
+// the team against one robot, and OctoMap beside our beam updates, deterministically in one
+// process; writes DIR/report.md, DIR/report.json and PNG figures.
+#pragma once
+
+#include <filesystem>
+#include <ostream>
+#include <string>
+
+#include "eval/report.hpp"
+
+namespace eval {
+
+struct EvaluationOptions {
+  std::filesystem::path out;  // created when missing
+  bool quick = false;         // shorter runs (CI)
+  int seeds = 0;              // seeds per experiment; 0: 1 when quick, else 5
+  std::filesystem::path scenarioDir = GRIDGAZE_SCENARIO_DIR;
+  std::ostream* progress = nullptr;  // one line per run; null: silent
+  std::string commandLine;           // written into the report
+};
+
+// Runs everything, writes the files and returns the report (the CI test reads it).
+Report evaluate(const EvaluationOptions& options);
+
+}  // namespace eval

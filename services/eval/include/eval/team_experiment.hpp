@@ -1,0 +1,52 @@
+// One robot against a team sharing maps (thesis 8.1, beyond chapter 7): the perceiving robots of
+// team 1 in a played scene each run the mapping pipeline and active gaze, and share their
+// ObstacleGridMap at the rate the bandwidth budget allows (down-sampled, quantised, zstd);
+// each fuses the others' shares into its DynamicMapObjectList. Sampled every 500 ms: what each
+// robot's own map knows (one robot alone) against what its fused OccupancyGridMap knows and what
+// the team observed together, the accuracy of both against the truth, and the bytes sent.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "eval/coverage.hpp"
+#include "gaze/gaze_parameters.hpp"
+#include "world/scenario.hpp"
+
+namespace eval {
+
+struct TeamOptions {
+  double duration = 60.0;       // s
+  double sampleInterval = 0.5;  // s
+  std::uint64_t seed = 0;       // 0: the scenario's
+  bool share = true;            // false: nobody sends (every robot alone)
+  gaze::GazeParameters gaze;
+};
+
+// Per robot, means over the samples.
+struct TeamRobotResult {
+  int team = 1;
+  int id = 1;
+  Coverage own;                 // own ObstacleGridMap (7.4's measures) and ball validity
+  double ownAccuracy = 0.0;     // of the own ObstacleGridMap's known field cells
+  double fusedObserved = 0.0;   // field cells the fused OccupancyGridMap knows
+  double fusedAccuracy = 0.0;   // of the fused OccupancyGridMap's known field cells
+  double bytesPerSecond = 0.0;  // sent, over the whole run
+  int sharesSent = 0;
+  int sharesFused = 0;  // shares of teammates this robot fused
+};
+
+struct TeamResult {
+  std::vector<TeamRobotResult> robots;
+  // Field cells at least one robot's own ObstacleGridMap has observed (mean over samples).
+  double unionObserved = 0.0;
+  int samples = 0;
+};
+
+// Accuracy (ownAccuracy, fusedAccuracy): a known field cell (p > 0.55 or p < 0.45) is right when
+// an occupied cell lies within 0.1 m of an obstacle footprint of the truth (the Gaussians of
+// 6.1.6 spread by about that), and a free cell's area is touched by no footprint; the share of
+// known field cells that are right (1 when none is known).
+TeamResult runTeam(const world::Scenario& scenario, const TeamOptions& options);
+
+}  // namespace eval

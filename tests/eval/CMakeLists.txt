@@ -1,0 +1,18 @@
+# Issue 8: CI runs the quick evaluation (gridgaze::eval::evaluate, what `gridgaze-eval --quick`
+# runs) once and fails when a headline result regresses past the bound written next to it in
+# eval_quick_test.cpp. One ctest entry (not one per TEST): the evaluation runs once per process.
+if(TARGET gridgaze::eval)
+  add_executable(eval_quick_test eval_quick_test.cpp)
+  target_link_libraries(eval_quick_test PRIVATE gridgaze::eval GTest::gtest GTest::gtest_main)
+  target_compile_definitions(eval_quick_test PRIVATE
+    EVAL_QUICK_OUT="${CMAKE_CURRENT_BINARY_DIR}/eval-quick")
+  gridgaze_warnings(eval_quick_test)
+  add_test(NAME eval_quick COMMAND eval_quick_test)
+  # About 5 s in Release on one core; sanitizer builds run about ten times slower.
+  if(GRIDGAZE_SANITIZE)
+    set(eval_timeout 180)
+  else()
+    set(eval_timeout 90)
+  endif()
+  set_tests_properties(eval_quick PROPERTIES LABELS "eval;unit" TIMEOUT ${eval_timeout})
+endif()

@@ -1,0 +1,151 @@
+// CI's check of the evaluation (issue 8): runs the quick evaluation once — what
+// `gridgaze-eval --quick` runs — and fails when a headline result regresses past the bound
+// written next to it. The bounds leave margin for the float differences between compilers and
+// sanitizer builds (the world's percepts differ in the last bits, and a run of 30 s then goes
+// its own way); each is tight enough that the regression it names trips it. Speed is reported in
+// the report, never asserted here.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "eval/evaluation.hpp"
+#include "eval/thesis_values.hpp"
+
+namespace {
+
+const eval::Report& quickReport() {
+  static const eval::Report report = [] {
+    eval::EvaluationOptions o;
+    o.out = EVAL_QUICK_OUT;
+    o.quick = true;
+    o.commandLine = "eval_quick_test (gridgaze-eval --quick)";
+    return eval::evaluate(o);
+  }();
+  return report;
+}
+
+// The mean of a metric; fails the test when the report lacks it.
+double value(const std::string& key) {
+  const eval::Metric* m = quickReport().find(key);
+  EXPECT_NE(m, nullptr) << key;
+  if (m == nullptr || m->values.empty()) {
+    ADD_FAILURE() << key << " has no values";
+    return 0.0;
+  }
+  return m->summary().mean;
+}
+
+TEST(EvalQuick, WritesTheReportWithEveryMetricAndTarget) {
+  const eval::Report& r = quickReport();
+  const std::filesystem::path out = EVAL_QUICK_OUT;
+  for (const char* file :
+       {"report.md", "report.json", "figure-7.1-runtime.png", "figure-7.2-validity.png",
+        "figure-7.5-trajectories.png", "table-7.4-experiment-1.png"}) {
+    EXPECT_TRUE(std::filesystem::exists(out / file)) << file;
+    EXPECT_GT(std::filesystem::file_size(out / file), 100U) << file;
+  }
+  std::ifstream in(out / "report.json");
+  std::stringstream json;
+  json << in.rdbuf();
+  std::ifstream mdIn(out / "report.md");
+  std::stringstream md;
+  md << mdIn.rdbuf();
+  EXPECT_GT(r.metrics().size(), 100U);
+  for (const eval::Metric& m : r.metrics()) {
+    EXPECT_FALSE(m.values.empty()) << m.key;
+    EXPECT_FALSE(m.definition.empty()) << m.key;
+    EXPECT_NE(json.str().find("\"" + m.key + "\""), std::string::npos) << m.key;
+    EXPECT_NE(md.str().find("`" + m.key + "`"), std::string::npos) << m.key;  // defined there
+  }
+  EXPECT_EQ(r.targets().size(), 14U);
+  EXPECT_NE(json.str().find("\"targets\""), std::string::npos);
+}
+
+// 7.2: the grid shows no phantom obstacles, and the experiment is one where it could: false
+// percepts came in and the sector model, without a filter, shows them.
+TEST(EvalQuick, Validity72NoPhantomsInTheGrid) {
+  EXPECT_EQ(value("validity.grid.max_phantom_cells"), 0.0);
+  EXPECT_GE(value("validity.objects_mapped"), 3.0);  // of 4; one of five seeds maps 3
+  EXPECT_GT(value("validity.outliers_injected"), 20.0);
+  EXPECT_GE(value("validity.sector.max_phantoms"), 1.0);
+}
+
+// 7.3: occupied-state σ about the truth (quick run: 43.5 / 47.1 / 29.3 mm; seeds 1-5 reach 49.6
+// / 76.1 / 55.8 mm) within a margin of that, within the camera model's bound, and below the
+// sector model's where its representatives are off the pole (88 / 199 mm and more).
+TEST(EvalQuick, Accuracy73OccupiedSigma) {
+  EXPECT_LT(value("accuracy.exp1.occupied.sigma_truth_mm"), 65.0);
+  EXPECT_LT(value("accuracy.exp2.occupied.sigma_truth_mm"), 95.0);
+  EXPECT_LT(value("accuracy.exp3.occupied.sigma_truth_mm"), 75.0);
+  // Far below the thesis' 192.55 mm of experiment 3 (its timestamp problem, 7.3).
+  EXPECT_LT(value("accuracy.exp3.occupied.sigma_truth_mm"), eval::thesis::kTable75Occupied[2]);
+  for (const char* k : {"1", "2", "3"}) {
+    const std::string p = std::string("accuracy.exp") + k + ".";
+    EXPECT_LT(value(p + "occupied.sigma_truth_mm"), value(p + "occupied.bound_mm")) << k;
+    EXPECT_GT(value(p + "occupied.samples"), 40.0) << k;
+  }
+  EXPECT_LT(value("accuracy.exp1.occupied.sigma_truth_mm"),
+            value("accuracy.exp1.sector.sigma_truth_mm") - 20.0);
+  EXPECT_LT(value("accuracy.exp2.occupied.sigma_truth_mm"),
+            value("accuracy.exp2.sector.sigma_truth_mm") - 50.0);
+}
+
+// 7.4, table 7.6 (quick run: active 81.6 / 62.9 / 98.2 %; seeds 1-5: front 97.4-99.2 %): active
+// gaze observes the front at least 95 % (the thesis' 99.64 is the report's target; this bound
+// leaves a run's spread), better than the sweep and ball tracking, and sees more of the field
+// than ball tracking.
+TEST(EvalQuick, Coverage74Experiment1) {
+  const double front = value("coverage.exp1.active.front_observed");
+  EXPECT_GT(front, 95.0);
+  EXPECT_GT(front, value("coverage.exp1.localization.front_observed") + 3.0);
+  EXPECT_GT(front, value("coverage.exp1.ball_tracking.front_observed") + 8.0);
+  EXPECT_GT(value("coverage.exp1.active.field_observed"),
+            value("coverage.exp1.ball_tracking.field_observed") + 15.0);
+  EXPECT_GT(value("coverage.exp1.active.ball_validity"), 70.0);
+  EXPECT_GT(value("coverage.exp1.ball_tracking.ball_validity"), 85.0);
+}
+
+// Table 7.7 (quick run: active 77.6 / 67.0 / 99.8 %, look at ball 99.9 / 33.4 / 44.8 %).
+TEST(EvalQuick, Coverage74Experiment2) {
+  EXPECT_GT(value("coverage.exp2.active.front_observed"), 97.0);
+  EXPECT_GT(value("coverage.exp2.active.front_observed"),
+            value("coverage.exp2.look_at_ball.front_observed") + 30.0);
+  EXPECT_GT(value("coverage.exp2.active.field_observed"),
+            value("coverage.exp2.look_at_ball.field_observed") + 20.0);
+  EXPECT_GT(value("coverage.exp2.active.ball_validity"), 65.0);
+  EXPECT_GT(value("coverage.exp2.look_at_ball.ball_validity"), 95.0);
+}
+
+// 7.5 (quick run: staring 0.21 with FOVE, 0.30 without, the sweep 0.26; seeds 1-5: with FOVE
+// at most 0.27, always below without).
+TEST(EvalQuick, InhibitionOfReturn75) {
+  EXPECT_LT(value("ior.fove.staring"), 0.33);
+  EXPECT_LT(value("ior.fove.staring"), value("ior.no_fove.staring"));
+  EXPECT_GT(value("ior.fove.pan_entropy"), value("ior.no_fove.pan_entropy"));
+}
+
+// Team (quick run: union 75.7 %, one robot 48.1 %, accuracy 96.3 %, 500 B/s per robot; seeds 1-5:
+// union at least 69.9 %, one robot at most 49.1 %): sharing
+// lets every robot know much more of the field than it saw itself, without making its map
+// wrong, within the bandwidth budget.
+TEST(EvalQuick, TeamSharing) {
+  EXPECT_GT(value("team.fused.min_field_observed"), value("team.solo.field_observed") + 15.0);
+  EXPECT_GT(value("team.union.field_observed"), 60.0);
+  EXPECT_GT(value("team.fused.accuracy"), 90.0);
+  EXPECT_GT(value("team.fused.accuracy"), value("team.solo.accuracy") - 3.0);
+  EXPECT_GT(value("team.bytes_per_s"), 100.0);
+  EXPECT_LT(value("team.bytes_per_s"), 1250.0);  // team-bandwidth-budget
+}
+
+// 7.1 and OctoMap: the runs happened (times are reported, not asserted).
+TEST(EvalQuick, RuntimeAndOctomapWereMeasured) {
+  EXPECT_GT(value("runtime.lut.total.mean_ms"), 0.0);
+  EXPECT_GT(value("runtime.exact.total.mean_ms"), 0.0);
+  EXPECT_GT(value("octomap.rays"), 1000.0);
+  EXPECT_GT(value("octomap.ratio"), 0.0);
+}
+
+}  // namespace
