@@ -82,10 +82,13 @@ body-min-pan: 1.2
 body-min-tilt: 0.75
 # Default 0.06 rad (3.4 deg): the head has reached a target within this in pan and in tilt.
 target-reached-angle: 0.06
-# Default 100 ms: a reached target is looked at for 3 images before the next is chosen; with the
-# head's travel that gives about three targets a second (the thesis: about two, 7.1). 250 ms
-# loses 5 % ball validity and 2 % field coverage on the 7.4 experiments.
-target-dwell-time: 100
+# Default 0 ms: the frame whose head angles show the target reached has its image in the map
+# already, so the next target is chosen at once. On the 7.4 experiments (gridgaze-eval-sweep,
+# 5 seeds each) 0 ms against 100 ms raises ball validity 86.5 -> 90.7 % (experiment 1) and
+# 78.4 -> 80.8 % (experiment 2) on every seed, the front 99.0 -> 99.4 % and experiment 2's field
+# 68.3 -> 70.0 %, experiment 1's field stays within its spread (64.4 -> 64.1 %); 33 ms lies
+# between; 250 ms loses 5 % ball validity and 2 % field coverage.
+target-dwell-time: 0
 # Default 1500 ms: a target not reached by then is given up.
 target-timeout: 1500
 # Default 0.3 / 0.5: below 0.3 look_around runs until the reliability is back above 0.5.

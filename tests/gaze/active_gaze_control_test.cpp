@@ -89,7 +89,10 @@ TEST(ActiveGazeControl, CandidatesAreRankedByFove) {
 
 TEST(ActiveGazeControl, TargetIsKeptUntilReachedAndDwelt) {
   const grid::ObstacleGridMap map = test::realisticMap();
-  ActiveGazeControl control(map, kCamera);
+  // A dwell of 0.1 s (the default is 0: the next target the frame the head arrives).
+  GazeParameters dwell;
+  dwell.targetDwellTime = 0.1;
+  ActiveGazeControl control(map, kCamera, dwell);
   const GazeParameters& p = control.parameters();
   GazeInput in = inputFor(map);
   const GazeDecision& first = control.update(in);
@@ -122,12 +125,33 @@ TEST(ActiveGazeControl, TargetIsKeptUntilReachedAndDwelt) {
   EXPECT_TRUE(control.update(in).newTarget);
 }
 
+TEST(ActiveGazeControl, WithoutDwellTheNextTargetComesTheFrameTheHeadArrives) {
+  const grid::ObstacleGridMap map = test::realisticMap();
+  ActiveGazeControl control(map, kCamera);
+  const GazeParameters& p = control.parameters();
+  ASSERT_DOUBLE_EQ(p.targetDwellTime, 0.0);
+  GazeInput in = inputFor(map);
+  const GazeDecision& first = control.update(in);
+  ASSERT_TRUE(first.newTarget);
+  const grid::PanTilt angles = first.target.angles;
+  in.time = 0.5;
+  EXPECT_FALSE(control.update(in).newTarget);  // not reached yet
+  in.head.pan = angles.pan + 0.5 * p.targetReachedAngle;
+  in.head.tilt = angles.tilt - 0.5 * p.targetReachedAngle;
+  in.time = 0.6;
+  EXPECT_TRUE(control.update(in).newTarget);
+  EXPECT_EQ(control.decision().targetCount, 2U);
+}
+
 TEST(ActiveGazeControl, ARestartedClockChoosesAFreshTargetAtOnce) {
   // A target chosen at t = 100 s, not reached: without restartClock a clock that restarts at 0
   // would keep it until 100 + target-timeout; after restartClock the first frame chooses anew
-  // and the inhibition marks of the old time base are gone.
+  // and the inhibition marks of the old time base are gone. With a dwell of 0.1 s, so that the
+  // reached target is kept for a frame.
   const grid::ObstacleGridMap map = test::realisticMap();
-  ActiveGazeControl control(map, kCamera);
+  GazeParameters dwell;
+  dwell.targetDwellTime = 0.1;
+  ActiveGazeControl control(map, kCamera, dwell);
   GazeInput in = inputFor(map, 100.0);
   ASSERT_TRUE(control.update(in).newTarget);
   in.head.pan = control.decision().target.angles.pan;

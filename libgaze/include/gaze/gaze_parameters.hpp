@@ -69,8 +69,11 @@ struct GazeParameters {
   double bodyMinTilt = 0.75;  // body-min-tilt, rad: tilt from which it fills the image
   // Target switching (6.3.4: "after finishing the last movement").
   double targetReachedAngle = 0.06;  // target-reached-angle, rad, in pan and in tilt
-  double targetDwellTime = 0.1;      // target-dwell-time, s at the target before the next
-  double targetTimeout = 1.5;        // target-timeout, s: give up a target not reached
+  // target-dwell-time, s at the target before the next. 0: the frame whose head angles show
+  // the target reached has its image in the map already, so the next target is chosen at once
+  // (config/gaze.yaml gives the measured reason).
+  double targetDwellTime = 0.0;
+  double targetTimeout = 1.5;  // target-timeout, s: give up a target not reached
   // Fallback rule (6.3.1), with hysteresis so that behaviours do not flicker.
   double localizationLostReliability = 0.3;       // localization-lost-reliability
   double localizationRecoveredReliability = 0.5;  // localization-recovered-reliability

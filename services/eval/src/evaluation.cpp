@@ -204,8 +204,14 @@ Report evaluate(const EvaluationOptions& options) {
                 "Rays per second of our beam drawing (GridMapDrawingBeam, MergeCount, UpdateIndex) "
                 "into a fresh 5 cm ObstacleGridMap, fastest of seven passes.");
   report.define("octomap.octomap_rays_per_s", "rays/s",
-                "Rays per second of OctoMap (OcTree at 5 cm, computeRayKeys + updateNode free, end "
-                "voxel occupied for obstacle rays) on the same rays, fastest of seven passes.");
+                "Rays per second of OctoMap (OcTree at 5 cm, OctoMap's default sensor model) on "
+                "the same rays, fastest of seven passes of the faster of its two ways: frame by "
+                "frame as insertPointCloud (KeySets, each voxel once a frame, lazy_eval, one "
+                "updateInnerOccupancy) or ray by ray as insertRay.");
+  report.define("octomap.octomap_per_ray_rays_per_s", "rays/s",
+                "Rays per second of OctoMap ray by ray as insertRay does it (computeRayKeys + "
+                "updateNode free, end voxel occupied for obstacle rays, inner nodes updated each "
+                "time), fastest of seven passes.");
   report.define("octomap.ratio", "",
                 "Our rays per second over OctoMap's on the same rays in the same run.");
   std::vector<FrameTiming> figure71;
@@ -257,6 +263,7 @@ Report evaluate(const EvaluationOptions& options) {
     report.record("octomap.rays", static_cast<double>(oc.rays));
     report.record("octomap.grid_rays_per_s", oc.gridRaysPerSecond);
     report.record("octomap.octomap_rays_per_s", oc.octomapRaysPerSecond);
+    report.record("octomap.octomap_per_ray_rays_per_s", oc.octomapPerRayRaysPerSecond);
     report.record("octomap.ratio", oc.ratio);
     progress.done("OctoMap beside our beams, seed " + std::to_string(seed) + ": " +
                   std::to_string(oc.rays) + " rays, ratio " + format(oc.ratio, 1));
@@ -550,6 +557,10 @@ Report evaluate(const EvaluationOptions& options) {
   report.define("team.min_front_observed", "%",
                 "The lowest per-robot mean share of the robot's front (1 m, ±60°) its own map has "
                 "observed.");
+  report.define("team.union.reachable", "%",
+                "Mean over the 500 ms samples of the share of field cells within max(max-beam-"
+                "length, max-obstacle-distance) of at least one team robot's true position: the "
+                "most team.union.field_observed could be.");
   report.define("team.bytes_per_s", "B/s",
                 "Mean over the robots of the share bytes each sent per second (XCDR1 wire size).");
   for (const std::uint64_t seed : runtimeSeeds) {
@@ -575,7 +586,17 @@ Report evaluate(const EvaluationOptions& options) {
       report.define(
           p + "fused_field_observed", "%",
           "Mean share of the field team robot " + std::to_string(r.id) + "'s fused map knows.");
+      report.define(p + "ball_in_reach", "%",
+                    "Share of samples in which the true ball lay within team robot " +
+                        std::to_string(r.id) +
+                        "'s camera reach (nearer than the camera's maximum distance, bearing "
+                        "within the pan limit plus half the opening angle; occlusion not "
+                        "counted).");
+      report.define(p + "ball_distance", "m",
+                    "Mean distance from team robot " + std::to_string(r.id) + " to the ball.");
       report.record(p + "ball_validity", 100.0 * r.own.ballValidity);
+      report.record(p + "ball_in_reach", 100.0 * r.ballInReach);
+      report.record(p + "ball_distance", r.ballDistance);
       report.record(p + "front_observed", 100.0 * r.own.frontObserved);
       report.record(p + "fused_field_observed", 100.0 * r.fusedObserved);
       soloField += r.own.fieldObserved / static_cast<double>(t.robots.size());
@@ -590,6 +611,7 @@ Report evaluate(const EvaluationOptions& options) {
     report.record("team.solo.field_observed", 100.0 * soloField);
     report.record("team.solo.accuracy", 100.0 * soloAccuracy);
     report.record("team.union.field_observed", 100.0 * t.unionObserved);
+    report.record("team.union.reachable", 100.0 * t.unionReachable);
     report.record("team.fused.field_observed", 100.0 * fusedField);
     report.record("team.fused.min_field_observed", 100.0 * fusedMin);
     report.record("team.fused.accuracy", 100.0 * fusedAccuracy);
@@ -730,7 +752,11 @@ Report evaluate(const EvaluationOptions& options) {
      << cell(report, "octomap.ratio", 1) << " | ≥ 10 |\n\n"
      << "The same percept rays (the beams the sensor model drew in the 7.1 run with the look-up "
         "table), frame by frame, into a fresh map per pass at 5 cm: ours a 2D ObstacleGridMap, "
-        "OctoMap a 3D OcTree with the rays in its first voxel layer. OctoMap does more per ray "
+        "OctoMap a 3D OcTree with the rays in its first voxel layer, the faster of its two ways "
+        "(frame by frame as insertPointCloud: each voxel once a frame, lazy inner nodes; ray by "
+        "ray as insertRay: "
+     << cell(report, "octomap.octomap_per_ray_rays_per_s", 0)
+     << " rays/s). OctoMap does more per ray "
         "(an octree of depth 16, log-odds with clamping and pruning); that is the price of "
         "its generality, and the reason a 2D grid suits a humanoid's ground plane.\n\n";
 
@@ -833,9 +859,11 @@ Report evaluate(const EvaluationOptions& options) {
 
   md << "## Team: one robot against three sharing maps\n\n"
      << "team.yaml: goalie, striker and defender of team 1 against three scripted opponents, each "
-        "with active gaze (on its own map: libgaze has no team-coverage input yet), sharing its "
-        "ObstacleGridMap at the rate its 1250 B/s budget allows and fusing the others' (8.1), in "
-        "one process without DDS.\n\n"
+        "with active gaze, sharing its ObstacleGridMap at the rate its 1250 B/s budget allows "
+        "and fusing the others' (8.1), in one process without DDS, as the services run it: "
+        "teammates' poses become teammate objects of the gaze's DynamicMapObjectList, and their "
+        "grids the team coverage (team-coverage-weight 0.5, recomputed with each share and "
+        "every 100 ms) that lowers the entropy of cells they observe.\n\n"
      << "| measure | one robot (own map) | team (fused / union) |\n| --- | --- | --- |\n"
      << "| field observed [%] | " << cell(report, "team.solo.field_observed", 1) << " | "
      << cell(report, "team.fused.field_observed", 1) << " / "
@@ -843,17 +871,31 @@ Report evaluate(const EvaluationOptions& options) {
      << "| accuracy of known field cells [%] | " << cell(report, "team.solo.accuracy", 1) << " | "
      << cell(report, "team.fused.accuracy", 1) << " |\n"
      << "| bytes sent per robot [B/s] | 0 | " << cell(report, "team.bytes_per_s", 0) << " |\n\n"
-     << "| robot | ball validity [%] | front observed [%] | fused field [%] |\n| --- | --- | --- "
-        "| --- |\n";
+     << "The field cells within reach of some robot (max-beam-length 3 m, max-obstacle-distance "
+        "3.5 m) bound the union: "
+     << cell(report, "team.union.reachable", 1)
+     << " %. Team 1 keeps to its own half (goalie, defender's region x ≤ −0.3 m), so the far "
+        "corners of the opponents' half lie beyond every robot's reach and the 95 % target "
+        "cannot be met in this scene without a longer beam.\n\n"
+     << "| robot | role | ball validity [%] | ball in reach [%] | distance to ball [m] | front "
+        "observed [%] | fused field [%] |\n| --- | --- | --- | --- | --- | --- | --- |\n";
   for (int id = 1; id <= 3; ++id) {
     const std::string p = "team.robot" + std::to_string(id) + ".";
     if (report.find(p + "ball_validity") != nullptr) {
-      md << "| " << id << " | " << cell(report, p + "ball_validity", 1) << " | "
-         << cell(report, p + "front_observed", 1) << " | "
-         << cell(report, p + "fused_field_observed", 1) << " |\n";
+      static const char* const kRoles[] = {"goalie", "striker", "defender (random walk)"};
+      md << "| " << id << " | " << kRoles[id - 1] << " | " << cell(report, p + "ball_validity", 1)
+         << " | " << cell(report, p + "ball_in_reach", 1) << " | "
+         << cell(report, p + "ball_distance", 2) << " | " << cell(report, p + "front_observed", 1)
+         << " | " << cell(report, p + "fused_field_observed", 1) << " |\n";
     }
   }
 
+  md << "\nBall validity can only be as high as the ball is within a robot's reach: the goalie "
+        "stays in its goal, about 3 m from a ball played around the centre, and the defender "
+        "walks at random with the ball behind or beyond 4.5 m for much of the time, so the "
+        "per-robot 90 % target asks of them what their camera cannot give. Only the striker "
+        "(robot 2) has the ball within reach nearly always; its validity is what its gaze makes "
+        "of the trade-off between ball and map (7.4).\n";
   md << "\n## Where we fall short\n\n";
   if (missed == 0) {
     md << "Nowhere: every target is met.\n";

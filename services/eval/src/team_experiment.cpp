@@ -1,11 +1,16 @@
 #include "eval/team_experiment.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
 #include <memory>
+#include <numbers>
+#include <optional>
 
 #include "grid/obstacle_map_modeling.hpp"
 #include "team/bandwidth.hpp"
 #include "team/share_codec.hpp"
+#include "team/team_coverage.hpp"
 #include "team/team_fusion.hpp"
 #include "team/team_parameters.hpp"
 
@@ -58,6 +63,8 @@ TeamResult runTeam(const world::Scenario& scenario, const TeamOptions& options) 
     std::unique_ptr<gaze::ActiveGazeControl> control;
     std::unique_ptr<team::TeamFusion> fusion;
     std::unique_ptr<team::BandwidthController> bandwidth;
+    std::unique_ptr<team::TeamCoverage> coverage;
+    std::optional<double> coverageTime;  // when the coverage was last computed
     std::unique_ptr<team::ShareEncoder> encoder = std::make_unique<team::ShareEncoder>();
     std::size_t bytes = 0;
     TeamRobotResult result;
@@ -81,6 +88,8 @@ TeamResult runTeam(const world::Scenario& scenario, const TeamOptions& options) 
         m.mapping->obstacleMap());
     m.bandwidth = std::make_unique<team::BandwidthController>(
         team::BandwidthSettings::from(parameters), m.mapping->obstacleMap());
+    m.coverage = std::make_unique<team::TeamCoverage>(
+        m.mapping->obstacleMap(), options.teamAware ? parameters.teamCoverageWeight : 0.0);
     m.result.team = info.team;
     m.result.id = info.id;
   }
@@ -108,6 +117,17 @@ TeamResult runTeam(const world::Scenario& scenario, const TeamOptions& options) 
       in.robot = f.state;
       in.ball = f.ballModel;
       in.head = f.camera.head;
+      // As services/gaze does: the factors follow the shares' age, so they are recomputed with
+      // each new share and every 100 ms, and given to the gaze once a teammate is known.
+      if (options.teamAware) {
+        if (!m.coverageTime || now - *m.coverageTime >= 0.1) {
+          m.coverage->update(*m.fusion, now);
+          m.coverageTime = now;
+        }
+        if (!m.fusion->teammates().empty()) {
+          in.teamCoverage = m.coverage->factors();
+        }
+      }
       w.setGazeCommand(m.index, toWorld(m.control->update(in).target.command));
     }
     // Shares go out at the rate each robot's budget allows and arrive in the same frame (one
@@ -134,6 +154,7 @@ TeamResult runTeam(const world::Scenario& scenario, const TeamOptions& options) 
           if (&receiver != &sender &&
               receiver.fusion->receive(share, now, receiver.mapping->dynamicObjects()).ok()) {
             ++receiver.result.sharesFused;
+            receiver.coverageTime.reset();  // new grid: recomputed at the next decision
           }
         }
       }
@@ -149,6 +170,13 @@ TeamResult runTeam(const world::Scenario& scenario, const TeamOptions& options) 
     const world::TruthGrid truth = w.truthGrid(geometry.resolution(), truthOptions);
     int fieldCells = 0;
     int unionSeen = 0;
+    int reachable = 0;
+    std::vector<Eigen::Vector2d> positions;
+    for (const Member& m : members) {
+      positions.push_back(w.frame(m.index).truth.pose.position());
+    }
+    const grid::MappingParameters& mapping = members.front().mapping->parameters();
+    const double mapReach = std::max(mapping.maxBeamLength, mapping.maxObstacleDistance);
     for (int y = 0; y < geometry.sizeY(); ++y) {
       for (int x = 0; x < geometry.sizeX(); ++x) {
         if (!w.field().insideField(geometry.cellCentreToWorld({x, y}))) {
@@ -160,14 +188,31 @@ TeamResult runTeam(const world::Scenario& scenario, const TeamOptions& options) 
           seen = seen || observedCell(m.mapping->obstacleMap().cell(x, y).getValue());
         }
         unionSeen += seen ? 1 : 0;
+        const Eigen::Vector2d c = geometry.cellCentreToWorld({x, y});
+        reachable +=
+            std::any_of(positions.begin(), positions.end(),
+                        [&](const Eigen::Vector2d& p) { return (c - p).norm() <= mapReach; })
+                ? 1
+                : 0;
       }
     }
     result.unionObserved += fieldCells > 0 ? static_cast<double>(unionSeen) / fieldCells : 0.0;
+    result.unionReachable += fieldCells > 0 ? static_cast<double>(reachable) / fieldCells : 0.0;
     for (Member& m : members) {
       const world::RobotFrame& f = w.frame(m.index);
       const int self = w.robot(m.index).object;
       const Coverage c = observed(m.mapping->obstacleMap(), w.field(), f.truth.pose);
       m.result.own.ballValidity += f.ballModel.validity;
+      {
+        const grid::CameraParameters& cam = w.camera().parameters();
+        const Eigen::Vector2d toBall = w.ball().position - f.truth.pose.position();
+        const double bearing = std::remainder(
+            std::atan2(toBall.y(), toBall.x()) - f.truth.pose.theta, 2.0 * std::numbers::pi);
+        const double reach = std::max(cam.maxPan, -cam.minPan) + 0.5 * cam.horizontalOpeningAngle;
+        m.result.ballInReach +=
+            toBall.norm() <= cam.maxDistance && std::abs(bearing) <= reach ? 1.0 : 0.0;
+        m.result.ballDistance += toBall.norm();
+      }
       m.result.own.fieldObserved += c.fieldObserved;
       m.result.own.frontObserved += c.frontObserved;
       m.result.ownAccuracy += mapAccuracy(m.mapping->obstacleMap(), w, truth, self);
@@ -188,6 +233,7 @@ TeamResult runTeam(const world::Scenario& scenario, const TeamOptions& options) 
   }
   const double n = result.samples > 0 ? result.samples : 1.0;
   result.unionObserved /= n;
+  result.unionReachable /= n;
   for (Member& m : members) {
     TeamRobotResult r = m.result;
     r.own.ballValidity /= n;
@@ -195,6 +241,8 @@ TeamResult runTeam(const world::Scenario& scenario, const TeamOptions& options) 
     r.own.frontObserved /= n;
     r.ownAccuracy /= n;
     r.fusedObserved /= n;
+    r.ballInReach /= n;
+    r.ballDistance /= n;
     r.fusedAccuracy /= n;
     r.bytesPerSecond = w.time() > 0.0 ? static_cast<double>(m.bytes) / w.time() : 0.0;
     result.robots.push_back(r);

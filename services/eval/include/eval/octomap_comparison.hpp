@@ -24,10 +24,12 @@ struct RayFrame {
 };
 
 struct OctomapComparison {
-  long long rays = 0;           // rays inserted per pass
-  int passes = 0;               // each implementation ran this many times, interleaved
-  double gridSeconds = 0.0;     // fastest pass of our beams
-  double octomapSeconds = 0.0;  // fastest pass of OctoMap
+  long long rays = 0;                 // rays inserted per pass
+  int passes = 0;                     // each implementation ran this many times, interleaved
+  double gridSeconds = 0.0;           // fastest pass of our beams
+  double octomapSeconds = 0.0;        // fastest pass of OctoMap, the faster of its two ways
+  double octomapPerRaySeconds = 0.0;  // fastest pass of OctoMap ray by ray (insertRay)
+  double octomapPerRayRaysPerSecond = 0.0;
   double gridRaysPerSecond = 0.0;
   double octomapRaysPerSecond = 0.0;
   double ratio = 0.0;  // gridRaysPerSecond / octomapRaysPerSecond
@@ -39,8 +41,10 @@ struct OctomapComparison {
 // - ours: an ObstacleGridMap of `geometry`, a beam per ray with the sensor model's settings
 //   (MergeCount, one count, 6.9's distance weight, UpdateIndex per frame);
 // - OctoMap: an OcTree at the same resolution, the rays at the height of the first voxel layer's
-//   centre; per ray its key ray (computeRayKeys) updated free and, for obstacles, the end voxel
-//   occupied (what OcTree::insertRay does), with OctoMap's default sensor model.
+//   centre, with OctoMap's default sensor model, in two ways, of which the faster counts:
+//   frame by frame as insertPointCloud does (the frame's keys in KeySets, each voxel updated once
+//   per frame, occupied over free, lazy_eval and one updateInnerOccupancy at the end), and ray by
+//   ray as insertRay does (computeRayKeys updated free, the end voxel occupied for obstacles).
 // The fastest of `passes` interleaved passes counts for each, so that a busy machine disturbs
 // both alike.
 OctomapComparison compareWithOctomap(const std::vector<RayFrame>& frames,

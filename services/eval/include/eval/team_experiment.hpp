@@ -20,6 +20,10 @@ struct TeamOptions {
   double sampleInterval = 0.5;  // s
   std::uint64_t seed = 0;       // 0: the scenario's
   bool share = true;            // false: nobody sends (every robot alone)
+  // Team-aware gaze as services/gaze runs it: the teammates' shares lower the entropy of the
+  // cells they observe (team::TeamCoverage, team-coverage-weight). false: each robot's gaze
+  // works from its own map and the teammates' poses only.
+  bool teamAware = true;
   gaze::GazeParameters gaze;
 };
 
@@ -34,12 +38,22 @@ struct TeamRobotResult {
   double bytesPerSecond = 0.0;  // sent, over the whole run
   int sharesSent = 0;
   int sharesFused = 0;  // shares of teammates this robot fused
+  // Why a robot's ball validity is what it is: the share of samples in which the true ball lay
+  // within its camera's reach (closer than the camera's maximum distance and at a bearing from
+  // its true heading within the neck's pan limit plus half the horizontal opening angle), and
+  // the mean distance to the ball (m). Occlusion by other robots is not counted.
+  double ballInReach = 0.0;
+  double ballDistance = 0.0;
 };
 
 struct TeamResult {
   std::vector<TeamRobotResult> robots;
   // Field cells at least one robot's own ObstacleGridMap has observed (mean over samples).
   double unionObserved = 0.0;
+  // The most unionObserved could be: field cells within reach of at least one robot's true
+  // position (max-beam-length for free cells, max-obstacle-distance for occupied ones, whichever
+  // is larger; mean over samples). Cells beyond it can only be known from an obstacle percept.
+  double unionReachable = 0.0;
   int samples = 0;
 };
 
