@@ -28,6 +28,22 @@ option(GRIDGAZE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanit
 if(GRIDGAZE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
+  # -O1 -g1 instead of RelWithDebInfo's -O2 -g: what the sanitizers' manuals advise, reports keep
+  # file and line, and the sanitizer build, which CI compiles from scratch, takes much less time.
+  set(CMAKE_C_FLAGS_RELWITHDEBINFO "-O1 -g1 -DNDEBUG")
+  set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O1 -g1 -DNDEBUG")
+endif()
+# ThreadSanitizer, for the multi-process tests (tests/run --tsan, build-tsan/): it cannot be
+# combined with ASan, and only our code is instrumented (Cyclone comes from Debian), so races
+# inside libddsc stay invisible while its locking of what it hands us is seen through the
+# pthread interceptors. Suppressions, each with its reason: tests/tsan.supp.
+option(GRIDGAZE_TSAN "Build with ThreadSanitizer" OFF)
+if(GRIDGAZE_TSAN)
+  if(GRIDGAZE_SANITIZE)
+    message(FATAL_ERROR "GRIDGAZE_TSAN and GRIDGAZE_SANITIZE (ASan) exclude each other")
+  endif()
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
 endif()
 
 # Warnings as errors in our own code only; generated DDS code keeps the compiler defaults.

@@ -34,11 +34,21 @@ mapping:
   # false clears it instead. Default true.
   keep-last-state: true
   # ms [1, 600000]; t_max of 6.2: a cell not updated for this long is reset to unknown.
-  # Default 5000: an active gaze sweeps the surroundings in 2-3 s (7.4).
+  # Default 5000: an active gaze sweeps the surroundings in 2-3 s (7.4). Kept on the sweep's
+  # evidence: 8000 adds only 1 point of field observed for the standing robot of table 7.6 (the
+  # thesis' static scene) and 9 for the walking one of 7.7 (at max-beam-length 3500), at the
+  # cost of obstacles 60 % staler: an opponent walking 0.3 m/s moves 2.4 m in 8 s.
   max-age: 5000
-  # mm [0, 20000]; cells farther from the robot are not updated as free. Default 3000: beyond
-  # 3 m a pixel covers two 5 cm cells on the ground.
-  max-beam-length: 3000
+  # mm [0, 20000]; cells farther from the robot are not updated as free. Default 3500, equal to
+  # max-obstacle-distance: free space reaches as far as an obstacle would still be drawn to
+  # contradict it; a pixel covers two to three 5 cm cells there. Evidence (gridgaze-eval-sweep
+  # on the report's 5 seeds, 60 s runs, max-age 5000): 3000 -> 3500 raises field observed of
+  # active gaze 64 -> 74 % (table 7.6) and 70 -> 78 % (7.7), the team's union 81 -> 88 %, with
+  # 7.3's occupied and free sigma within 1 mm (seed spread 5-12 mm) and no phantom (7.2); ball
+  # validity of active gaze drops 1-2 points (within about one seed sd). 4000 would see more
+  # (78 / 82 / 94 %) but mark free the noisy base points of obstacles beyond
+  # max-obstacle-distance, which nothing contradicts.
+  max-beam-length: 3500
   # mm [0, 20000]; obstacle percepts farther away are not drawn as occupied (their free beam
   # still is). Default 3500: at 3.5 m, 0.3 deg of tilt error moves a base point by 0.35 m.
   max-obstacle-distance: 3500

@@ -1,17 +1,23 @@
-// gridgaze-eval-sweep: reruns one experiment of gridgaze-eval (7.4 experiment 1 or 2, or the
-// team) with gaze parameters overridden on the command line, so that a parameter change is
-// judged on the same runs and seeds as the report before it becomes a default. Prints the mean
-// and the per-seed values.
-//   gridgaze-eval-sweep (exp1|exp2|team) [--seeds N] [--duration S] [--solo-gaze] [key=value ...]
-// key=value: a gaze parameter of config/gaze.yaml in its unit (e.g. number-of-particles=20).
+// gridgaze-eval-sweep: reruns one experiment of gridgaze-eval (7.4 experiment 1 or 2, the team,
+// 7.2 validity or 7.3 accuracy) with gaze or mapping parameters overridden on the command line,
+// so that a parameter change is judged on the same runs and seeds as the report before it
+// becomes a default. Prints the mean and the per-seed values.
+//   gridgaze-eval-sweep (exp1|exp2|team|validity|accuracy) [--seeds N] [--duration S]
+//                       [--behavior active|localization|ball_tracking|look_at_ball]
+//                       [--solo-gaze] [key=value ...]
+// key=value: a gaze parameter of config/gaze.yaml (e.g. number-of-particles=20) or a mapping
+// parameter of config/mapping.yaml (e.g. max-age=8000), in the file's unit. --duration defaults
+// to the report's full runs (60 s; validity 10 s, accuracy 20 s).
 #include <cstdlib>
 #include <iostream>
 #include <string>
 #include <vector>
 
 #include "eval/coverage.hpp"
+#include "eval/mapping_experiments.hpp"
 #include "eval/team_experiment.hpp"
 #include "gaze/gaze_parameters.hpp"
+#include "grid/mapping_parameters.hpp"
 #include "grid/parameter_table.hpp"
 #include "world/scenario.hpp"
 
@@ -38,17 +44,21 @@ void print(const std::string& label, const std::vector<Sample>& samples) {
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    std::cerr << "usage: gridgaze-eval-sweep (exp1|exp2|team) [--seeds N] [--duration S] "
+    std::cerr << "usage: gridgaze-eval-sweep (exp1|exp2|team|validity|accuracy) [--seeds N] "
+                 "[--duration S] [--behavior active|localization|ball_tracking|look_at_ball] "
                  "[--solo-gaze] [key=value ...]\n";
     return 2;
   }
   const std::string experiment = argv[1];
   int seedCount = 5;
-  double duration = 60.0;
+  double duration = experiment == "validity" ? 10.0 : experiment == "accuracy" ? 20.0 : 60.0;
   bool soloGaze = false;
+  gaze::HeadBehavior behavior = gaze::HeadBehavior::ActiveGaze;
   gaze::GazeParameters parameters;
   grid::ParameterTable table;
   gaze::addGazeParameters(table, parameters);
+  grid::MappingParameters mapping;
+  grid::ParameterTable mappingTable = grid::mappingParameterTable(mapping);
   for (int i = 2; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--seeds" && i + 1 < argc) {
@@ -57,8 +67,24 @@ int main(int argc, char** argv) {
       duration = std::atof(argv[++i]);
     } else if (a == "--solo-gaze") {
       soloGaze = true;
+    } else if (a == "--behavior" && i + 1 < argc) {
+      const std::string b = argv[++i];
+      if (b == "active") {
+        behavior = gaze::HeadBehavior::ActiveGaze;
+      } else if (b == "localization") {
+        behavior = gaze::HeadBehavior::LookAround;
+      } else if (b == "ball_tracking") {
+        behavior = gaze::HeadBehavior::BallTracking;
+      } else if (b == "look_at_ball") {
+        behavior = gaze::HeadBehavior::LookAtBall;
+      } else {
+        std::cerr << "gridgaze-eval-sweep: unknown behavior '" << b << "'\n";
+        return 2;
+      }
     } else if (const auto eq = a.find('='); eq != std::string::npos) {
-      if (const auto bad = table.setFromString(a.substr(0, eq), a.substr(eq + 1))) {
+      const std::string key = a.substr(0, eq);
+      grid::ParameterTable& owner = mappingTable.contains(key) ? mappingTable : table;
+      if (const auto bad = owner.setFromString(key, a.substr(eq + 1))) {
         std::cerr << "gridgaze-eval-sweep: " << *bad << "\n";
         return 2;
       }
@@ -76,6 +102,7 @@ int main(int argc, char** argv) {
       o.duration = duration;
       o.seed = seed;
       o.gaze = parameters;
+      o.mapping = mapping;
       o.teamAware = !soloGaze;
       const eval::TeamResult t = eval::runTeam(scene, o);
       Sample worst{1.0, t.unionObserved, 1.0};
@@ -94,6 +121,47 @@ int main(int argc, char** argv) {
     print("team (min ball, union field, min front)", samples);
     return 0;
   }
+  if (experiment == "validity") {
+    const world::Scenario scene = world::loadScenario(dir / "figure-7.2.yaml");
+    int worst = 0;
+    for (const std::uint64_t seed : eval::pickSeeds(scene, seedCount)) {
+      eval::ValidityOptions o;
+      o.duration = duration;
+      o.seed = seed;
+      o.mapping = mapping;
+      const eval::ValidityResult v = eval::runValidity(scene, o);
+      int mapped = 0;
+      for (const auto& [name, cells] : v.objectCells) {
+        mapped += cells >= 2 ? 1 : 0;
+      }
+      std::cout << "seed " << seed << ": grid max phantoms " << v.gridMaxPhantoms
+                << " phantoms at end " << v.gridPhantoms << " objects mapped " << mapped << "\n";
+      worst = std::max(worst, v.gridMaxPhantoms);
+    }
+    std::cout << "validity max grid phantoms " << worst << "\n";
+    return 0;
+  }
+  if (experiment == "accuracy") {
+    for (int k = 1; k <= 3; ++k) {
+      const world::Scenario scene =
+          world::loadScenario(dir / ("table-7.4-experiment-" + std::to_string(k) + ".yaml"));
+      double occupied = 0.0;
+      double free = 0.0;
+      const std::vector<std::uint64_t> seeds = eval::pickSeeds(scene, seedCount);
+      for (const std::uint64_t seed : seeds) {
+        eval::AccuracyOptions o;
+        o.duration = duration;
+        o.seed = seed;
+        o.mapping = mapping;
+        const eval::AccuracyResult a = eval::runAccuracy(scene, o);
+        occupied += 1000.0 * a.occupied.rms() / static_cast<double>(seeds.size());
+        free += 1000.0 * a.free.rms() / static_cast<double>(seeds.size());
+      }
+      std::cout << "accuracy experiment " << k << " mean sigma (mm) occupied " << occupied
+                << " free " << free << "\n";
+    }
+    return 0;
+  }
   const bool first = experiment == "exp1";
   const world::Scenario scene =
       world::loadScenario(dir / (first ? "experiment-1.yaml" : "experiment-2.yaml"));
@@ -103,7 +171,9 @@ int main(int argc, char** argv) {
             : eval::pickSeeds(scene, seedCount);
   for (const std::uint64_t seed : seeds) {
     eval::RunOptions o;
+    o.behavior = behavior;
     o.parameters = parameters;
+    o.mapping = mapping;
     o.duration = duration;
     o.seed = seed;
     const eval::RunResult r = eval::runScenario(scene, o);

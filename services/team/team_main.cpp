@@ -5,7 +5,10 @@
 // then SIGKILL after a grace period) and leaves logs and the final maps as PNGs in --out.
 //   subscribes  gridgaze/status and gridgaze/occupancy_map of every robot of the team
 // Flags: --seconds N, --out DIR (default out/team), --robots N (default 3), --scenario FILE,
-// --mapping FILE, --gaze FILE, --team T, --domain D.
+// --mapping FILE, --gaze FILE, --team T, --domain D, --secure DIR.
+// --secure DIR runs the team with DDS Security, DIR made by services/security/make-team-certs:
+// each process gets its own identity (robot<R> for a robot's mapper and gaze, world for the
+// simulator, tools for this launcher) as a second entry of CYCLONEDDS_URI.
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -21,6 +24,7 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -50,10 +54,35 @@ fs::path binaryDirectory() {
   return ec ? fs::path(".") : self.parent_path();
 }
 
-// Starts `arguments` with stdout and stderr going to `log`; signals are unblocked in the child
-// (the launcher blocks SIGINT/SIGTERM to turn them into a guard condition).
-Child spawn(const std::string& name, const std::vector<std::string>& arguments,
-            const fs::path& log) {
+// The launcher's environment with CYCLONEDDS_URI set to `uri` (a child's identity in --secure
+// mode). Built before fork: between fork and exec a child of a threaded process may only make
+// async-signal-safe calls, which setenv is not.
+std::vector<std::string> environmentWith(const std::string& uri) {
+  std::vector<std::string> env;
+  for (char** e = environ; *e != nullptr; ++e) {
+    if (std::strncmp(*e, "CYCLONEDDS_URI=", 15) != 0) {
+      env.emplace_back(*e);
+    }
+  }
+  env.push_back("CYCLONEDDS_URI=" + uri);
+  return env;
+}
+
+// Starts `arguments` with stdout and stderr going to `log`, in environment `env` (empty: the
+// launcher's own); signals are unblocked in the child (the launcher blocks SIGINT/SIGTERM to
+// turn them into a guard condition).
+Child spawn(const std::string& name, const std::vector<std::string>& arguments, const fs::path& log,
+            const std::vector<std::string>& env = {}) {
+  std::vector<char*> argv;
+  for (const std::string& a : arguments) {
+    argv.push_back(const_cast<char*>(a.c_str()));
+  }
+  argv.push_back(nullptr);
+  std::vector<char*> envp;
+  for (const std::string& e : env) {
+    envp.push_back(const_cast<char*>(e.c_str()));
+  }
+  envp.push_back(nullptr);
   const pid_t pid = fork();
   if (pid < 0) {
     throw std::runtime_error("fork failed for " + name + ": " + std::strerror(errno));
@@ -68,12 +97,11 @@ Child spawn(const std::string& name, const std::vector<std::string>& arguments,
       dup2(fd, STDERR_FILENO);
       close(fd);
     }
-    std::vector<char*> argv;
-    for (const std::string& a : arguments) {
-      argv.push_back(const_cast<char*>(a.c_str()));
+    if (env.empty()) {
+      execv(argv[0], argv.data());
+    } else {
+      execve(argv[0], argv.data(), envp.data());
     }
-    argv.push_back(nullptr);
-    execv(argv[0], argv.data());
     std::perror("execv");
     _exit(127);
   }
@@ -173,7 +201,9 @@ int run(int argc, char** argv) {
        {"robots", true, "robots in the team (default 3)"},
        {"scenario", true, "scenario for gridgaze-world (default config/scenarios/team.yaml)"},
        {"mapping", true, "mapping parameters (default config/mapping.yaml)"},
-       {"gaze", true, "gaze parameters (default config/gaze.yaml)"}});
+       {"gaze", true, "gaze parameters (default config/gaze.yaml)"},
+       {"secure", true,
+        "DDS Security: the folder services/security/make-team-certs made for this team"}});
   const double seconds = options.number("seconds", -1.0);
   const int robotCount = static_cast<int>(options.number("robots", 3.0));
   if (robotCount < 1 || robotCount > 11) {
@@ -194,6 +224,33 @@ int run(int argc, char** argv) {
   }
   const std::string team = std::to_string(options.team);
   const std::string domain = std::to_string(options.domain);
+  // --secure: each process's identity, "<transport XML>,file://<DIR>/<identity>.xml".
+  const std::string transport = std::getenv("CYCLONEDDS_URI");
+  std::optional<fs::path> secure;
+  if (const auto dir = options.value("secure")) {
+    secure = fs::absolute(*dir);
+    std::vector<std::string> identities{"tools", "world"};
+    for (int r = 1; r <= robotCount; ++r) {
+      identities.push_back("robot" + std::to_string(r));
+    }
+    for (const std::string& identity : identities) {
+      if (!fs::exists(*secure / (identity + ".xml"))) {
+        throw gridgaze::service::UsageError(
+            "--secure " + secure->string() + ": no " + identity +
+            ".xml there; make the team's certificates with services/security/make-team-certs "
+            "--team " +
+            team + " --robots " + std::to_string(robotCount) + " --out " + secure->string());
+      }
+    }
+    // This launcher reads the team's status and maps as a team tool.
+    setenv("CYCLONEDDS_URI", (transport + ",file://" + (*secure / "tools.xml").string()).c_str(),
+           1);
+  }
+  const auto environmentOf = [&](const std::string& identity) {
+    return secure
+               ? environmentWith(transport + ",file://" + (*secure / (identity + ".xml")).string())
+               : std::vector<std::string>{};
+  };
 
   gdds::blockStopSignals();
   gdds::Participant participant(
@@ -213,20 +270,21 @@ int run(int argc, char** argv) {
   };
   children.push_back(spawn("world",
                            common({(bin / "gridgaze-world").string(), "--scenario", scenario}),
-                           out / "logs" / "world.log"));
+                           out / "logs" / "world.log", environmentOf("world")));
   for (int r = 1; r <= robotCount; ++r) {
     const std::string robot = std::to_string(r);
     children.push_back(
         spawn("mapper" + robot,
               common({(bin / "gridgaze-mapper").string(), "--robot", robot, "--config", mapping}),
-              out / "logs" / ("mapper" + robot + ".log")));
+              out / "logs" / ("mapper" + robot + ".log"), environmentOf("robot" + robot)));
     children.push_back(
         spawn("gaze" + robot,
               common({(bin / "gridgaze-gaze").string(), "--robot", robot, "--config", gaze}),
-              out / "logs" / ("gaze" + robot + ".log")));
+              out / "logs" / ("gaze" + robot + ".log"), environmentOf("robot" + robot)));
   }
   std::cout << "gridgaze-team: team " << team << ", " << robotCount << " robots, domain " << domain
-            << ", logs in " << (out / "logs").string() << "\n";
+            << ", logs in " << (out / "logs").string()
+            << (secure ? ", DDS Security from " + secure->string() : std::string()) << "\n";
 
   std::map<int, RobotView> views;
   std::map<int, gdds::Sample<gridgaze_Grid>> lastMaps;

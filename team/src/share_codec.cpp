@@ -262,6 +262,16 @@ DecodeResult ShareDecoder::check(const TeamShare& s, const DecodeContext& c) con
                         std::to_string(r.sizeX()) + " x " + std::to_string(r.sizeY()) +
                         " cells of " + std::to_string(r.resolution()) + " m");
     }
+    // The sender stands on the carpet (a robot off it by more than a metre is a broken pose):
+    // a pose far away would be drawn as the teammate's object into the map.
+    const Eigen::Vector2d m = r.worldToMapCells({s.pose.x, s.pose.y}) * r.resolution();
+    const double margin = kSenderOffCarpetMargin;
+    if (!(m.x() >= -margin && m.y() >= -margin && m.x() <= r.sizeX() * r.resolution() + margin &&
+          m.y() <= r.sizeY() * r.resolution() + margin)) {
+      return result(R::InvalidHeader, "sender pose (" + std::to_string(s.pose.x) + ", " +
+                                          std::to_string(s.pose.y) +
+                                          ") m is off this robot's carpet");
+    }
   }
   const std::size_t length = s.payload.size();
   if (length > ZSTD_compressBound(static_cast<std::size_t>(cells))) {

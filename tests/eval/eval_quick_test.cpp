@@ -104,6 +104,8 @@ TEST(EvalQuick, Coverage74Experiment1) {
   EXPECT_GT(front, value("coverage.exp1.ball_tracking.front_observed") + 8.0);
   EXPECT_GT(value("coverage.exp1.active.field_observed"),
             value("coverage.exp1.ball_tracking.field_observed") + 15.0);
+  // max-beam-length 3.5 m (quick run: 62.9 -> 72.0 %; full run 64.1 -> 73.9 %).
+  EXPECT_GT(value("coverage.exp1.active.field_observed"), 68.0);
   // Raised from 70 with target-dwell-time 0 (full run: 86.5 -> 90.7 %, every seed higher).
   EXPECT_GT(value("coverage.exp1.active.ball_validity"), 74.0);
   EXPECT_GT(value("coverage.exp1.ball_tracking.ball_validity"), 85.0);
@@ -116,6 +118,8 @@ TEST(EvalQuick, Coverage74Experiment2) {
             value("coverage.exp2.look_at_ball.front_observed") + 30.0);
   EXPECT_GT(value("coverage.exp2.active.field_observed"),
             value("coverage.exp2.look_at_ball.field_observed") + 20.0);
+  // max-beam-length 3.5 m (quick run: 67.0 -> 76.3 %; full run 70.0 -> 78.1 %).
+  EXPECT_GT(value("coverage.exp2.active.field_observed"), 72.0);
   // Raised from 65 with target-dwell-time 0 (full run: 78.4 -> 80.8 %, every seed higher).
   EXPECT_GT(value("coverage.exp2.active.ball_validity"), 67.0);
   EXPECT_GT(value("coverage.exp2.look_at_ball.ball_validity"), 95.0);
@@ -135,7 +139,8 @@ TEST(EvalQuick, InhibitionOfReturn75) {
 // wrong, within the bandwidth budget.
 TEST(EvalQuick, TeamSharing) {
   EXPECT_GT(value("team.fused.min_field_observed"), value("team.solo.field_observed") + 15.0);
-  EXPECT_GT(value("team.union.field_observed"), 60.0);
+  // Raised from 60 with max-beam-length 3.5 m (quick run: union 75.7 -> 87.0 %).
+  EXPECT_GT(value("team.union.field_observed"), 80.0);
   // The union cannot exceed the field within the robots' reach (a bound, not a tuning number).
   EXPECT_LE(value("team.union.field_observed"), value("team.union.reachable"));
   EXPECT_GT(value("team.fused.accuracy"), 90.0);

@@ -1,60 +1,28 @@
-// The share decoder's fuzz target without libFuzzer, for the normal (g++, and sanitizer) builds:
-// every seed, then deterministic mutations of them (bit flips, truncations, overwritten and
-// inserted bytes, spliced seeds). A crash, a sanitizer report or a broken invariant (the
-// target aborts) fails the test. Coverage-guided fuzzing is tests/fuzz/run-short.sh's job.
+// The share decoder's fuzz target without libFuzzer (fuzz_replay.hpp), over its seeds, and then
+// over every input in the directories named after the mutation count (tests/fuzz/regressions:
+// what a fuzzer once found stays a test in the g++ and sanitizer builds).
 #include <cstdio>
-#include <random>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 
+#include "fuzz_replay.hpp"
 #include "share_fuzz_seeds.hpp"
-
-extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size);
 
 int main(int argc, char** argv) {
   const int mutationsPerSeed = argc > 1 ? std::atoi(argv[1]) : 1000;
-  const auto seeds = team::fuzz::seedInputs();
-  std::mt19937 rng(12345);
-  long runs = 0;
-  for (const auto& [name, input] : seeds) {
-    LLVMFuzzerTestOneInput(input.data(), input.size());
-    ++runs;
-    for (int m = 0; m < mutationsPerSeed; ++m) {
-      std::vector<std::uint8_t> x = input;
-      const auto pick = [&](std::size_t n) {
-        return n == 0 ? std::size_t{0} : std::uniform_int_distribution<std::size_t>(0, n - 1)(rng);
-      };
-      switch (m % 5) {
-        case 0:  // flip 1-8 bits
-          for (int k = 0, n = 1 + static_cast<int>(pick(8)); k < n && !x.empty(); ++k) {
-            x[pick(x.size())] ^= static_cast<std::uint8_t>(1U << pick(8));
-          }
-          break;
-        case 1:  // truncate
-          x.resize(pick(x.size() + 1));
-          break;
-        case 2:  // overwrite a byte with an interesting value
-          if (!x.empty()) {
-            const std::uint8_t values[] = {0x00, 0xFF, 0x7F, 0x80, 0x0B, 0x05, 0x28, 0xFD};
-            x[pick(x.size())] = values[pick(8)];
-          }
-          break;
-        case 3:  // insert random bytes
-          for (int k = 0, n = 1 + static_cast<int>(pick(16)); k < n; ++k) {
-            x.insert(x.begin() + static_cast<std::ptrdiff_t>(pick(x.size() + 1)),
-                     static_cast<std::uint8_t>(pick(256)));
-          }
-          break;
-        default: {  // splice: this seed's head, another seed's tail
-          const auto& other = seeds[pick(seeds.size())].second;
-          x.resize(pick(x.size() + 1));
-          const std::size_t from = pick(other.size() + 1);
-          x.insert(x.end(), other.begin() + static_cast<std::ptrdiff_t>(from), other.end());
-          break;
-        }
+  gridgaze::fuzz::replay(team::fuzz::seedInputs(), mutationsPerSeed);
+  for (int i = 2; i < argc; ++i) {
+    for (const auto& entry : std::filesystem::directory_iterator(argv[i])) {
+      if (!entry.is_regular_file() || entry.path().filename().string().rfind("share_decoder-", 0)) {
+        continue;
       }
-      LLVMFuzzerTestOneInput(x.data(), x.size());
-      ++runs;
+      std::ifstream in(entry.path(), std::ios::binary);
+      const std::vector<std::uint8_t> input{std::istreambuf_iterator<char>(in), {}};
+      LLVMFuzzerTestOneInput(input.data(), input.size());
+      std::printf("regression %s: no crash\n", entry.path().filename().c_str());
     }
   }
-  std::printf("%ld inputs from %zu seeds: no crash, every invariant held\n", runs, seeds.size());
   return 0;
 }

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "grid/field_geometry.hpp"
 
 namespace grid {
@@ -27,6 +29,11 @@ TEST(GridMap, WorldToCellAndCellCentreBack) {
   EXPECT_EQ(geometry.worldToCell({3.699, 2.699}), CellIndex(147, 107));
   EXPECT_FALSE(geometry.contains(geometry.worldToCell({3.71, 0.0})));
   EXPECT_FALSE(geometry.contains(geometry.worldToCell({-3.71, 0.0})));
+  // Far away and not finite: a cell 2^30 away, outside, with no overflowing conversion (UBSan
+  // checks that in the sanitizer build).
+  EXPECT_EQ(geometry.worldToCell({1e13, -1e13}), CellIndex(1 << 30, -(1 << 30)));
+  EXPECT_EQ(geometry.worldToCell({std::nan(""), 0.0}).x(), -(1 << 30));
+  EXPECT_FALSE(geometry.contains(geometry.worldToCell({1e13, 0.0})));
   // Cell (74, 54) covers [0, 0.05) × [0, 0.05) of the world; its centre is (0.025, 0.025).
   const Eigen::Vector2d centre = geometry.cellCentreToWorld({74, 54});
   EXPECT_NEAR(centre.x(), 0.025, 1e-12);

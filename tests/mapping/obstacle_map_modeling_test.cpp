@@ -273,10 +273,10 @@ TEST(ObstacleMapModeling, SwitchMaxBeamLength) {
   f.scanlines = {{PerceptClass::Free, {0.2, 0.025}, {4.0, 0.025}}};
   ObstacleMapModeling m;
   m.update(f, robotAt(0.0));
-  // Cells up to 3 m are free: the clip point x = √(9 − 0.025²) = 2.999896 lies in cell 133
-  // (2.95..3.0), which is updated; cell 134 (3.0..3.05) is not.
-  EXPECT_GT(m.obstacleMap().cell(133, 54).freeCount(), 0.0F);
-  EXPECT_EQ(m.obstacleMap().cell(134, 54).getUpdateIndex(), kNeverUpdated);
+  // Cells up to the default 3.5 m are free: the clip point x = √(12.25 − 0.025²) = 3.499911
+  // lies in cell 143 (3.45..3.5), which is updated; cell 144 (3.5..3.55) is not.
+  EXPECT_GT(m.obstacleMap().cell(143, 54).freeCount(), 0.0F);
+  EXPECT_EQ(m.obstacleMap().cell(144, 54).getUpdateIndex(), kNeverUpdated);
   ObstacleMapModeling shorter;
   shorter.parameterTable().set("max-beam-length", std::int64_t{2000});
   shorter.update(f, robotAt(0.0));

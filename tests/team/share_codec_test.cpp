@@ -157,6 +157,10 @@ std::vector<Spoiled> spoiledShares() {
       {"NaN pose", [](TeamShare& s) { s.pose.x = std::nan(""); }, R::InvalidHeader},
       {"infinite time", [](TeamShare& s) { s.sourceTime = HUGE_VAL; }, R::InvalidHeader},
       {"reliability 1.5", [](TeamShare& s) { s.localizationReliability = 1.5; }, R::InvalidHeader},
+      // The fuzzer's find (tests/fuzz/regressions): a pose 1e13 m away reached the drawing.
+      {"sender 1e13 m off the field", [](TeamShare& s) { s.pose.x = 1e13; }, R::InvalidHeader},
+      // The carpet ends at x = 3.7 m; the margin is 1 m.
+      {"sender 1.1 m off the carpet", [](TeamShare& s) { s.pose.x = 4.8; }, R::InvalidHeader},
       {"from the future", [](TeamShare& s) { s.sourceTime = 10.31; }, R::FromFuture},
       {"older than max-teammodel-age", [](TeamShare&) {}, R::TooOld, 13.01},
       {"float32 encoding", [](TeamShare& s) { s.encoding = 0; }, R::UnsupportedEncoding},

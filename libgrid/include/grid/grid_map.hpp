@@ -38,10 +38,22 @@ class GridMapBase {
   Eigen::Vector2d worldToMapCells(const Eigen::Vector2d& world) const {
     return (mapTworld_ * world) / resolution_;
   }
-  // The cell containing a world point (may lie outside the map; check with contains()).
+  // The cell containing a world point (may lie outside the map; check with contains()). A
+  // point beyond ±2^30 cells, or not finite, gives a cell ±2^30 away: far outside every map,
+  // and a double → int conversion that cannot overflow (undefined behaviour) whatever the point.
   CellIndex worldToCell(const Eigen::Vector2d& world) const {
     const Eigen::Vector2d m = worldToMapCells(world);
-    return {static_cast<int>(std::floor(m.x())), static_cast<int>(std::floor(m.y()))};
+    return {toCellCoordinate(m.x()), toCellCoordinate(m.y())};
+  }
+  static int toCellCoordinate(double cells) {
+    constexpr int kFar = 1 << 30;
+    if (!(cells > -kFar)) {  // NaN too
+      return -kFar;
+    }
+    if (cells >= kFar) {
+      return kFar;
+    }
+    return static_cast<int>(std::floor(cells));
   }
   Eigen::Vector2d cellCentreToWorld(const CellIndex& cell) const {
     return worldTmap_ * ((cell.cast<double>() + Eigen::Vector2d(0.5, 0.5)) * resolution_);

@@ -44,12 +44,19 @@ struct MappingParameters {
   bool keepLastState = true;
   // max-age: t_max of 6.2, the age at which a cell not updated since is reset. 5 s: an active
   // gaze sweeps the surroundings in 2-3 s (7.4), so a cell is seen again well before it is
-  // forgotten, while a robot that walked away is gone within a few steps of play.
+  // forgotten, while a robot that walked away is gone within a few steps of play. Kept on the
+  // report's seeds: 8 s adds 1 point of field observed for the standing robot (table 7.6) and
+  // 9 for the walking one (7.7), but leaves an opponent's old place 2.4 m behind it.
   double maxAge = 5.0;  // s
-  // max-beam-length: cells farther than this from the robot are not updated as free. 3 m: the
-  // ground projection of a webcam pixel is ~2 cm at 1 m but ~10 cm at 3 m (camera_model.hpp),
-  // about two cells; farther free space would be blurred more than it is worth.
-  double maxBeamLength = 3.0;  // m
+  // max-beam-length: cells farther than this from the robot are not updated as free. 3.5 m, the
+  // reach of max-obstacle-distance: free space is claimed exactly as far as an obstacle there
+  // would still be drawn to contradict it (a longer beam would mark free the noisy base point of
+  // an undrawn obstacle), and a webcam pixel covers ~10-15 cm on the ground there, two to three
+  // cells. Chosen on the report's seeds (gridgaze-eval-sweep, 5 seeds, max-age 5 s): against
+  // 3 m, field observed of active gaze 64 -> 74 % (table 7.6) and 70 -> 78 % (7.7), the team's
+  // union 81 -> 88 %; 7.3's occupied and free σ within 1 mm (seed spread 5-12 mm), no phantom
+  // (7.2); ball validity of active gaze 2 points lower (more far cells to look at).
+  double maxBeamLength = 3.5;  // m
   // max-obstacle-distance: obstacle percepts farther than this are not drawn as occupied (their
   // free beam still is). 3.5 m: a 0.5 m high camera sees a base point at 3.5 m under 8°, where
   // 0.3° of tilt error already moves it by 0.35 m.

@@ -46,7 +46,16 @@ void applyParameters(ParameterTable& table, const YAML::Node& mapping, const std
   // Everything is validated before anything is applied: all or nothing.
   std::vector<std::pair<std::string, ParameterValue>> accepted;
   for (const auto& item : mapping) {
-    const std::string key = item.first.as<std::string>();
+    // A key that is a mapping or a sequence ("? {a: 1}") is no parameter name; as<std::string>
+    // would throw yaml-cpp's BadConversion instead of the ParameterError callers expect.
+    if (!item.first.IsScalar()) {
+      const char* kind = item.first.IsMap()        ? "a mapping"
+                         : item.first.IsSequence() ? "a sequence"
+                                                   : "empty";
+      problems.push_back(source + ": a key must be a parameter name, this one is " + kind);
+      continue;
+    }
+    const std::string key = item.first.Scalar();
     if (!table.contains(key)) {
       problems.push_back(source + ": unknown key '" + key + "'");
       continue;
@@ -71,6 +80,24 @@ void applyParameters(ParameterTable& table, const YAML::Node& mapping, const std
   }
 }
 
+namespace {
+
+// The part of a parsed document that holds the parameters: the root, or its `section`.
+void applyDocument(ParameterTable& table, const YAML::Node& root, const std::string& section,
+                   const std::string& source) {
+  if (section.empty()) {
+    applyParameters(table, root, source);
+    return;
+  }
+  // Only a mapping has sections (a subscript on a scalar would throw yaml-cpp's BadSubscript).
+  if (!root.IsMap() || !root[section]) {
+    throw ParameterError({source + ": missing section '" + section + "'"});
+  }
+  applyParameters(table, root[section], source + " [" + section + "]");
+}
+
+}  // namespace
+
 void loadParameterFile(ParameterTable& table, const std::string& path, const std::string& section) {
   YAML::Node root;
   try {
@@ -78,15 +105,18 @@ void loadParameterFile(ParameterTable& table, const std::string& path, const std
   } catch (const YAML::Exception& e) {
     throw ParameterError({path + ": " + e.what()});
   }
-  if (section.empty()) {
-    applyParameters(table, root, path);
-    return;
+  applyDocument(table, root, section, path);
+}
+
+void loadParameterText(ParameterTable& table, const std::string& text, const std::string& section,
+                       const std::string& source) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw ParameterError({source + ": " + e.what()});
   }
-  const YAML::Node part = root[section];
-  if (!part) {
-    throw ParameterError({path + ": missing section '" + section + "'"});
-  }
-  applyParameters(table, part, path + " [" + section + "]");
+  applyDocument(table, root, section, source);
 }
 
 }  // namespace grid

@@ -58,7 +58,7 @@ world::GazeCommand toWorld(const gaze::HeadCommand& c) {
 RunResult runScenario(const world::Scenario& scenario, const RunOptions& options) {
   world::World w =
       options.seed != 0 ? world::World(scenario, options.seed) : world::World(scenario);
-  grid::ObstacleMapModeling modeling(w.field(), w.camera());
+  grid::ObstacleMapModeling modeling(w.field(), w.camera(), options.mapping);
   if (options.timing) {
     // Composed apart below so that the two maps are timed each on its own.
     modeling.parameterTable().set("generate-occupancy-map", false);

@@ -871,12 +871,13 @@ Report evaluate(const EvaluationOptions& options) {
      << "| accuracy of known field cells [%] | " << cell(report, "team.solo.accuracy", 1) << " | "
      << cell(report, "team.fused.accuracy", 1) << " |\n"
      << "| bytes sent per robot [B/s] | 0 | " << cell(report, "team.bytes_per_s", 0) << " |\n\n"
-     << "The field cells within reach of some robot (max-beam-length 3 m, max-obstacle-distance "
-        "3.5 m) bound the union: "
-     << cell(report, "team.union.reachable", 1)
+     << "The field cells within reach of some robot (max-beam-length "
+     << format(grid::MappingParameters{}.maxBeamLength, 1) << " m, max-obstacle-distance "
+     << format(grid::MappingParameters{}.maxObstacleDistance, 1)
+     << " m) bound the union: " << cell(report, "team.union.reachable", 1)
      << " %. Team 1 keeps to its own half (goalie, defender's region x ≤ −0.3 m), so the far "
-        "corners of the opponents' half lie beyond every robot's reach and the 95 % target "
-        "cannot be met in this scene without a longer beam.\n\n"
+        "corners of the opponents' half lie beyond every robot's reach: where the reach stays "
+        "below 95 % of the field, so does the union.\n\n"
      << "| robot | role | ball validity [%] | ball in reach [%] | distance to ball [m] | front "
         "observed [%] | fused field [%] |\n| --- | --- | --- | --- | --- | --- | --- |\n";
   for (int id = 1; id <= 3; ++id) {

@@ -14,7 +14,7 @@ world::World makeWorld(const world::Scenario& scenario, std::uint64_t seed) {
 }  // namespace
 
 MappedRobot::MappedRobot(const world::Scenario& scenario, const std::string& robotName,
-                         std::uint64_t seed)
+                         std::uint64_t seed, const grid::MappingParameters& mapping)
     : world_(makeWorld(scenario, seed)),
       robot_([&] {
         const std::optional<std::size_t> r = world_.findRobot(robotName);
@@ -23,7 +23,7 @@ MappedRobot::MappedRobot(const world::Scenario& scenario, const std::string& rob
         }
         return *r;
       }()),
-      modeling_(world_.field(), world_.camera()) {}
+      modeling_(world_.field(), world_.camera(), mapping) {}
 
 void MappedRobot::step() {
   world_.step();

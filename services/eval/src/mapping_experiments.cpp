@@ -42,7 +42,7 @@ void writeFigure(const MappedRobot& r, const std::string& path, const std::strin
 }  // namespace
 
 ValidityResult runValidity(const world::Scenario& scenario, const ValidityOptions& options) {
-  MappedRobot r(scenario, scenario.robots.front().name, options.seed);
+  MappedRobot r(scenario, scenario.robots.front().name, options.seed, options.mapping);
   ValidityResult v;
   double nextSample = options.learnTime;
   int sectorPhantomSum = 0;
@@ -83,7 +83,7 @@ ValidityResult runValidity(const world::Scenario& scenario, const ValidityOption
 
 AccuracyResult runAccuracy(const world::Scenario& scenario, const AccuracyOptions& options) {
   const world::RobotSpec& spec = scenario.robots.front();
-  MappedRobot r(scenario, spec.name, options.seed);
+  MappedRobot r(scenario, spec.name, options.seed, options.mapping);
   const world::WorldObject& pole = r.object("pole");
   const Eigen::Vector2d centre = pole.footprint.centre;
   const double radius = pole.footprint.radius;
@@ -101,7 +101,7 @@ AccuracyResult runAccuracy(const world::Scenario& scenario, const AccuracyOption
   // for a head at rest, σ₁σ₂ < σ_ref²), and a base point lies on the pole's surface; the cell
   // centre adds at most half a cell diagonal. σ_radial is the camera model's for the world's tilt
   // deviation (servo plus base-point detection), at least min-std-dev.
-  const grid::MappingParameters mapping;
+  const grid::MappingParameters& mapping = options.mapping;
   const double tiltStdDev = std::hypot(scenario.parameters.headNoise.tiltStdDev,
                                        scenario.parameters.obstaclePerceptor.basePointStdDev);
   const double sigmaRadial = std::max(

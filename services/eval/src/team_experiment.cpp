@@ -78,7 +78,7 @@ TeamResult runTeam(const world::Scenario& scenario, const TeamOptions& options) 
     }
     Member& m = members.emplace_back();
     m.index = i;
-    m.mapping = std::make_unique<grid::ObstacleMapModeling>(w.field(), w.camera());
+    m.mapping = std::make_unique<grid::ObstacleMapModeling>(w.field(), w.camera(), options.mapping);
     m.control = std::make_unique<gaze::ActiveGazeControl>(m.mapping->obstacleMap(), w.camera(),
                                                           options.gaze);
     m.fusion = std::make_unique<team::TeamFusion>(

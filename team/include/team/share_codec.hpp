@@ -64,7 +64,8 @@ enum class RejectReason : std::uint8_t {
   UnsupportedVersion,   // version is not kShareVersion
   ForeignTeam,          // another team's share
   OwnShare,             // this robot's own share coming back
-  InvalidHeader,        // robot 0, non-finite time, pose or origin, reliability off [0, 1]
+  InvalidHeader,        // robot 0, non-finite time, pose or origin, reliability off [0, 1],
+                        // sender pose off the receiver's carpet (kSenderOffCarpetMargin)
   FromFuture,           // stamped later than now + share-max-clock-skew
   TooOld,               // older than max-teammodel-age
   UnsupportedEncoding,  // an encoding this build does not know
@@ -127,6 +128,10 @@ class ShareEncoder {
   std::vector<std::uint8_t> codes_;
   std::uint32_t sequence_ = 0;
 };
+
+// How far (m) a sender's pose may lie outside the receiver's carpet before the share is refused
+// as InvalidHeader (localization noise at the carpet's edge stays well inside it).
+inline constexpr double kSenderOffCarpetMargin = 1.0;
 
 // What the receiver checks a share against.
 struct DecodeContext {

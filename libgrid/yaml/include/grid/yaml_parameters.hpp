@@ -32,6 +32,10 @@ void applyParameters(ParameterTable& table, const YAML::Node& mapping,
 // Loads `section` (e.g. "mapping") of a YAML file, or the whole file when section is empty.
 void loadParameterFile(ParameterTable& table, const std::string& path,
                        const std::string& section = "");
+// As loadParameterFile, from YAML text already in memory (a parameter set that arrived over the
+// network, a test, a fuzz input); `source` names the text in the messages.
+void loadParameterText(ParameterTable& table, const std::string& text,
+                       const std::string& section = "", const std::string& source = "text");
 // Converts one YAML scalar to a ParameterValue (bool, integer, number or string).
 ParameterValue parameterValueFromYaml(const YAML::Node& scalar);
 

@@ -17,6 +17,7 @@
 #include "eval/octomap_comparison.hpp"
 #include "gaze/active_gaze_control.hpp"
 #include "grid/field_geometry.hpp"
+#include "grid/mapping_parameters.hpp"
 #include "grid/maps.hpp"
 #include "world/scenario.hpp"
 #include "world/world.hpp"
@@ -50,12 +51,13 @@ struct FrameTiming {
 struct RunOptions {
   gaze::HeadBehavior behavior = gaze::HeadBehavior::ActiveGaze;
   gaze::GazeParameters parameters;
-  double duration = 60.0;       // s
-  double sampleInterval = 0.5;  // s (7.4)
-  std::uint64_t seed = 0;       // 0: the scenario's
-  std::size_t robot = 0;        // index of the robot that runs the behaviour
-  bool timing = false;          // fill RunResult::timings
-  bool recordRays = false;      // fill RunResult::rays
+  grid::MappingParameters mapping;  // of the ObstacleMapModeling (table 6.1)
+  double duration = 60.0;           // s
+  double sampleInterval = 0.5;      // s (7.4)
+  std::uint64_t seed = 0;           // 0: the scenario's
+  std::size_t robot = 0;            // index of the robot that runs the behaviour
+  bool timing = false;              // fill RunResult::timings
+  bool recordRays = false;          // fill RunResult::rays
 };
 
 struct RunResult {

@@ -21,8 +21,8 @@ namespace eval {
 class MappedRobot {
  public:
   // `seed` 0: the scenario's.
-  MappedRobot(const world::Scenario& scenario, const std::string& robotName,
-              std::uint64_t seed = 0);
+  MappedRobot(const world::Scenario& scenario, const std::string& robotName, std::uint64_t seed = 0,
+              const grid::MappingParameters& mapping = grid::MappingParameters{});
 
   world::World& world() { return world_; }
   const world::World& world() const { return world_; }

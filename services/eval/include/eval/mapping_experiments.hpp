@@ -9,6 +9,7 @@
 #include <string>
 
 #include "eval/stats.hpp"
+#include "grid/mapping_parameters.hpp"
 #include "world/scenario.hpp"
 
 namespace eval {
@@ -19,6 +20,7 @@ struct ValidityOptions {
   double sampleInterval = 0.5;  // s, as in 7.3
   std::uint64_t seed = 0;       // 0: the scenario's
   std::string figurePath;       // PNG of the end state; empty: none
+  grid::MappingParameters mapping;
 };
 
 struct ValidityResult {
@@ -48,6 +50,7 @@ struct AccuracyOptions {
   double sampleInterval = 0.5;
   std::uint64_t seed = 0;
   std::string figurePath;
+  grid::MappingParameters mapping;
 };
 
 struct AccuracyResult {

@@ -11,6 +11,7 @@
 
 #include "eval/coverage.hpp"
 #include "gaze/gaze_parameters.hpp"
+#include "grid/mapping_parameters.hpp"
 #include "world/scenario.hpp"
 
 namespace eval {
@@ -25,6 +26,7 @@ struct TeamOptions {
   // works from its own map and the teammates' poses only.
   bool teamAware = true;
   gaze::GazeParameters gaze;
+  grid::MappingParameters mapping;  // of every robot's ObstacleMapModeling (table 6.1)
 };
 
 // Per robot, means over the samples.
