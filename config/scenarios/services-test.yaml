@@ -3,7 +3,9 @@
 # robot's map has an obstacle it must find and the ground truth does not move. pole-3 stands
 # 0.7 m straight behind robot-1, where robot-1's camera can never look (pan limit 1.9 rad plus
 # half the opening angle), but 1.5 m in front of robot-3: it reaches robot-1's OccupancyGridMap
-# only through robot-3's team share. robot-4 of team 2 (id 1, like robot-1) is the other team
+# only through robot-3's team share. robot-2 faces away from it too (bearing 2.7 rad), so that
+# when robot-3 is killed nothing else keeps pole-3 in robot-1's map (a head left pointing there
+# by a killed gaze service once did). robot-4 of team 2 (id 1, like robot-1) is the other team
 # on the same network: its own gridgaze-world (--team 2) and mapper must never mix with team 1.
 # Format: services/world/include/world/scenario.hpp. Units: mm, ms, rad.
 name: services-test
@@ -19,7 +21,7 @@ robots:
   - name: robot-2
     team: 1
     id: 2
-    pose: [-2000, -1000, 0]
+    pose: [-2000, -1000, -0.8]
   - name: robot-3
     team: 1
     id: 3
