@@ -4,6 +4,7 @@ add_library(gridgaze_service
   src/status.cpp
   src/parameter_service.cpp
   src/team_link.cpp
+  src/intake.cpp
 )
 target_include_directories(gridgaze_service PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(gridgaze_service PUBLIC gridgaze::dds gridgaze::grid gridgaze::team

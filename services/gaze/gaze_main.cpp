@@ -25,6 +25,7 @@
 #include "gaze/active_gaze_control.hpp"
 #include "grid/mapping_parameters.hpp"
 #include "grid/yaml_parameters.hpp"
+#include "service/intake.hpp"
 #include "service/options.hpp"
 #include "service/parameter_service.hpp"
 #include "service/status.hpp"
@@ -144,51 +145,25 @@ class GazeService {
  private:
   template <class Reader, class Model>
   void takeLatest(Reader& reader, std::optional<Model>& latest) {
-    for (auto& received : reader.take()) {
-      if (!received.valid()) {
-        continue;
-      }
-      status_.received();
-      if (const gdds::Validation bad = gdds::validate(*received.sample)) {
-        status_.rejected(std::string(bad->reason), bad->detail);
-        continue;
-      }
-      latest = gdds::fromDds(*received.sample);
-    }
+    gridgaze::service::takeValidated(
+        reader, status_, [&latest](const auto& sample) { latest = gdds::fromDds(*sample); });
   }
 
   void takeHead() {
-    for (auto& received : percepts_.take()) {
-      if (!received.valid()) {
-        continue;
-      }
-      status_.received();
-      if (const gdds::Validation bad = gdds::validate(*received.sample)) {
-        status_.rejected(std::string(bad->reason), bad->detail);
-        continue;
-      }
-      head_ = gdds::fromDds(*received.sample).head;
-    }
+    gridgaze::service::takeValidated(
+        percepts_, status_, [this](const auto& sample) { head_ = gdds::fromDds(*sample).head; });
   }
 
   void takeMaps() {
     // Only the newest map matters; older ones of a burst are dropped.
     std::optional<gdds::Sample<gridgaze_Grid>> newest;
-    for (auto& received : maps_.take()) {
-      if (!received.valid()) {
-        continue;
-      }
-      status_.received();
-      if (const gdds::Validation bad = gdds::validate(*received.sample)) {
-        status_.rejected(std::string(bad->reason), bad->detail);
-        continue;
-      }
-      if (!gdds::gridGeometry(*received.sample).sameGeometry(geometry_)) {
+    gridgaze::service::takeValidated(maps_, status_, [&](gdds::Sample<gridgaze_Grid>& sample) {
+      if (!gdds::gridGeometry(*sample).sameGeometry(geometry_)) {
         status_.rejected("bad_dimensions", "obstacle map geometry differs from the carpet's");
-        continue;
+        return;
       }
-      newest = std::move(received.sample);
-    }
+      newest = std::move(sample);
+    });
     if (newest) {
       decide(**newest);
     }
@@ -351,16 +326,5 @@ int run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
-    return run(argc, argv);
-  } catch (const gridgaze::service::UsageError& e) {
-    std::cerr << e.what() << "\n";
-    return 2;
-  } catch (const grid::ParameterError& e) {
-    std::cerr << "gridgaze-gaze: refused parameters:\n" << e.what() << "\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "gridgaze-gaze: " << e.what() << "\n";
-    return 1;
-  }
+  return gridgaze::service::serviceMain("gridgaze-gaze", argc, argv, run);
 }

@@ -32,6 +32,7 @@
 #include "dds/writer.hpp"
 #include "grid/obstacle_map_modeling.hpp"
 #include "grid/yaml_parameters.hpp"
+#include "service/intake.hpp"
 #include "service/options.hpp"
 #include "service/parameter_service.hpp"
 #include "service/status.hpp"
@@ -130,52 +131,27 @@ class MapperService {
 
  private:
   void takePercepts() {
-    for (auto& received : percepts_.take()) {
-      if (!received.valid()) {
-        continue;
-      }
-      status_.received();
-      if (const gdds::Validation bad = gdds::validate(*received.sample)) {
-        status_.rejected(std::string(bad->reason), bad->detail);
-        continue;
-      }
-      pending_.push_back(gdds::fromDds(*received.sample));
+    gridgaze::service::takeValidated(percepts_, status_, [this](const auto& sample) {
+      pending_.push_back(gdds::fromDds(*sample));
       while (pending_.size() > 4) {
         pending_.pop_front();
         status_.rejected("percepts_unmatched", "no robot_state of the same time arrived");
       }
-    }
+    });
   }
 
   void takeBalls() {
-    for (auto& received : balls_.take()) {
-      if (!received.valid()) {
-        continue;
-      }
-      status_.received();
-      if (const gdds::Validation bad = gdds::validate(*received.sample)) {
-        status_.rejected(std::string(bad->reason), bad->detail);
-        continue;
-      }
-      if (!modeling_.updateBall(gdds::fromDds(*received.sample))) {
+    gridgaze::service::takeValidated(balls_, status_, [this](const auto& sample) {
+      if (!modeling_.updateBall(gdds::fromDds(*sample))) {
         status_.rejected("bad_ball_model");
       }
-    }
+    });
   }
 
   void takeStates() {
     takePercepts();  // the frame's percepts were published before its state
-    for (auto& received : states_.take()) {
-      if (!received.valid()) {
-        continue;
-      }
-      status_.received();
-      if (const gdds::Validation bad = gdds::validate(*received.sample)) {
-        status_.rejected(std::string(bad->reason), bad->detail);
-        continue;
-      }
-      process(gdds::fromDds(*received.sample));
-    }
+    gridgaze::service::takeValidated(
+        states_, status_, [this](const auto& sample) { process(gdds::fromDds(*sample)); });
   }
 
   void process(const grid::RobotState& state) {
@@ -362,16 +338,5 @@ int run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
-    return run(argc, argv);
-  } catch (const gridgaze::service::UsageError& e) {
-    std::cerr << e.what() << "\n";
-    return 2;
-  } catch (const grid::ParameterError& e) {
-    std::cerr << "gridgaze-mapper: refused parameters:\n" << e.what() << "\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "gridgaze-mapper: " << e.what() << "\n";
-    return 1;
-  }
+  return gridgaze::service::serviceMain("gridgaze-mapper", argc, argv, run);
 }

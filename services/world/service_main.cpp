@@ -23,6 +23,7 @@
 #include "dds/shutdown.hpp"
 #include "dds/waitset.hpp"
 #include "dds/writer.hpp"
+#include "service/intake.hpp"
 #include "service/options.hpp"
 #include "service/status.hpp"
 #include "world/world.hpp"
@@ -198,18 +199,10 @@ int run(int argc, char** argv) {
         continue;
       }
       RobotLink& robot = *robots[static_cast<std::size_t>(tag) - 1];
-      for (auto& received : robot.commands.take()) {
-        if (!received.valid()) {
-          continue;
-        }
-        status.received();
-        if (const gdds::Validation bad = gdds::validate(*received.sample)) {
-          status.rejected(std::string(bad->reason), bad->detail);
-          continue;
-        }
-        simulation.setGazeCommand(robot.index, toWorldCommand(*received.sample));
-        latency.commandFor(received.sample->source_time, Clock::now());
-      }
+      gridgaze::service::takeValidated(robot.commands, status, [&](const auto& sample) {
+        simulation.setGazeCommand(robot.index, toWorldCommand(*sample));
+        latency.commandFor(sample->source_time, Clock::now());
+      });
     }
   }
   status.publish();
@@ -221,13 +214,5 @@ int run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
-    return run(argc, argv);
-  } catch (const gridgaze::service::UsageError& e) {
-    std::cerr << e.what() << "\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "gridgaze-world: " << e.what() << "\n";
-    return 1;
-  }
+  return gridgaze::service::serviceMain("gridgaze-world", argc, argv, run);
 }
