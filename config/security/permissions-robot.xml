@@ -2,8 +2,10 @@
 <!--
   Permissions of robot @ROBOT@ of team @TEAM@ (its mapper and gaze share the identity). Rendered
   and signed by services/security/make-team-certs. A robot writes only its own robot's topics
-  and its team's share, reads only its own robot's topics and the team's share; the percepts,
-  state and ball of its partition come from the world simulator (permissions-world.xml).
+  and its own share (in its own partition, which is how a receiver knows whose share it is:
+  services/dds/include/dds/topics.hpp), reads only its own robot's topics and the shares of its
+  teammates (team_share in every robot partition of the team); the percepts, state and ball of
+  its partition come from the world simulator (permissions-world.xml).
 -->
 <dds xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance"
      xsi:noNamespaceSchemaLocation="http://www.omg.org/spec/DDS-SECURITY/20170901/omg_shared_ca_permissions.xsd">
@@ -20,12 +22,9 @@
             <topic>gridgaze/gaze_command</topic>
             <topic>gridgaze/param_reply</topic>
             <topic>gridgaze/status</topic>
+            <topic>gridgaze/team_share</topic>
           </topics>
           <partitions><partition>gridgaze/team@TEAM@/robot@ROBOT@</partition></partitions>
-        </publish>
-        <publish>
-          <topics><topic>gridgaze/team_share</topic></topics>
-          <partitions><partition>gridgaze/team@TEAM@</partition></partitions>
         </publish>
         <publish>
           <!-- ROS 2 uses the default partition (the empty name); the topic name is the robot's. -->
@@ -38,7 +37,7 @@
         </subscribe>
         <subscribe>
           <topics><topic>gridgaze/team_share</topic></topics>
-          <partitions><partition>gridgaze/team@TEAM@</partition></partitions>
+          <partitions><partition>gridgaze/team@TEAM@/robot*</partition></partitions>
         </subscribe>
       </allow_rule>
       <default>DENY</default>

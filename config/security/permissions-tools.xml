@@ -20,10 +20,6 @@
           <partitions><partition>gridgaze/team@TEAM@/robot*</partition></partitions>
         </subscribe>
         <subscribe>
-          <topics><topic>gridgaze/team_share</topic></topics>
-          <partitions><partition>gridgaze/team@TEAM@</partition></partitions>
-        </subscribe>
-        <subscribe>
           <topics><topic>rt/team@TEAM@/robot*/map</topic></topics>
           <partitions><partition></partition></partitions>
         </subscribe>

@@ -4,7 +4,8 @@
 //               gridgaze/param_request (live parameters)
 //   publishes   gridgaze/gaze_command  every frame: the head target and the ranked candidates
 //               gridgaze/status        once a second (service "gaze")
-//               gridgaze/team_share   (team partition) the teammates' shares: their poses become
+//               gridgaze/team_share   (every robot partition of the team) the teammates' shares:
+//               their poses become
 //                                     teammate objects (priority-teammodel), their grids the
 //                                     team coverage that lowers the entropy of cells they see
 // Each obstacle map triggers one decision: the EntropyGridMap is built from it and from the

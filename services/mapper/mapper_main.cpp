@@ -7,7 +7,7 @@
 //               gridgaze/status         once a second (service "mapper")
 //               gridgaze/team_share     its own ObstacleGridMap, down-sampled and compressed, at
 //                                       the rate and factor the bandwidth budget allows (8.1)
-//   and reads   gridgaze/team_share     of its teammates (team partition), fused by the Bayes
+//   and reads   gridgaze/team_share     of its teammates (their partitions), fused by the Bayes
 //                                       MapMerger into its DynamicMapObjectList (team/)
 // A frame is processed when its robot_state arrives (the world publishes percepts first); a
 // robot_state without percepts of the same time (fallen, or percepts lost on a best-effort

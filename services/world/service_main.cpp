@@ -185,9 +185,7 @@ int run(int argc, char** argv) {
       }
       if (tag > kStatusTag) {
         RobotLink& watched = *robots[static_cast<std::size_t>(tag - kStatusTag) - 1];
-        // Both statuses of the condition must be read, or it stays triggered and the loop spins
-        // (the subscription-matched one is set whenever a gaze service comes or goes).
-        (void)watched.commands.matchedWriters();
+        // liveliness() re-arms the condition (both of its statuses), or the loop would spin.
         const gdds::LivelinessStatus live = watched.commands.liveliness();
         if (live.alive != watched.gazeAlive) {
           std::cerr << "gridgaze-world: gaze service of robot " << watched.id.robot

@@ -2,7 +2,10 @@
 // team's or robot's writer, while its own team's or robot's samples arrive.
 #include <gtest/gtest.h>
 
+#include <map>
 #include <set>
+#include <string>
+#include <vector>
 
 #include "dds/convert.hpp"
 #include "dds/reader.hpp"
@@ -128,6 +131,31 @@ TEST(Isolation, ATeamWideReaderSeesEveryRobotOfItsTeamAndNoOther) {
   EXPECT_EQ(robots, (std::set<std::uint16_t>{1, 2}));
   EXPECT_EQ(reader.matchedWriters(), 2U);
   EXPECT_EQ(wOther.matchedReaders(), 0U);
+}
+
+// What a share's receiver checks its sender against (service::TeamShareReceiver): the
+// partitions the writer declared, found from the sample's publication handle, for a remote
+// writer and for the reader's own participant's.
+TEST(Isolation, AReaderKnowsThePartitionOfTheWriterOfEachSample) {
+  Participant robot1({.domain = kWriterPartitions, .id = {1, 1}, .service = "mapper"});
+  Participant robot2({.domain = kWriterPartitions, .id = {1, 2}, .service = "mapper"});
+  auto shares = makeReader<TopicId::TeamShare>(robot1);
+  auto own = makeWriter<TopicId::TeamShare>(robot1);
+  auto mate = makeWriter<TopicId::TeamShare>(robot2);
+  ASSERT_TRUE(shares.waitForWriters(2, 5s));
+  own.write(*share({1, 1}));
+  mate.write(*share({1, 3}));  // robot 2's writer, a share that claims to be robot 3's
+  const auto got = takeWithin(robot1, shares, 2, 5s);
+  ASSERT_EQ(got.size(), 2U);
+  std::map<std::uint16_t, std::vector<std::string>> partitionOf;
+  for (const auto& r : got) {
+    const auto partitions = shares.writerPartitions(r.info.publication_handle);
+    ASSERT_TRUE(partitions.has_value());
+    partitionOf[r.sample->robot] = *partitions;
+  }
+  EXPECT_EQ(partitionOf[1], std::vector<std::string>{"gridgaze/team1/robot1"});
+  EXPECT_EQ(partitionOf[3], std::vector<std::string>{"gridgaze/team1/robot2"});
+  EXPECT_FALSE(shares.writerPartitions(0).has_value());
 }
 
 }  // namespace

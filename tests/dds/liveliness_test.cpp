@@ -101,5 +101,33 @@ TEST(Liveliness, AKilledWriterIsReportedNotAliveWithinThreeSeconds) {
   }
 }
 
+// liveliness() must leave statusCondition() untriggered: the condition also fires on
+// subscription-matched, and a waitset left with it set wakes at once for ever (the world
+// service once spun at 100 % of a core that way after its gaze services matched).
+TEST(Liveliness, ReadingLivelinessRearmsTheStatusCondition) {
+  const RobotId robot{1, 2};
+  Participant monitor({.domain = kStatusRearm, .id = {1, 0}, .service = "monitor"});
+  Participant source({.domain = kStatusRearm, .id = robot, .service = "gaze"});
+  auto reader = makeReader<TopicId::Status>(monitor, robot);
+  WaitSet waitset(monitor);
+  waitset.attach(reader.statusCondition(), 1);
+  auto writer = makeWriter<TopicId::Status>(source);
+  // The writer's side only: reading the reader's matched count here would reset its status.
+  ASSERT_TRUE(writer.waitForReaders(1, 10s));
+  gridgaze_ServiceStatus status{};
+  status.team = robot.team;
+  status.robot = robot.robot;
+  writer.write(status);  // an automatic-liveliness writer becomes alive with its first sample
+  const auto deadline = std::chrono::steady_clock::now() + 10s;
+  while (reader.liveliness().alive != 1) {
+    const auto now = std::chrono::steady_clock::now();
+    ASSERT_LT(now, deadline) << "the writer never became alive";
+    (void)waitset.wait(deadline - now);
+  }
+  // Nothing changes from here on: a triggered condition now is one that was never reset.
+  EXPECT_TRUE(waitset.wait(300ms).empty()) << "statusCondition() still triggered";
+  EXPECT_EQ(reader.matchedWriters(), 1U);
+}
+
 }  // namespace
 }  // namespace gridgaze::dds::test

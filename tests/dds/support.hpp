@@ -44,6 +44,9 @@ enum Domain : dds_domainid_t {
   kInspectList,
   kInspectEcho,
   kLoans,
+  // 224 and up belong to tests/security; ports run out above 232 (7400 + 250 · domain).
+  kStatusRearm = 190,
+  kWriterPartitions,
 };
 
 using namespace std::chrono_literals;

@@ -31,16 +31,31 @@ TEST(Topics, EndpointsPutRobotTopicsTeamTopicsAndTheRosMapInTheirPartitions) {
   EXPECT_EQ(percepts.qos, QosPreset::SensorData);
   const Endpoint share = endpointFor(TopicId::TeamShare, who);
   EXPECT_EQ(share.topic, "gridgaze/team_share");
-  EXPECT_EQ(share.partition, "gridgaze/team3");
+  // A share is written in its sender's own partition and read from the whole team's.
+  EXPECT_EQ(share.partition, "gridgaze/team3/robot2");
   EXPECT_EQ(share.qos, QosPreset::LatestState);
+  EXPECT_EQ(readerEndpointFor(TopicId::TeamShare, who).partition, "gridgaze/team3/robot*");
+  EXPECT_EQ(readerEndpointFor(TopicId::Percepts, who).partition, "gridgaze/team3/robot2");
   const Endpoint map = endpointFor(TopicId::RosMap, who);
   EXPECT_EQ(map.topic, "rt/team3/robot2/map");
   EXPECT_EQ(map.partition, "");  // ROS 2 uses the default partition
   EXPECT_EQ(map.qos, QosPreset::LatestState);
   EXPECT_EQ(endpointFor(TopicId::GazeCommand, who).qos, QosPreset::Commands);
   EXPECT_EQ(teamWideEndpointFor(TopicId::Status, 3).partition, "gridgaze/team3/robot*");
-  EXPECT_EQ(teamWideEndpointFor(TopicId::TeamShare, 3).partition, "gridgaze/team3");
+  EXPECT_EQ(teamWideEndpointFor(TopicId::TeamShare, 3).partition, "gridgaze/team3/robot*");
   EXPECT_THROW(teamWideEndpointFor(TopicId::RosMap, 3), std::invalid_argument);
+}
+
+TEST(Topics, RobotOfPartitionAcceptsOnlyTheCanonicalRobotPartitionOfTheTeam) {
+  EXPECT_EQ(robotOfPartition("gridgaze/team3/robot2", 3), std::optional<std::uint16_t>(2));
+  EXPECT_EQ(robotOfPartition("gridgaze/team3/robot11", 3), std::optional<std::uint16_t>(11));
+  EXPECT_FALSE(robotOfPartition("gridgaze/team3/robot2", 4));   // another team
+  EXPECT_FALSE(robotOfPartition("gridgaze/team33/robot2", 3));  // another team, same prefix
+  EXPECT_FALSE(robotOfPartition("gridgaze/team3/robot*", 3));   // a wildcard
+  EXPECT_FALSE(robotOfPartition("gridgaze/team3", 3));          // the team partition
+  EXPECT_FALSE(robotOfPartition("gridgaze/team3/robot02", 3));  // not how robot 2 is spelt
+  EXPECT_FALSE(robotOfPartition("gridgaze/team3/robot2/x", 3));
+  EXPECT_FALSE(robotOfPartition("", 3));
 }
 
 TEST(Topics, FindTopicAcceptsFullShortAndRosNames) {

@@ -58,3 +58,6 @@ for t in "${fuzz_targets[@]}"; do
 done
 "$build/bin/share_fuzz_seeds" "$build/seeds/share_decoder"
 "$build/bin/fuzz_seeds" "$build/seeds" "$top/config"
+# Built and seeded: the runs themselves may go side by side (long runs of two targets, one per
+# core; short runs use scratch corpora), so the lock ends here rather than with the caller.
+exec 9>&-

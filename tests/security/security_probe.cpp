@@ -163,7 +163,7 @@ int run(const Args& a, Make make) {
   std::optional<gdds::Reader<gdds::TopicType_t<Id>>> reader;
   try {
     // No key filter: the test wants to see everything that gets through.
-    reader.emplace(participant, gdds::endpointFor(Id, as), gdds::ReaderOptions{});
+    reader.emplace(participant, gdds::readerEndpointFor(Id, as), gdds::ReaderOptions{});
   } catch (const std::exception& e) {
     std::cout << "refused " << e.what() << std::endl;
     return 3;

@@ -244,6 +244,10 @@ TEST_F(SecurityTest, ARobotCannotPublishOrReadAsAnotherRobot) {
                                                        {"--as-robot", "2", "--seconds", "5"}));
   auto forgedReader = start({"team1", "robot1"}, probe(kDomain, 1, "obstacle_map", "read",
                                                        {"--as-robot", "2", "--seconds", "5"}));
+  // Nor a share in robot 2's partition: a share's partition is what names its sender to the
+  // receivers (TeamShareReceiver refuses one that names another robot, team_link_test.cpp).
+  auto forgedShare = start({"team1", "robot1"}, probe(kDomain, 1, "share", "write",
+                                                      {"--as-robot", "2", "--seconds", "5"}));
   // Robot 1 may not publish percepts, not even its own: they are the world's.
   auto percepts =
       start({"team1", "robot1"}, probe(kDomain, 1, "percepts", "write", {"--seconds", "5"}));
@@ -256,6 +260,9 @@ TEST_F(SecurityTest, ARobotCannotPublishOrReadAsAnotherRobot) {
   EXPECT_EQ(w.wrote, 0) << w.log;
   const Report fr = finish(*forgedReader, 15s);
   EXPECT_TRUE(fr.refused) << fr.log;
+  const Report fs = finish(*forgedShare, 15s);
+  EXPECT_TRUE(fs.refused) << fs.log;
+  EXPECT_EQ(fs.wrote, 0) << fs.log;
   const Report p = finish(*percepts, 15s);
   EXPECT_TRUE(p.refused) << p.log;
 }

@@ -24,3 +24,9 @@ gridgaze_services_test(services_team_on_loopback services_team_tests team_on_loo
 gridgaze_services_test(services_faults services_faults_tests faults_test.cpp)
 # The team on links that drop 10 % and 30 % of each process's packets.
 gridgaze_services_test(services_lossy_links services_lossy_tests lossy_links_test.cpp)
+
+# TeamShareReceiver in one process: shares count only from their robot's own partition.
+gridgaze_test(team_link_tests team_link_test.cpp)
+target_link_libraries(team_link_tests PRIVATE gridgaze::service)
+target_compile_definitions(team_link_tests PRIVATE
+  GRIDGAZE_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")

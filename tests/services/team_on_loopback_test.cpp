@@ -202,6 +202,13 @@ TEST_F(TeamOnLoopback, ATeammatesShareShowsRobotOneWhatItCannotSee) {
   EXPECT_LE(bytesPerSecond, 1250U);  // team.yaml's bandwidth-budget
   std::cout << "robot 1 sends " << bytesPerSecond << " B/s of shares, "
             << extra(*it->second, "share_bytes_last") << " B per share\n";
+  // Every share came from its own robot's partition (team_link.hpp): none was taken for an
+  // impostor's, nor for one of a writer the reader no longer knew.
+  for (const auto& r : gdds::elements(it->second->rejections)) {
+    const std::string reason(gdds::stringOf(r.reason));
+    EXPECT_NE(reason, "team_share_impostor") << r.count;
+    EXPECT_NE(reason, "team_share_unknown_writer") << r.count;
+  }
 }
 
 TEST_F(TeamOnLoopback, TwoTeamsOnOneDomainNeverMix) {

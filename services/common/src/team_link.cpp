@@ -1,5 +1,6 @@
 #include "service/team_link.hpp"
 
+#include <string>
 #include <vector>
 
 #include "dds/convert.hpp"
@@ -89,20 +90,43 @@ TeamShareReceiver::TeamShareReceiver(gdds::Participant& participant,
                                      const team::FusionSettings& settings,
                                      const grid::GridMapBase& map)
     : reader_(gdds::makeTeamReader<gdds::TopicId::TeamShare>(participant)),
+      team_(participant.id().team),
       map_(map),
       fusion_(std::make_unique<team::TeamFusion>(settings, map)) {}
+
+int TeamShareReceiver::writerRobot(dds_instance_handle_t publication) {
+  if (const auto known = writerRobots_.find(publication); known != writerRobots_.end()) {
+    return known->second;
+  }
+  const auto partitions = reader_.writerPartitions(publication);
+  if (!partitions) {
+    return -1;
+  }
+  int robot = 0;
+  if (partitions->size() == 1) {
+    robot = gdds::robotOfPartition(partitions->front(), team_).value_or(0);
+  }
+  // Handles are never reused; the bound only keeps writers of restarted teammates from piling up.
+  constexpr std::size_t kMaxWriters = 64;
+  if (writerRobots_.size() >= kMaxWriters) {
+    writerRobots_.clear();
+  }
+  writerRobots_[publication] = robot;
+  return robot;
+}
 
 int TeamShareReceiver::take(double now, grid::DynamicMapObjectList& list, StatusReporter& status) {
   const std::uint16_t self = fusion_->settings().robot;
   int fused = 0;
   for (auto& received : reader_.take()) {
     const gridgaze_TeamShare& s = *received.sample;
-    if (s.robot == self) {
-      continue;  // the own share, seen because the robot writes and reads the team partition
-    }
+    const int writer = writerRobot(received.info.publication_handle);
     if (!received.valid()) {
-      // The instance's end: no writer of that teammate is left (lease expired, or it stopped).
-      if (received.info.instance_state != DDS_ALIVE_INSTANCE_STATE) {
+      // The instance's end: no writer of that teammate is left (lease expired, or it stopped),
+      // unless a writer outside the teammate's partition disposed of it.
+      const bool impostor = writer > -1 && writer != s.robot;
+      if (s.robot != self && !impostor &&
+          received.info.instance_state != DDS_ALIVE_INSTANCE_STATE) {
         bool& present = present_[s.robot];
         if (present) {
           ++losses_;
@@ -112,7 +136,23 @@ int TeamShareReceiver::take(double now, grid::DynamicMapObjectList& list, Status
       }
       continue;
     }
+    if (s.robot == self && writer == self) {
+      continue;  // the own share, seen because the robot reads its whole team's partitions
+    }
     status.received();
+    if (writer < 0) {
+      status.rejected("team_share_unknown_writer", "a share naming robot " +
+                                                       std::to_string(s.robot) +
+                                                       " from a writer that is no longer matched");
+      continue;
+    }
+    if (writer != s.robot) {
+      status.rejected("team_share_impostor",
+                      "a share naming robot " + std::to_string(s.robot) + " from a writer " +
+                          (writer == 0 ? std::string("outside the team's robot partitions")
+                                       : "in robot " + std::to_string(writer) + "'s partition"));
+      continue;
+    }
     if (const gdds::Validation bad = gdds::validate(s)) {
       status.rejected("team_share_" + std::string(bad->reason), bad->detail);
       continue;

@@ -1,6 +1,7 @@
 // Matched counts of readers and writers and the bounded wait on them.
 #include <algorithm>
 
+#include "dds/reader.hpp"
 #include "dds/writer.hpp"
 
 namespace gridgaze::dds {
@@ -35,6 +36,17 @@ bool waitForMatched(dds_entity_t entity, dds_status_id_t status, std::uint32_t c
           "dds_waitset_wait");
   }
   return true;
+}
+
+std::optional<std::vector<std::string>> matchedWriterPartitions(dds_entity_t reader,
+                                                                dds_instance_handle_t publication) {
+  dds_builtintopic_endpoint_t* endpoint = dds_get_matched_publication_data(reader, publication);
+  if (endpoint == nullptr) {
+    return std::nullopt;
+  }
+  std::vector<std::string> partitions = partitionsOf(endpoint->qos);
+  dds_builtintopic_free_endpoint(endpoint);
+  return partitions;
 }
 
 }  // namespace gridgaze::dds

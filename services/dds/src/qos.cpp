@@ -73,4 +73,21 @@ Qos partitionQos(std::string_view partition) {
   return qos;
 }
 
+std::vector<std::string> partitionsOf(const dds_qos_t* qos) {
+  std::vector<std::string> partitions;
+  std::uint32_t n = 0;
+  char** names = nullptr;
+  if (qos != nullptr && dds_qget_partition(qos, &n, &names)) {
+    for (std::uint32_t i = 0; i < n; ++i) {
+      partitions.emplace_back(names[i]);
+      dds_free(names[i]);
+    }
+    dds_free(names);
+  }
+  if (partitions.empty()) {
+    partitions.emplace_back("");
+  }
+  return partitions;
+}
+
 }  // namespace gridgaze::dds

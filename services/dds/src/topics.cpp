@@ -117,25 +117,43 @@ Endpoint endpointFor(TopicId id, RobotId who) {
   const TopicInfo& info = topicInfo(id);
   switch (info.scope) {
     case Scope::Robot:
-      return {std::string(info.name), robotPartition(who.team, who.robot), info.qos};
     case Scope::Team:
-      return {std::string(info.name), teamPartition(who.team), info.qos};
+      return {std::string(info.name), robotPartition(who.team, who.robot), info.qos};
     case Scope::Ros:
       return {rosMapTopicName(who.team, who.robot), std::string(), info.qos};
   }
   throw std::invalid_argument("unknown Scope");
 }
 
+Endpoint readerEndpointFor(TopicId id, RobotId who) {
+  if (topicInfo(id).scope == Scope::Team) {
+    return teamWideEndpointFor(id, who.team);
+  }
+  return endpointFor(id, who);
+}
+
 Endpoint teamWideEndpointFor(TopicId id, std::uint16_t team) {
   const TopicInfo& info = topicInfo(id);
-  if (info.scope == Scope::Robot) {
-    return {std::string(info.name), teamRobotsWildcard(team), info.qos};
-  }
   if (info.scope == Scope::Ros) {
     // ROS names carry the robot; there is no wildcard over topic names.
     throw std::invalid_argument("the ROS map has one topic per robot: use endpointFor");
   }
-  return endpointFor(id, RobotId{team, 0});
+  return {std::string(info.name), teamRobotsWildcard(team), info.qos};
+}
+
+std::optional<std::uint16_t> robotOfPartition(std::string_view partition, std::uint16_t team) {
+  const std::string prefix = teamPartition(team) + "/";
+  if (!partition.starts_with(prefix)) {
+    return std::nullopt;
+  }
+  std::string_view rest = partition.substr(prefix.size());
+  const auto robot = parseNumbered(rest, "robot");
+  // Only the canonical spelling: "robot01" or "robot1 " would be another partition name, one
+  // that permissions do not grant as robot 1's.
+  if (!robot || partition != robotPartition(team, *robot)) {
+    return std::nullopt;
+  }
+  return robot;
 }
 
 }  // namespace gridgaze::dds

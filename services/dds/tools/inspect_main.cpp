@@ -181,17 +181,7 @@ EndpointRow describe(const std::string& kind, const dds_builtintopic_endpoint_t&
   row.topic = e.topic_name != nullptr ? e.topic_name : "";
   row.type = e.type_name != nullptr ? e.type_name : "";
   row.participant = e.participant_key;
-  std::uint32_t n = 0;
-  char** names = nullptr;
-  if (dds_qget_partition(e.qos, &n, &names) && n > 0) {
-    for (std::uint32_t i = 0; i < n; ++i) {
-      row.partitions.emplace_back(names[i]);
-      dds_free(names[i]);
-    }
-    dds_free(names);
-  } else {
-    row.partitions.emplace_back("");  // the default partition
-  }
+  row.partitions = partitionsOf(e.qos);
   dds_reliability_kind_t reliability{};
   dds_duration_t blocking = 0;
   if (dds_qget_reliability(e.qos, &reliability, &blocking)) {

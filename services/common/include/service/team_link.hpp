@@ -65,6 +65,10 @@ class TeamShareSender {
 // is gone (its instance reported "no writers": the process died and its lease of about a
 // second ran out, or it stopped cleanly) is marked not alive in the fusion, so that what it
 // contributed ages out; its next share marks it alive again.
+// A share counts only when its writer sits in the partition of the robot the share names
+// (topics.hpp: each robot writes its share in its own partition, which DDS Security grants to
+// that robot's certificate alone); any other is refused as team_share_impostor, so a robot
+// cannot put its map into the team's under a teammate's number.
 class TeamShareReceiver {
  public:
   TeamShareReceiver(dds::Participant& participant, const team::FusionSettings& settings,
@@ -88,8 +92,13 @@ class TeamShareReceiver {
 
  private:
   void forgetAll(grid::DynamicMapObjectList& list);
+  // The robot whose partition the writer `publication` is in: 0 when that is no single robot
+  // partition of the team, -1 when the writer is unknown (no longer matched and never seen).
+  int writerRobot(dds_instance_handle_t publication);
 
   dds::Reader<gridgaze_TeamShare> reader_;
+  std::uint16_t team_;
+  std::map<dds_instance_handle_t, int> writerRobots_;  // publication handle → writerRobot
   grid::GridMapBase map_;
   std::unique_ptr<team::TeamFusion> fusion_;  // replaced on reconfigure (not assignable)
   std::map<std::uint16_t, bool> present_;     // teammate → its writer is there

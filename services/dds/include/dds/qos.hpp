@@ -9,7 +9,9 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <string>
 #include <string_view>
+#include <vector>
 
 namespace gridgaze::dds {
 
@@ -57,5 +59,7 @@ Qos writerQos(QosPreset preset);
 Qos readerQos(QosPreset preset, std::optional<std::chrono::nanoseconds> lease = kLivelinessLease);
 // QoS of a publisher or subscriber in `partition` (empty: the default partition).
 Qos partitionQos(std::string_view partition);
+// The partition names in `qos` (a discovered endpoint's); {""} for the default partition.
+std::vector<std::string> partitionsOf(const dds_qos_t* qos);
 
 }  // namespace gridgaze::dds

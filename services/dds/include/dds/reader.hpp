@@ -3,8 +3,8 @@
 // and the liveliness and match statuses that tell its owner when a writer came or died.
 //
 // Learning that a writer died (DDS-NOTES.md: liveliness, never reader deadlines):
-//   - waitset: attach statusCondition(); when it fires call liveliness() (and matched()),
-//     which also re-arms it; or
+//   - waitset: attach statusCondition(); when it fires call liveliness(), which re-arms it
+//     (it resets the subscription-matched status too; matchedWriters() has the count); or
 //   - listener: ReaderOptions::onLivelinessChanged, called on a Cyclone thread (a listener
 //     consumes the status, so the waitset route then stays silent);
 //   - which robot: take() also returns the instance's NOT_ALIVE_* state change as a sample with
@@ -20,6 +20,7 @@
 #include <memory>
 #include <new>
 #include <optional>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -48,6 +49,10 @@ inline LivelinessStatus toLivelinessStatus(const dds_liveliness_changed_status_t
   return {s.alive_count, s.not_alive_count, s.alive_count_change, s.not_alive_count_change,
           s.last_publication_handle};
 }
+
+// The partitions matched writer `publication` of `reader` declared (matched.cpp).
+std::optional<std::vector<std::string>> matchedWriterPartitions(dds_entity_t reader,
+                                                                dds_instance_handle_t publication);
 
 struct ReaderOptions {
   // Liveliness lease the reader asks for (see readerQos); nullopt matches writers without one.
@@ -177,16 +182,26 @@ class Reader {
   // Triggered while the liveliness-changed or subscription-matched status is set.
   dds_entity_t statusCondition() const { return reader_.get(); }
 
-  // Reads and resets the liveliness-changed status (re-arms statusCondition()).
+  // Reads and resets the liveliness-changed status and resets the subscription-matched one:
+  // both trigger statusCondition(), and a waitset that leaves either set wakes at once for
+  // ever (a busy loop once a writer matched).
   LivelinessStatus liveliness() const {
     dds_liveliness_changed_status_t status{};
     check(dds_get_liveliness_changed_status(reader_.get(), &status),
           "dds_get_liveliness_changed_status");
+    (void)matchedWriters();
     return toLivelinessStatus(status);
   }
   // Writers matched now (resets the subscription-matched status).
   std::uint32_t matchedWriters() const {
     return matchedCount(reader_.get(), DDS_SUBSCRIPTION_MATCHED_STATUS_ID);
+  }
+  // The partitions of the matched writer `publication` (a sample's info.publication_handle),
+  // as that writer declared them in discovery: under DDS Security they are what its
+  // permissions allowed. nullopt when the writer is not matched (any more).
+  std::optional<std::vector<std::string>> writerPartitions(
+      dds_instance_handle_t publication) const {
+    return matchedWriterPartitions(reader_.get(), publication);
   }
   bool waitForWriters(std::uint32_t count, std::chrono::nanoseconds timeout) const {
     return waitForMatched(reader_.get(), DDS_SUBSCRIPTION_MATCHED_STATUS_ID, count, timeout);
@@ -228,7 +243,8 @@ class Reader {
 };
 
 // The reader of topic Id of robot `who` (default: the participant's own robot): a robot
-// topic is key-checked against that robot, a team topic against its team.
+// topic is key-checked against that robot, a team topic (read from every robot of the team)
+// against its team.
 template <TopicId Id>
 Reader<TopicType_t<Id>> makeReader(Participant& participant, RobotId who,
                                    ReaderOptions options = {}) {
@@ -239,7 +255,7 @@ Reader<TopicType_t<Id>> makeReader(Participant& participant, RobotId who,
   if (scope == Scope::Robot && !options.onlyRobot) {
     options.onlyRobot = who.robot;
   }
-  return Reader<TopicType_t<Id>>(participant, endpointFor(Id, who), std::move(options));
+  return Reader<TopicType_t<Id>>(participant, readerEndpointFor(Id, who), std::move(options));
 }
 template <TopicId Id>
 Reader<TopicType_t<Id>> makeReader(Participant& participant, ReaderOptions options = {}) {

@@ -4,7 +4,11 @@
 // Isolation (DESIGN.md: internal topics see their own robot, team topics their own team, two
 // teams never mix) is by DDS partition, set on the publisher and subscriber:
 //   - a robot's internal topics live in "gridgaze/team<T>/robot<R>";
-//   - team topics (team_share) live in "gridgaze/team<T>";
+//   - a team topic (team_share) is written in its sender's robot partition and read by the
+//     teammates through the wildcard "gridgaze/team<T>/robot*": which partition a writer may
+//     use is what DDS Security's permissions grant per robot certificate, so a share's
+//     partition proves its sender, and a receiver refuses a share whose robot field names
+//     another robot than its writer's partition (robotOfPartition);
 //   - the ROS map lives in the default partition (ROS 2 uses no partitions), isolated by its
 //     name "rt/team<T>/robot<R>/map".
 // Partitions are matched at discovery, so data of another robot or team is never even sent to
@@ -24,7 +28,7 @@
 // | gridgaze/param_request | gridgaze::ParamRequest             | commands     | robot     |
 // | gridgaze/param_reply   | gridgaze::ParamReply               | commands     | robot     |
 // | gridgaze/status        | gridgaze::ServiceStatus            | latest-state | robot     |
-// | gridgaze/team_share    | gridgaze::TeamShare                | latest-state | team      |
+// | gridgaze/team_share    | gridgaze::TeamShare                | latest-state | robot (w) |
 // | rt/team<T>/robot<R>/map| nav_msgs::msg::dds_::OccupancyGrid_| latest-state | default   |
 #pragma once
 
@@ -53,7 +57,8 @@ enum class TopicId {
   RosMap,
 };
 
-// Which partition a topic's endpoints join.
+// Which partition a topic's endpoints join. Robot: readers and writers in the robot's own
+// partition. Team: writers in their robot's partition, readers in the team-wide wildcard.
 enum class Scope { Robot, Team, Ros };
 
 struct TopicInfo {
@@ -82,6 +87,9 @@ std::string teamPartition(std::uint16_t team);                         // "gridg
 std::string robotPartition(std::uint16_t team, std::uint16_t robot);   // ".../robot<R>"
 std::string teamRobotsWildcard(std::uint16_t team);                    // ".../robot*"
 std::string rosMapTopicName(std::uint16_t team, std::uint16_t robot);  // "rt/team<T>/robot<R>/map"
+// R when `partition` is exactly robotPartition(team, R), nullopt otherwise (another team, a
+// wildcard, the team partition, trailing text).
+std::optional<std::uint16_t> robotOfPartition(std::string_view partition, std::uint16_t team);
 
 // Where a reader or writer of one topic goes: topic name, partition and QoS preset.
 struct Endpoint {
@@ -90,8 +98,11 @@ struct Endpoint {
   QosPreset qos = QosPreset::SensorData;
 };
 
-// The endpoint of topic `id` for robot `who` (for team topics only the team counts).
+// The endpoint robot `who` writes topic `id` on (and reads it on, for robot topics).
 Endpoint endpointFor(TopicId id, RobotId who);
+// The endpoint robot `who` reads topic `id` on: endpointFor for robot and ROS topics, the
+// team-wide one for team topics (a robot reads its teammates' shares).
+Endpoint readerEndpointFor(TopicId id, RobotId who);
 // The endpoint that sees topic `id` of every robot of `team` (the wildcard partition for robot
 // topics). Meant for tools and monitors; services read their own robot with endpointFor.
 Endpoint teamWideEndpointFor(TopicId id, std::uint16_t team);
