@@ -4,15 +4,17 @@
 //               gridgaze/param_request (live parameters)
 //   publishes   gridgaze/gaze_command  every frame: the head target and the ranked candidates
 //               gridgaze/status        once a second (service "gaze")
-//               gridgaze/team_share   (every robot partition of the team) the teammates' shares:
-//               their poses become
-//                                     teammate objects (priority-teammodel), their grids the
-//                                     team coverage that lowers the entropy of cells they see
+//               gridgaze/team_share   (every robot partition of the team) the teammates'
+//                                     shares: their poses become teammate objects
+//                                     (priority-teammodel), their grids the team coverage
+//                                     that lowers the entropy of cells they see
 // Each obstacle map triggers one decision: the EntropyGridMap is built from it and from the
 // StaticMapObjectList (field) and DynamicMapObjectList (ball, teammates), and
 // ActiveGazeControl chooses. A ball model older than the map (a lost best-effort sample) is
 // predicted to the map's time by a constant-velocity Kalman filter (8.1), its covariance grown.
-// Flags: --team-config PATH (default config/team.yaml), --no-team (no teammates, no coverage).
+// Flags: --team-config PATH (default config/team.yaml), --mapping-config PATH (default
+// config/mapping.yaml: the teammates' max-teammodel-age and teammate-diameter, table 6.1, read at
+// start as the mapper reads them), --no-team (no teammates, no coverage).
 #include <chrono>
 #include <iostream>
 #include <optional>
@@ -88,6 +90,11 @@ class GazeService {
     if (!options.has("no-team")) {
       grid::loadParameterFile(teamTable_, gridgaze::service::configPath(
                                               options.value("team-config").value_or("team.yaml")));
+      grid::ParameterTable mappingTable = grid::mappingParameterTable(mappingParameters_);
+      grid::loadParameterFile(
+          mappingTable,
+          gridgaze::service::configPath(options.value("mapping-config").value_or("mapping.yaml")),
+          "mapping");
       receiver_.emplace(participant_, fusionSettings(), geometry_);
       coverage_.emplace(geometry_, teamParameters_.teamCoverageWeight);
       waitset_.attach(receiver_->condition(), kShares);
@@ -237,8 +244,7 @@ class GazeService {
   // The gaze fuses only what it needs of the shares: the poses as teammate objects and the grids
   // for the coverage (the grids are not drawn: the gaze has no OccupancyGridMap).
   team::FusionSettings fusionSettings() const {
-    return team::FusionSettings::from(teamParameters_, grid::MappingParameters{}, id_.team,
-                                      id_.robot);
+    return team::FusionSettings::from(teamParameters_, mappingParameters_, id_.team, id_.robot);
   }
 
   static grid::MapObject ballObject(const grid::BallModel& ball) {
@@ -293,6 +299,8 @@ class GazeService {
   gridgaze::service::StatusReporter status_;
   team::TeamParameters teamParameters_;
   grid::ParameterTable teamTable_;
+  // Only the teammate keys are used (fusionSettings); not live: they are the mapper's table.
+  grid::MappingParameters mappingParameters_;
   gridgaze::service::ParameterService parameters_;
   gdds::GuardCondition stop_;
   gdds::WaitSet waitset_;
@@ -313,6 +321,9 @@ int run(int argc, char** argv) {
   const gridgaze::service::ServiceOptions options = gridgaze::service::parseServiceOptions(
       argc, argv, "gridgaze-gaze",
       {{"team-config", true, "team parameters (default config/team.yaml)"},
+       {"mapping-config", true,
+        "mapping parameters, for max-teammodel-age and teammate-diameter (default "
+        "config/mapping.yaml)"},
        {"no-team", false, "no teammates' poses and no team coverage"}});
   gdds::blockStopSignals();
   GazeService service(options);

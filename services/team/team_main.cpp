@@ -277,10 +277,11 @@ int run(int argc, char** argv) {
         spawn("mapper" + robot,
               common({(bin / "gridgaze-mapper").string(), "--robot", robot, "--config", mapping}),
               out / "logs" / ("mapper" + robot + ".log"), environmentOf("robot" + robot)));
-    children.push_back(
-        spawn("gaze" + robot,
-              common({(bin / "gridgaze-gaze").string(), "--robot", robot, "--config", gaze}),
-              out / "logs" / ("gaze" + robot + ".log"), environmentOf("robot" + robot)));
+    children.push_back(spawn("gaze" + robot,
+                             common({(bin / "gridgaze-gaze").string(), "--robot", robot, "--config",
+                                     gaze, "--mapping-config", mapping}),
+                             out / "logs" / ("gaze" + robot + ".log"),
+                             environmentOf("robot" + robot)));
   }
   std::cout << "gridgaze-team: team " << team << ", " << robotCount << " robots, domain " << domain
             << ", logs in " << (out / "logs").string()
