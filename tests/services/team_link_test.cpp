@@ -20,8 +20,6 @@ using gridgaze::service::TeamShareReceiver;
 using gridgaze::service::toDds;
 using namespace std::chrono_literals;
 
-constexpr dds_domainid_t kDomain = 70;
-
 const grid::GridMapBase& carpet() {
   static const grid::GridMapBase geometry = grid::FieldGeometry().carpetGrid(0.05);
   return geometry;
@@ -47,6 +45,8 @@ gdds::Sample<gridgaze_TeamShare> shareNaming(std::uint16_t named, double time) {
   return toDds(encoder.encode(map, 4, sender));
 }
 
+// ctest runs each test as its own process, side by side: each test has its own domain.
+template <dds_domainid_t Domain>
 class TeamLinkTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
@@ -55,9 +55,9 @@ class TeamLinkTest : public ::testing::Test {
     setenv("CYCLONEDDS_URI", uri.c_str(), 1);
   }
 
-  gdds::Participant robot1{{.domain = kDomain, .id = {1, 1}, .service = "mapper"}};
-  gdds::Participant robot2{{.domain = kDomain, .id = {1, 2}, .service = "mapper"}};
-  gdds::Participant robot3{{.domain = kDomain, .id = {1, 3}, .service = "mapper"}};
+  gdds::Participant robot1{{.domain = Domain, .id = {1, 1}, .service = "mapper"}};
+  gdds::Participant robot2{{.domain = Domain, .id = {1, 2}, .service = "mapper"}};
+  gdds::Participant robot3{{.domain = Domain, .id = {1, 3}, .service = "mapper"}};
   StatusReporter status{robot1, "mapper"};
   grid::DynamicMapObjectList list;
   TeamShareReceiver receiver{robot1, settings(), carpet()};
@@ -91,7 +91,10 @@ class TeamLinkTest : public ::testing::Test {
   }
 };
 
-TEST_F(TeamLinkTest, AShareNamingAnotherRobotThanItsWritersPartitionIsRefused) {
+using TeamLinkImpostor = TeamLinkTest<70>;
+using TeamLinkOwnShare = TeamLinkTest<71>;
+
+TEST_F(TeamLinkImpostor, AShareNamingAnotherRobotThanItsWritersPartitionIsRefused) {
   auto genuine = gdds::makeWriter<gdds::TopicId::TeamShare>(robot2);
   auto impostor = gdds::makeWriter<gdds::TopicId::TeamShare>(robot3);
   // A partition the team-wide wildcard matches but that is no robot's: "robot02".
@@ -127,7 +130,7 @@ TEST_F(TeamLinkTest, AShareNamingAnotherRobotThanItsWritersPartitionIsRefused) {
   EXPECT_EQ(status.receivedCount(), 4U);
 }
 
-TEST_F(TeamLinkTest, TheRobotsOwnShareIsNeitherFusedNorCounted) {
+TEST_F(TeamLinkOwnShare, TheRobotsOwnShareIsNeitherFusedNorCounted) {
   auto own = gdds::makeWriter<gdds::TopicId::TeamShare>(robot1);
   auto mate = gdds::makeWriter<gdds::TopicId::TeamShare>(robot2);
   ASSERT_TRUE(own.waitForReaders(1, 5s));
