@@ -90,11 +90,9 @@ class GazeService {
     if (!options.has("no-team")) {
       grid::loadParameterFile(teamTable_, gridgaze::service::configPath(
                                               options.value("team-config").value_or("team.yaml")));
-      grid::ParameterTable mappingTable = grid::mappingParameterTable(mappingParameters_);
-      grid::loadParameterFile(
-          mappingTable,
-          gridgaze::service::configPath(options.value("mapping-config").value_or("mapping.yaml")),
-          "mapping");
+      gridgaze::service::loadMappingParameters(
+          mappingParameters_,
+          gridgaze::service::configPath(options.value("mapping-config").value_or("mapping.yaml")));
       receiver_.emplace(participant_, fusionSettings(), geometry_);
       coverage_.emplace(geometry_, teamParameters_.teamCoverageWeight);
       waitset_.attach(receiver_->condition(), kShares);

@@ -4,6 +4,7 @@
 #include "service/team_link.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <cstdlib>
@@ -93,6 +94,7 @@ class TeamLinkTest : public ::testing::Test {
 
 using TeamLinkImpostor = TeamLinkTest<70>;
 using TeamLinkOwnShare = TeamLinkTest<71>;
+using TeamLinkDispose = TeamLinkTest<72>;
 
 TEST_F(TeamLinkImpostor, AShareNamingAnotherRobotThanItsWritersPartitionIsRefused) {
   auto genuine = gdds::makeWriter<gdds::TopicId::TeamShare>(robot2);
@@ -141,6 +143,57 @@ TEST_F(TeamLinkOwnShare, TheRobotsOwnShareIsNeitherFusedNorCounted) {
   EXPECT_EQ(receiver.fusion().teammates()[0].robot, 2U);
   EXPECT_EQ(status.receivedCount(), 1U);  // only the teammate's
   EXPECT_EQ(status.rejectedCount(), 0U);
+}
+
+// A teammate counts as gone when its own writer ends its instance; another robot's writer
+// disposing of that instance changes nothing.
+TEST_F(TeamLinkDispose, OnlyTheTeammatesOwnWriterEndsItsPresence) {
+  auto genuine = gdds::makeWriter<gdds::TopicId::TeamShare>(robot2);
+  auto impostor = gdds::makeWriter<gdds::TopicId::TeamShare>(robot3);
+  ASSERT_TRUE(genuine.waitForReaders(1, 5s));
+  ASSERT_TRUE(impostor.waitForReaders(1, 5s));
+  genuine.write(*shareNaming(2, 0.9));
+  EXPECT_EQ(takeUntil([&] { return receiver.teammatesAlive() == 1; }), 1);
+
+  impostor.dispose(*shareNaming(2, 0.9));
+  gdds::WaitSet waitset(robot1);
+  waitset.attach(receiver.condition(), 1);
+  ASSERT_FALSE(waitset.wait(5s).empty()) << "the dispose never arrived";
+  EXPECT_EQ(receiver.take(1.0, list, status), 0);
+  EXPECT_EQ(receiver.teammatesAlive(), 1);
+  EXPECT_EQ(receiver.livelinessLosses(), 0U);
+
+  // The control: robot 2's writer shares again (the instance lives again), then ends it.
+  genuine.write(*shareNaming(2, 0.95));
+  EXPECT_EQ(takeUntil([&] { return status.receivedCount() >= 2; }), 1);
+  genuine.dispose(*shareNaming(2, 0.95));
+  takeUntil([&] { return receiver.livelinessLosses() == 1; });
+  EXPECT_EQ(receiver.livelinessLosses(), 1U);
+  EXPECT_EQ(receiver.teammatesAlive(), 0);
+}
+
+// The gaze's teammate settings come from the mapper's YAML (gaze_main.cpp, --mapping-config),
+// in the thesis' units: ms and mm.
+TEST(TeamLinkParameters, TeammateKeysOfTheMappingYamlReachTheFusionSettings) {
+  char path[] = "/tmp/gridgaze-mapping-XXXXXX";
+  const int fd = mkstemp(path);
+  ASSERT_GE(fd, 0);
+  const std::string text = "mapping:\n  max-teammodel-age: 1500\n  teammate-diameter: 300\n";
+  ASSERT_EQ(write(fd, text.data(), text.size()), static_cast<ssize_t>(text.size()));
+  close(fd);
+  grid::MappingParameters mapping;
+  gridgaze::service::loadMappingParameters(mapping, path);
+  unlink(path);
+  const team::FusionSettings s = team::FusionSettings::from(team::TeamParameters{}, mapping, 1, 2);
+  EXPECT_DOUBLE_EQ(s.maxTeammodelAge, 1.5);
+  EXPECT_DOUBLE_EQ(s.teammateDiameter, 0.3);
+  EXPECT_EQ(s.robot, 2U);
+  // And the file the services ship with: 3000 ms, 400 mm.
+  grid::MappingParameters shipped;
+  gridgaze::service::loadMappingParameters(shipped,
+                                           std::string(GRIDGAZE_CONFIG_DIR) + "/mapping.yaml");
+  EXPECT_DOUBLE_EQ(shipped.maxTeammodelAge, 3.0);
+  EXPECT_DOUBLE_EQ(shipped.teammateDiameter, 0.4);
 }
 
 }  // namespace

@@ -53,6 +53,11 @@ void loadTeamParameters(team::TeamParameters& parameters, const std::string& pat
   grid::loadParameterFile(table, path);
 }
 
+void loadMappingParameters(grid::MappingParameters& parameters, const std::string& path) {
+  grid::ParameterTable table = grid::mappingParameterTable(parameters);
+  grid::loadParameterFile(table, path, "mapping");
+}
+
 // ---- sending -------------------------------------------------------------------------------
 
 TeamShareSender::TeamShareSender(gdds::Participant& participant,

@@ -16,6 +16,7 @@
 #include "dds/sample.hpp"
 #include "dds/writer.hpp"
 #include "grid/map_object.hpp"
+#include "grid/mapping_parameters.hpp"
 #include "grid/maps.hpp"
 #include "service/status.hpp"
 #include "team/bandwidth.hpp"
@@ -32,6 +33,9 @@ dds::Sample<gridgaze_TeamShare> toDds(const team::TeamShare& share);
 
 // Loads a team.yaml (all keys of team::teamParameterTable, all or nothing) into `parameters`.
 void loadTeamParameters(team::TeamParameters& parameters, const std::string& path);
+// Loads the "mapping" section of a mapping.yaml (table 6.1, as the mapper does) into
+// `parameters`: the gaze takes the teammate keys of its FusionSettings from there.
+void loadMappingParameters(grid::MappingParameters& parameters, const std::string& path);
 
 // The sending half: encoder, bandwidth controller and the team_share writer of one robot.
 class TeamShareSender {
