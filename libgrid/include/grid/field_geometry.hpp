@@ -11,6 +11,10 @@
 
 namespace grid {
 
+// The ball of the 2010 KidSize rules, an orange hockey ball of about 8 cm. The one statement of
+// its size: the mapping's ball object, the gaze's and the simulated world's ball derive from it.
+inline constexpr double kBallDiameter = 0.08;  // m
+
 // Table 2.1 in metres (the thesis gives centimetres). Pole and goal-post radii are not in the
 // table: 0.1 m poles are the KidSize landmark poles of 2010 (20 cm diameter), 0.05 m posts.
 struct FieldDimensions {
