@@ -26,10 +26,6 @@ bool fromTeammates(MapObjectKind kind) {
          kind == MapObjectKind::Opponent;
 }
 
-// The ball of a KidSize game of 2010 (an orange hockey ball, about 8.5 cm); only its drawing and
-// its generated covariance use it.
-constexpr double kBallDiameter = 0.085;
-
 }  // namespace
 
 const char* toString(FrameStatus status) {
