@@ -10,6 +10,7 @@ set(GRIDGAZE_IDL_FILES
   grid.idl
   team_share.idl
   gaze.idl
+  gaze_feed.idl
   param.idl
   status.idl
   ros_map.idl

@@ -236,7 +236,7 @@ FrameResult ObstacleMapModeling::process(const CameraFrame* frame, const RobotSt
 
   result.teammodelsRemoved = removeOldTeammodels(now);
   counters_.teammodelsRemoved += static_cast<std::uint64_t>(result.teammodelsRemoved);
-  if (params_.generateOccupancyMap) {
+  if (params_.generateOccupancyMap && composeEachFrame_) {
     composeOccupancyMap();
     result.occupancyGenerated = true;
   }

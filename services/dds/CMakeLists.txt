@@ -2,6 +2,8 @@
 # QoS presets, partitions, waitsets) and the conversions between DDS samples and library types.
 add_library(gridgaze_dds
   src/convert.cpp
+  src/gaze_command.cpp
+  src/gaze_feed.cpp
   src/error.cpp
   src/matched.cpp
   src/participant.cpp
@@ -13,7 +15,7 @@ add_library(gridgaze_dds
 )
 target_include_directories(gridgaze_dds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 # zstd: only its header, for the frame magic number and the compress bound in validation.
-target_link_libraries(gridgaze_dds PUBLIC gridgaze::idl gridgaze::grid CycloneDDS::ddsc Threads::Threads
+target_link_libraries(gridgaze_dds PUBLIC gridgaze::idl gridgaze::grid gridgaze::pipeline CycloneDDS::ddsc Threads::Threads
                                    PRIVATE zstd::libzstd_shared)
 gridgaze_warnings(gridgaze_dds)
 add_library(gridgaze::dds ALIAS gridgaze_dds)

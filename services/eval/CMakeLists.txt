@@ -6,6 +6,7 @@ add_library(gridgaze_eval
   src/mapping_experiments.cpp
   src/coverage.cpp
   src/team_experiment.cpp
+  src/world_pipeline.cpp
   src/octomap_comparison.cpp
   src/plot.cpp
   src/report.cpp
@@ -14,7 +15,7 @@ add_library(gridgaze_eval
 add_library(gridgaze::eval ALIAS gridgaze_eval)
 target_include_directories(gridgaze_eval PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(gridgaze_eval
-  PUBLIC gridgaze::world gridgaze::grid gridgaze::gaze gridgaze::team gridgaze::grid_image
+  PUBLIC gridgaze::pipeline gridgaze::world gridgaze::grid gridgaze::gaze gridgaze::team gridgaze::grid_image
          gridgaze::opencv
   PRIVATE ${OCTOMAP_LIBRARIES})
 # OctoMap's headers are not ours: no warnings-as-errors from them.

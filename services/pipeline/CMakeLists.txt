@@ -4,6 +4,9 @@
 # chain them in one process with the same function.
 add_library(gridgaze_pipeline
   src/pipeline_parameters.cpp
+  src/mapping_stage.cpp
+  src/gaze_stage.cpp
+  src/robot_pipeline.cpp
 )
 target_include_directories(gridgaze_pipeline PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(gridgaze_pipeline PUBLIC gridgaze::grid gridgaze::gaze gridgaze::team

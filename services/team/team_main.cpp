@@ -279,7 +279,7 @@ int run(int argc, char** argv) {
               out / "logs" / ("mapper" + robot + ".log"), environmentOf("robot" + robot)));
     children.push_back(spawn("gaze" + robot,
                              common({(bin / "gridgaze-gaze").string(), "--robot", robot, "--config",
-                                     gaze, "--mapping-config", mapping}),
+                                     gaze}),
                              out / "logs" / ("gaze" + robot + ".log"),
                              environmentOf("robot" + robot)));
   }

@@ -8,7 +8,8 @@
 //               writer: a killed gaze service is reported within about a second)
 // Flags: --scenario FILE (default config/scenarios/team.yaml), --seed N, --seconds S (stop
 // after S simulated seconds; default: until SIGINT/SIGTERM), --speed F (simulated seconds per
-// wall second, default 1).
+// wall second, default 1), --lockstep (each frame waits for the gaze commands on the last, up to
+// --lockstep-timeout S).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -16,16 +17,14 @@
 #include <iostream>
 #include <map>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "dds/convert.hpp"
 #include "dds/reader.hpp"
-#include "dds/shutdown.hpp"
-#include "dds/waitset.hpp"
 #include "dds/writer.hpp"
 #include "service/intake.hpp"
-#include "service/options.hpp"
-#include "service/status.hpp"
+#include "service/service_host.hpp"
 #include "world/world.hpp"
 
 namespace {
@@ -43,9 +42,6 @@ struct RobotLink {
   gdds::Reader<gridgaze_GazeCommand> commands;
   std::uint32_t gazeAlive = 0;
 };
-
-// Tags: 0 stop, 1..N a robot's commands (data), kStatusTag + i a robot's command liveliness.
-constexpr dds_attach_t kStatusTag = 1000;
 
 // When each frame's percepts went out (wall clock), to measure percept → gaze command latency.
 class LatencyProbe {
@@ -85,15 +81,98 @@ world::GazeCommand toWorldCommand(const gridgaze_GazeCommand& command) {
   return world::GazeCommand::headAngles(command.pan, command.tilt);
 }
 
+// Lockstep (--lockstep): the next frame waits until every robot whose gaze service is alive has
+// answered the last one (a command of its source time), or until the timeout. The services then
+// compute exactly what one process chaining the same stages computes (pipeline::RobotPipeline),
+// whatever the machine's load: for tests and evaluations, not for real time.
+class Lockstep {
+ public:
+  Lockstep(bool on, std::chrono::nanoseconds timeout) : on_(on), timeout_(timeout) {}
+  void sent(double time, std::size_t robots) {
+    awaited_ = time;
+    answered_.assign(robots, false);
+    deadline_ = Clock::now() + timeout_;
+  }
+  void answered(std::size_t robot, double sourceTime) {
+    if (on_ && sourceTime == awaited_ && robot < answered_.size()) {
+      answered_[robot] = true;
+    }
+  }
+  // Whether the next frame may go: every robot with a live gaze answered, or the timeout passed
+  // (then `timedOut` is set).
+  // Before the first frame: every robot's gaze service alive and its mapper reading the
+  // percepts and the state, so that no frame is lost to a late discovery.
+  bool ready(const std::vector<std::unique_ptr<RobotLink>>& robots, bool& timedOut) {
+    timedOut = false;
+    if (!on_) {
+      return true;
+    }
+    if (answered_.empty()) {
+      if (!startDeadline_) {
+        startDeadline_ = Clock::now() + 5 * timeout_;
+      }
+      const bool all = std::all_of(robots.begin(), robots.end(), [](const auto& r) {
+        return r->gazeAlive > 0 && r->percepts.matchedReaders() > 0 &&
+               r->state.matchedReaders() > 0;
+      });
+      timedOut = !all && Clock::now() >= *startDeadline_;
+      return all || timedOut;
+    }
+    for (std::size_t i = 0; i < robots.size(); ++i) {
+      if (robots[i]->gazeAlive > 0 && !answered_[i]) {
+        timedOut = Clock::now() >= deadline_;
+        return timedOut;
+      }
+    }
+    return true;
+  }
+
+ private:
+  bool on_;
+  std::chrono::nanoseconds timeout_;
+  double awaited_ = -1.0;
+  std::vector<bool> answered_;
+  Clock::time_point deadline_;
+  std::optional<Clock::time_point> startDeadline_;
+};
+
+// The frame's samples, in the order a robot's perception sends them: percepts, ball, then the
+// pose estimate that starts the frame at the mapper.
+void publishFrame(const world::World& simulation, RobotLink& robot, LatencyProbe& latency) {
+  const world::RobotFrame& frame = simulation.frame(robot.index);
+  if (frame.perceived) {
+    robot.percepts.write(
+        *gdds::toDds(frame.camera, robot.id, static_cast<std::uint32_t>(frame.frame)));
+    latency.sent(frame.camera.time, Clock::now());
+  }
+  robot.ball.write(gdds::toDds(frame.ballModel, robot.id));
+  robot.state.write(gdds::toDds(frame.state, robot.id));
+}
+
+// Liveliness of a robot's command writer: whether its gaze service runs.
+void watchGaze(RobotLink& watched, gridgaze::service::StatusReporter& status) {
+  // liveliness() re-arms the condition (both of its statuses), or the loop would spin.
+  const gdds::LivelinessStatus live = watched.commands.liveliness();
+  if (live.alive != watched.gazeAlive) {
+    std::cerr << "gridgaze-world: gaze service of robot " << watched.id.robot
+              << (live.alive > watched.gazeAlive ? " is alive" : " lost (liveliness)") << "\n";
+    watched.gazeAlive = live.alive;
+    status.setStat("gaze_alive_robot" + std::to_string(watched.id.robot), live.alive);
+  }
+}
+
 int run(int argc, char** argv) {
-  const gridgaze::service::ServiceOptions options = gridgaze::service::parseServiceOptions(
+  namespace service = gridgaze::service;
+  const service::ServiceOptions options = service::parseServiceOptions(
       argc, argv, "gridgaze-world",
       {{"scenario", true, "scenario YAML (default config/scenarios/team.yaml)"},
        {"seed", true, "random seed (default: the scenario's)"},
        {"seconds", true, "stop after this many simulated seconds"},
-       {"speed", true, "simulated seconds per wall-clock second (default 1)"}});
+       {"speed", true, "simulated seconds per wall-clock second (default 1)"},
+       {"lockstep", false, "each frame waits for every live gaze service's command on the last"},
+       {"lockstep-timeout", true, "seconds a lockstep frame waits at most (default 2)"}});
   const std::string scenarioPath =
-      gridgaze::service::configPath(options.value("scenario").value_or("scenarios/team.yaml"));
+      service::configPath(options.value("scenario").value_or("scenarios/team.yaml"));
   const world::Scenario scenario = world::loadScenario(scenarioPath);
   world::World simulation =
       options.value("seed")
@@ -102,18 +181,14 @@ int run(int argc, char** argv) {
   const double stopAfter = options.number("seconds", -1.0);
   const double speed = options.number("speed", 1.0);
   if (!(speed > 0.0)) {
-    throw gridgaze::service::UsageError("--speed must be positive");
+    throw service::UsageError("--speed must be positive");
+  }
+  const double lockstepTimeout = options.number("lockstep-timeout", 2.0);
+  if (!(lockstepTimeout > 0.0)) {
+    throw service::UsageError("--lockstep-timeout must be positive");
   }
 
-  gdds::blockStopSignals();
-  gdds::Participant participant(
-      {.domain = options.domain, .id = {.team = options.team, .robot = 0}, .service = "world"});
-  gridgaze::service::StatusReporter status(participant, "world");
-  gdds::GuardCondition stop(participant);
-  gdds::StopOnSignal stopOnSignal(stop);
-  gdds::WaitSet waitset(participant);
-  waitset.attach(stop.handle(), 0);
-
+  service::ServiceHost host(options, "world", {.team = options.team, .robot = 0});
   std::vector<std::unique_ptr<RobotLink>> robots;
   for (std::size_t i = 0; i < simulation.robotCount(); ++i) {
     const world::RobotInfo& info = simulation.robot(i);
@@ -121,16 +196,13 @@ int run(int argc, char** argv) {
       continue;
     }
     const gdds::RobotId id{options.team, static_cast<std::uint16_t>(info.id)};
+    gdds::Participant& p = host.participant();
     robots.push_back(std::make_unique<RobotLink>(
-        RobotLink{i, id, gdds::makeWriter<gdds::TopicId::Percepts>(participant, id),
-                  gdds::makeWriter<gdds::TopicId::RobotState>(participant, id),
-                  gdds::makeWriter<gdds::TopicId::Ball>(participant, id),
-                  gdds::makeReader<gdds::TopicId::GazeCommand>(participant, id)}));
-    waitset.attach(robots.back()->commands.dataCondition(),
-                   static_cast<dds_attach_t>(robots.size()));
-    waitset.attach(robots.back()->commands.statusCondition(),
-                   kStatusTag + static_cast<dds_attach_t>(robots.size()));
-    status.setExtra("gaze_alive_robot" + std::to_string(id.robot), 0);
+        RobotLink{i, id, gdds::makeWriter<gdds::TopicId::Percepts>(p, id),
+                  gdds::makeWriter<gdds::TopicId::RobotState>(p, id),
+                  gdds::makeWriter<gdds::TopicId::Ball>(p, id),
+                  gdds::makeReader<gdds::TopicId::GazeCommand>(p, id)}));
+    host.status().setStat("gaze_alive_robot" + std::to_string(id.robot), 0);
   }
   if (robots.empty()) {
     std::cerr << "gridgaze-world: scenario " << scenarioPath << " has no perceiving robot of team "
@@ -141,71 +213,50 @@ int run(int argc, char** argv) {
             << options.team << ", domain " << options.domain << "\n";
 
   LatencyProbe latency;
-  const auto step = std::chrono::duration_cast<Clock::duration>(
-      std::chrono::duration<double>(simulation.stepDuration() / speed));
-  auto nextStep = Clock::now();
-  while (!stop.triggered()) {
-    const auto now = Clock::now();
-    if (now >= nextStep) {
-      const auto started = Clock::now();
-      simulation.step();
-      for (const auto& robot : robots) {
-        const world::RobotFrame& frame = simulation.frame(robot->index);
-        if (frame.perceived) {
-          const auto sample =
-              gdds::toDds(frame.camera, robot->id, static_cast<std::uint32_t>(frame.frame));
-          robot->percepts.write(*sample);
-          latency.sent(frame.camera.time, Clock::now());
-        }
-        robot->state.write(gdds::toDds(frame.state, robot->id));
-        robot->ball.write(gdds::toDds(frame.ballModel, robot->id));
-      }
-      status.setSourceTime(simulation.time());
-      status.cycle(std::chrono::duration<double>(Clock::now() - started).count());
-      nextStep += step;
-      if (Clock::now() > nextStep + 10 * step) {
-        nextStep = Clock::now() + step;  // fell far behind (machine busy): do not race to catch up
-        status.rejected("frames_late", "the simulation could not keep its frame rate");
-      }
-      if (stopAfter >= 0.0 && simulation.time() >= stopAfter) {
-        break;
-      }
-    }
-    if (status.due(Clock::now())) {
-      const auto [median, p99] = latency.drain();
-      status.setExtra("latency_us_median", median);
-      status.setExtra("latency_us_p99", p99);
-      status.publish();
-      continue;
-    }
-    const auto wait = std::max(nextStep - Clock::now(), Clock::duration::zero());
-    for (const dds_attach_t tag : waitset.wait(wait)) {
-      if (tag == 0) {
-        continue;
-      }
-      if (tag > kStatusTag) {
-        RobotLink& watched = *robots[static_cast<std::size_t>(tag - kStatusTag) - 1];
-        // liveliness() re-arms the condition (both of its statuses), or the loop would spin.
-        const gdds::LivelinessStatus live = watched.commands.liveliness();
-        if (live.alive != watched.gazeAlive) {
-          std::cerr << "gridgaze-world: gaze service of robot " << watched.id.robot
-                    << (live.alive > watched.gazeAlive ? " is alive" : " lost (liveliness)")
-                    << "\n";
-          watched.gazeAlive = live.alive;
-          status.setExtra("gaze_alive_robot" + std::to_string(watched.id.robot), live.alive);
-        }
-        continue;
-      }
-      RobotLink& robot = *robots[static_cast<std::size_t>(tag) - 1];
-      gridgaze::service::takeValidated(robot.commands, status, [&](const auto& sample) {
-        simulation.setGazeCommand(robot.index, toWorldCommand(*sample));
+  Lockstep lockstep(options.has("lockstep"), std::chrono::duration_cast<std::chrono::nanoseconds>(
+                                                 std::chrono::duration<double>(lockstepTimeout)));
+  for (std::size_t k = 0; k < robots.size(); ++k) {
+    RobotLink& robot = *robots[k];
+    host.on(robot.commands.statusCondition(), [&robot, &host] { watchGaze(robot, host.status()); });
+    host.on(robot.commands.dataCondition(), [&, k] {
+      service::takeValidated(robots[k]->commands, host.status(), [&](const auto& sample) {
+        simulation.setGazeCommand(robots[k]->index, toWorldCommand(*sample));
         latency.commandFor(sample->source_time, Clock::now());
+        lockstep.answered(k, sample->source_time);
       });
-    }
+    });
   }
-  status.publish();
+  host.beforeStatus([&] {
+    const auto [median, p99] = latency.drain();
+    host.status().setStat("latency_us_median", median);
+    host.status().setStat("latency_us_p99", p99);
+  });
+  host.every(std::chrono::duration_cast<std::chrono::nanoseconds>(
+                 std::chrono::duration<double>(simulation.stepDuration() / speed)),
+             [&] {
+               bool timedOut = false;
+               if (!lockstep.ready(robots, timedOut)) {
+                 return service::ServiceHost::Tick::Waiting;
+               }
+               if (timedOut) {
+                 host.status().rejected("lockstep_timeout",
+                                        "a live gaze service did not answer a frame in time");
+               }
+               const auto started = Clock::now();
+               simulation.step();
+               for (const auto& robot : robots) {
+                 publishFrame(simulation, *robot, latency);
+               }
+               lockstep.sent(simulation.time(), robots.size());
+               host.setSourceTime(simulation.time());
+               host.status().cycle(std::chrono::duration<double>(Clock::now() - started).count());
+               return stopAfter >= 0.0 && simulation.time() >= stopAfter
+                          ? service::ServiceHost::Tick::Stop
+                          : service::ServiceHost::Tick::Ran;
+             });
+  host.run();
   std::cerr << "gridgaze-world: stopped at t = " << simulation.time() << " s after "
-            << status.cycles() << " frames\n";
+            << host.status().cycles() << " frames\n";
   return 0;
 }
 

@@ -97,6 +97,10 @@ class ObstacleMapModeling {
   // as update() does at the end of every frame; for a consumer that changed the dynamic list
   // between frames (e.g. a teammate's shared grid arrived).
   void composeOccupancyMap();
+  // Whether update() composes the OccupancyGridMap at the end of every frame (on by default, as
+  // 6.2 describes it). A pipeline that publishes the OccupancyGridMap at a lower rate turns this
+  // off and calls composeOccupancyMap() when it needs the map.
+  void setComposeEachFrame(bool on) { composeEachFrame_ = on; }
 
   const ObstacleGridMap& obstacleMap() const { return obstacleMap_; }
   const OccupancyGridMap& occupancyMap() const { return occupancyMap_; }
@@ -158,6 +162,7 @@ class ObstacleMapModeling {
   double lastTime_ = 0.0;
   bool settling_ = false;
   double settleStart_ = 0.0;
+  bool composeEachFrame_ = true;
   std::vector<Guid> stale_;  // scratch of removeOldTeammodels
 };
 

@@ -3,6 +3,7 @@
 #include <exception>
 #include <iostream>
 
+#include "dds/shutdown.hpp"
 #include "grid/yaml_parameters.hpp"
 #include "service/options.hpp"
 
@@ -10,6 +11,9 @@ namespace gridgaze::service {
 
 int serviceMain(const char* program, int argc, char** argv, int (*run)(int, char**)) {
   try {
+    // Before any participant exists, so that no Cyclone thread takes SIGINT/SIGTERM: the
+    // ServiceHost's own thread turns them into a clean stop.
+    dds::blockStopSignals();
     return run(argc, argv);
   } catch (const UsageError& e) {
     std::cerr << e.what() << "\n";

@@ -4,7 +4,6 @@
 #include <vector>
 
 #include "dds/convert.hpp"
-#include "grid/yaml_parameters.hpp"
 
 namespace gridgaze::service {
 
@@ -48,58 +47,13 @@ gdds::Sample<gridgaze_TeamShare> toDds(const team::TeamShare& share) {
   return sample;
 }
 
-void loadTeamParameters(team::TeamParameters& parameters, const std::string& path) {
-  grid::ParameterTable table = team::teamParameterTable(parameters);
-  grid::loadParameterFile(table, path);
-}
-
-void loadMappingParameters(grid::MappingParameters& parameters, const std::string& path) {
-  grid::ParameterTable table = grid::mappingParameterTable(parameters);
-  grid::loadParameterFile(table, path, "mapping");
-}
-
-// ---- sending -------------------------------------------------------------------------------
-
-TeamShareSender::TeamShareSender(gdds::Participant& participant,
-                                 const team::TeamParameters& parameters,
-                                 const grid::GridMapBase& map)
-    : writer_(gdds::makeWriter<gdds::TopicId::TeamShare>(participant)),
-      map_(map),
-      encoder_(parameters.shareFineQuantisation ? team::ShareEncoding::Uint8Zstd
-                                                : team::ShareEncoding::Levels11Zstd,
-               parameters.shareZstdLevel),
-      bandwidth_(team::BandwidthSettings::from(parameters), map) {}
-
-bool TeamShareSender::maybeSend(const grid::ObstacleGridMap& map, const team::ShareSender& sender) {
-  const double now = sender.sourceTime;
-  if (!bandwidth_.due(now)) {
-    return false;
-  }
-  const team::SharePlan plan = bandwidth_.plan();
-  const team::TeamShare share = encoder_.encode(map, plan.factor, sender);
-  writer_.write(*toDds(share));
-  bandwidth_.recordSent(now, plan.factor, share.wireSize());
-  ++sent_;
-  lastBytes_ = share.wireSize();
-  lastFactor_ = plan.factor;
-  return true;
-}
-
-void TeamShareSender::reconfigure(const team::TeamParameters& parameters) {
-  bandwidth_ = team::BandwidthController(team::BandwidthSettings::from(parameters), map_);
-}
-
 // ---- receiving -----------------------------------------------------------------------------
 
-TeamShareReceiver::TeamShareReceiver(gdds::Participant& participant,
-                                     const team::FusionSettings& settings,
-                                     const grid::GridMapBase& map)
+TeamShareReader::TeamShareReader(gdds::Participant& participant)
     : reader_(gdds::makeTeamReader<gdds::TopicId::TeamShare>(participant)),
-      team_(participant.id().team),
-      map_(map),
-      fusion_(std::make_unique<team::TeamFusion>(settings, map)) {}
+      self_(participant.id()) {}
 
-int TeamShareReceiver::writerRobot(dds_instance_handle_t publication) {
+int TeamShareReader::writerRobot(dds_instance_handle_t publication) {
   if (const auto known = writerRobots_.find(publication); known != writerRobots_.end()) {
     return known->second;
   }
@@ -109,7 +63,7 @@ int TeamShareReceiver::writerRobot(dds_instance_handle_t publication) {
   }
   int robot = 0;
   if (partitions->size() == 1) {
-    robot = gdds::robotOfPartition(partitions->front(), team_).value_or(0);
+    robot = gdds::robotOfPartition(partitions->front(), self_.team).value_or(0);
   }
   // Handles are never reused; the bound only keeps writers of restarted teammates from piling up.
   constexpr std::size_t kMaxWriters = 64;
@@ -120,9 +74,10 @@ int TeamShareReceiver::writerRobot(dds_instance_handle_t publication) {
   return robot;
 }
 
-int TeamShareReceiver::take(double now, grid::DynamicMapObjectList& list, StatusReporter& status) {
-  const std::uint16_t self = fusion_->settings().robot;
-  int fused = 0;
+void TeamShareReader::take(TeamIntake& intake, StatusReporter& status) {
+  // More than this between two frames is no teammate's doing (a few robots at a few Hz): the
+  // oldest go, so that a flood cannot grow the intake without bound.
+  constexpr std::size_t kMaxIntake = 64;
   for (auto& received : reader_.take()) {
     const gridgaze_TeamShare& s = *received.sample;
     const int writer = writerRobot(received.info.publication_handle);
@@ -130,18 +85,13 @@ int TeamShareReceiver::take(double now, grid::DynamicMapObjectList& list, Status
       // The instance's end: no writer of that teammate is left (lease expired, or it stopped),
       // unless a writer outside the teammate's partition disposed of it.
       const bool impostor = writer > -1 && writer != s.robot;
-      if (s.robot != self && !impostor &&
+      if (s.robot != self_.robot && !impostor &&
           received.info.instance_state != DDS_ALIVE_INSTANCE_STATE) {
-        bool& present = present_[s.robot];
-        if (present) {
-          ++losses_;
-          fusion_->livelinessLost(s.robot);
-        }
-        present = false;
+        intake.lost.push_back(s.robot);
       }
       continue;
     }
-    if (s.robot == self && writer == self) {
+    if (s.robot == self_.robot && writer == self_.robot) {
       continue;  // the own share, seen because the robot reads its whole team's partitions
     }
     status.received();
@@ -162,53 +112,13 @@ int TeamShareReceiver::take(double now, grid::DynamicMapObjectList& list, Status
       status.rejected("team_share_" + std::string(bad->reason), bad->detail);
       continue;
     }
-    bool& present = present_[s.robot];
-    if (!present) {
-      fusion_->livelinessRegained(s.robot);  // a no-op for a teammate seen for the first time
-      present = true;
+    if (intake.shares.size() >= kMaxIntake) {
+      intake.shares.erase(intake.shares.begin());
+      status.rejected("team_share_backlog",
+                      "more shares arrived between two frames than a team sends");
     }
-    const team::FusionResult result = fusion_->receive(fromDds(s), now, list);
-    if (result.ok() || result.reason == team::RejectReason::UnreliableSender) {
-      ++fused;
-    }
-    if (!result.ok()) {
-      status.rejected(std::string("team_share_") + team::toString(result.reason), result.detail);
-    }
+    intake.shares.push_back(fromDds(s));
   }
-  return fused;
-}
-
-int TeamShareReceiver::refresh(double now, grid::DynamicMapObjectList& list) {
-  if (now + 1.0 < lastNow_) {
-    forgetAll(list);
-  }
-  lastNow_ = now;
-  return fusion_->refresh(now, list);
-}
-
-void TeamShareReceiver::forgetAll(grid::DynamicMapObjectList& list) {
-  for (const team::TeamFusion::TeammateView& mate : fusion_->teammates()) {
-    fusion_->forget(mate.robot, list);
-  }
-}
-
-void TeamShareReceiver::reconfigure(const team::FusionSettings& settings,
-                                    grid::DynamicMapObjectList& list) {
-  forgetAll(list);
-  fusion_ = std::make_unique<team::TeamFusion>(settings, map_);
-  for (auto& [robot, present] : present_) {
-    if (!present) {
-      fusion_->livelinessLost(robot);
-    }
-  }
-}
-
-int TeamShareReceiver::teammatesAlive() const {
-  int n = 0;
-  for (const auto& [robot, present] : present_) {
-    n += present ? 1 : 0;
-  }
-  return n;
 }
 
 }  // namespace gridgaze::service

@@ -9,6 +9,8 @@
 #include <initializer_list>
 #include <stdexcept>
 
+#include "convert_detail.hpp"
+
 namespace gridgaze::dds {
 
 namespace {
@@ -16,91 +18,7 @@ namespace {
 static_assert(std::endian::native == std::endian::little,
               "GRID_ENCODING_FLOAT32 is little-endian; a big-endian host must swap");
 
-Rejection reject(std::string_view why, std::string detail) {
-  return {why, std::move(detail)};
-}
-
-// The first non-finite of the named values, if any.
-Validation finite(std::initializer_list<std::pair<std::string_view, double>> values) {
-  for (const auto& [name, value] : values) {
-    if (!std::isfinite(value)) {
-      return reject(reason::kNonFinite, std::string(name) + " is " + std::to_string(value));
-    }
-  }
-  return std::nullopt;
-}
-
-Validation checkKey(std::uint16_t robot, std::string_view what) {
-  if (robot == 0) {
-    return reject(reason::kBadRobotId, std::string(what) + ": robot 0 is no robot");
-  }
-  return std::nullopt;
-}
-
-Validation checkTime(double time) {
-  if (!std::isfinite(time)) {
-    return reject(reason::kNonFinite, "source_time is " + std::to_string(time));
-  }
-  if (time < 0.0) {
-    return reject(reason::kNegativeTime, "source_time is " + std::to_string(time));
-  }
-  return std::nullopt;
-}
-
-Validation checkUnitInterval(double value, std::string_view name) {
-  if (!std::isfinite(value)) {
-    return reject(reason::kNonFinite, std::string(name) + " is " + std::to_string(value));
-  }
-  if (value < 0.0 || value > 1.0) {
-    return reject(reason::kReliabilityOutOfRange,
-                  std::string(name) + " = " + std::to_string(value) + " is not in [0, 1]");
-  }
-  return std::nullopt;
-}
-
-// An n x n covariance (row-major): finite, symmetric, non-negative variances.
-Validation checkCovariance(const double* c, int n, std::string_view name) {
-  for (int i = 0; i < n * n; ++i) {
-    if (!std::isfinite(c[i])) {
-      return reject(reason::kNonFinite,
-                    std::string(name) + "[" + std::to_string(i) + "] is " + std::to_string(c[i]));
-    }
-  }
-  for (int i = 0; i < n; ++i) {
-    if (c[i * n + i] < 0.0) {
-      return reject(reason::kBadCovariance, std::string(name) + " has a negative variance");
-    }
-    for (int j = i + 1; j < n; ++j) {
-      const double a = c[i * n + j];
-      const double b = c[j * n + i];
-      if (std::abs(a - b) > 1e-9 * std::max({1.0, std::abs(a), std::abs(b)})) {
-        return reject(reason::kBadCovariance, std::string(name) + " is not symmetric");
-      }
-    }
-  }
-  return std::nullopt;
-}
-
-Validation checkVector(const gridgaze_Vector2& v, std::string_view name) {
-  return finite({{std::string(name) + ".x", v.x}, {std::string(name) + ".y", v.y}});
-}
-
-Validation checkPose(const gridgaze_Pose2& p, std::string_view name) {
-  const std::string n(name);
-  return finite({{n + ".x", p.x}, {n + ".y", p.y}, {n + ".theta", p.theta}});
-}
-
-template <std::size_t N>
-Validation checkName(const char (&member)[N], std::string_view name, bool mayBeEmpty = false) {
-  const std::size_t length = strnlen(member, N);
-  if (length == N) {
-    return reject(reason::kBadString, std::string(name) + " is not terminated");
-  }
-  if (length == 0 && !mayBeEmpty) {
-    return reject(reason::kBadString, std::string(name) + " is empty");
-  }
-  return std::nullopt;
-}
+using namespace detail;
 
 // Geometry and payload shared by Grid and TeamShare.
 Validation checkGridPayload(std::uint32_t width, std::uint32_t height, double resolution,
@@ -171,13 +89,6 @@ grid::GridMapBase geometryOf(std::uint32_t width, std::uint32_t height, double r
                            worldPmap.transform().inverse());
 }
 
-gridgaze_Vector2 toVector(const Eigen::Vector2d& v) {
-  return {v.x(), v.y()};
-}
-Eigen::Vector2d fromVector(const gridgaze_Vector2& v) {
-  return {v.x, v.y};
-}
-
 }  // namespace
 
 std::size_t bytesPerCell(const gridgaze_GridEncoding& encoding) {
@@ -212,17 +123,8 @@ Validation validate(const gridgaze_Percepts& s) {
   if (auto bad = checkTime(s.source_time)) {
     return bad;
   }
-  const auto& h = s.head;
-  if (auto bad = finite({{"head.pan", h.pan},
-                         {"head.tilt", h.tilt},
-                         {"head.pan_std_dev", h.pan_std_dev},
-                         {"head.tilt_std_dev", h.tilt_std_dev},
-                         {"head.pan_velocity", h.pan_velocity},
-                         {"head.tilt_velocity", h.tilt_velocity}})) {
+  if (auto bad = checkHead(s.head)) {
     return bad;
-  }
-  if (h.pan_std_dev < 0.0 || h.tilt_std_dev < 0.0) {
-    return reject(reason::kOutOfRange, "a head angle standard deviation is negative");
   }
   for (int i = 0; i < 4; ++i) {
     if (auto bad = checkVector(s.field_of_view.corners[i],
@@ -490,6 +392,14 @@ Validation validate(const nav_msgs_msg_dds__OccupancyGrid_& s) {
 
 // ---- conversions -------------------------------------------------------------------------
 
+gridgaze_HeadState toDds(const grid::HeadState& h) {
+  return {h.pan, h.tilt, h.panStdDev, h.tiltStdDev, h.panVelocity, h.tiltVelocity};
+}
+
+grid::HeadState fromDds(const gridgaze_HeadState& h) {
+  return {h.pan, h.tilt, h.pan_std_dev, h.tilt_std_dev, h.pan_velocity, h.tilt_velocity};
+}
+
 Sample<gridgaze_Percepts> toDds(const grid::CameraFrame& frame, RobotId who,
                                 std::uint32_t frameNumber) {
   Sample<gridgaze_Percepts> sample;
@@ -498,8 +408,7 @@ Sample<gridgaze_Percepts> toDds(const grid::CameraFrame& frame, RobotId who,
   s.robot = who.robot;
   s.source_time = frame.time;
   s.frame = frameNumber;
-  const grid::HeadState& h = frame.head;
-  s.head = {h.pan, h.tilt, h.panStdDev, h.tiltStdDev, h.panVelocity, h.tiltVelocity};
+  s.head = toDds(frame.head);
   for (std::size_t i = 0; i < 4; ++i) {
     s.field_of_view.corners[i] = toVector(frame.fieldOfView.corners[i]);
   }
@@ -528,8 +437,7 @@ Sample<gridgaze_Percepts> toDds(const grid::CameraFrame& frame, RobotId who,
 grid::CameraFrame fromDds(const gridgaze_Percepts& s) {
   grid::CameraFrame frame;
   frame.time = s.source_time;
-  frame.head = {s.head.pan,          s.head.tilt,         s.head.pan_std_dev,
-                s.head.tilt_std_dev, s.head.pan_velocity, s.head.tilt_velocity};
+  frame.head = fromDds(s.head);
   for (std::size_t i = 0; i < 4; ++i) {
     frame.fieldOfView.corners[i] = fromVector(s.field_of_view.corners[i]);
   }

@@ -4,7 +4,8 @@
 #include <chrono>
 #include <cmath>
 
-#include "grid/obstacle_map_modeling.hpp"
+#include "eval/world_pipeline.hpp"
+#include "pipeline/robot_pipeline.hpp"
 
 namespace eval {
 
@@ -58,64 +59,66 @@ world::GazeCommand toWorld(const gaze::HeadCommand& c) {
 RunResult runScenario(const world::Scenario& scenario, const RunOptions& options) {
   world::World w =
       options.seed != 0 ? world::World(scenario, options.seed) : world::World(scenario);
-  grid::ObstacleMapModeling modeling(w.field(), w.camera(), options.mapping);
-  if (options.timing) {
-    // Composed apart below so that the two maps are timed each on its own.
-    modeling.parameterTable().set("generate-occupancy-map", false);
-  }
-  gaze::ActiveGazeControl control(modeling.obstacleMap(), w.camera(), options.parameters);
-  control.request(options.behavior);
+  const std::size_t robot = options.robot;
+  pipeline::MappingStageParameters mapping;
+  mapping.mapping = options.mapping;
+  mapping.shareWithTeam = false;
+  pipeline::GazeStageParameters gaze;
+  gaze.gaze = options.parameters;
+  const world::RobotInfo& info = w.robot(robot);
+  pipeline::RobotPipeline pipeline(
+      mapping, gaze, {static_cast<std::uint16_t>(info.team), static_cast<std::uint16_t>(info.id)});
+  pipeline.gaze().request(options.behavior);
   RunResult result;
   Coverage sum;
   double nextSample = options.sampleInterval;
   int active = 0;
   int frames = 0;
-  const std::size_t robot = options.robot;
   while (w.time() < options.duration) {
     w.step();
     const world::RobotFrame& f = w.frame(robot);
     FrameTiming timing;
     timing.time = w.time();
+    // The chain of RobotPipeline::step, taken apart to time each stage (7.1).
     Clock::time_point start = Clock::now();
-    const grid::FrameResult frame =
-        f.perceived ? modeling.update(f.camera, f.state) : modeling.update(f.state);
-    modeling.updateBall(f.ballModel);
+    pipeline::RobotStepOutputs out;
+    out.mapping = pipeline.mapping().step(mappingInputsOf(f));
     if (options.timing) {
       timing.obstacle = millisecondsSince(start);
       start = Clock::now();
-      modeling.composeOccupancyMap();
+      // As ObstacleMapModeling composes it with every frame (6.2); the stage composes only when
+      // the map is due, so the cost per frame is measured here.
+      pipeline.mapping().composeOccupancyMap();
       timing.occupancy = millisecondsSince(start);
     }
-    if (options.recordRays && frame.status == grid::FrameStatus::Updated) {
+    if (options.recordRays && out.mapping.frame.status == grid::FrameStatus::Updated) {
       RayFrame& rays = result.rays.emplace_back();
       rays.robot = f.state.pose.position();
-      for (const grid::ScanlineDecision& s : modeling.sensorModel().lastDecisions()) {
+      for (const grid::ScanlineDecision& s :
+           pipeline.mapping().modeling().sensorModel().lastDecisions()) {
         if (s.beamDrawn) {
           rays.rays.push_back({s.beamStart, s.beamEnd, s.use == grid::PerceptUse::Obstacle});
         }
       }
     }
-    gaze::GazeInput in;
-    in.time = w.time();
-    in.obstacles = &modeling.obstacleMap();
-    in.staticObjects = &modeling.staticObjects();
-    in.dynamicObjects = &modeling.dynamicObjects();
-    in.robot = f.state;
-    in.ball = f.ballModel;
-    in.head = f.camera.head;
     start = Clock::now();
-    const gaze::GazeDecision& d = control.update(in);
+    if (const std::optional<pipeline::GazeInputs> in = pipeline::gazeInputsOf(out.mapping)) {
+      out.gaze = pipeline.gaze().step(*in);
+    }
     if (options.timing) {
       timing.gaze = millisecondsSince(start);
       result.timings.push_back(timing);
     }
-    w.setGazeCommand(robot, toWorld(d.target.command));
+    commandHead(w, robot, out);
     result.pan.push_back(f.camera.head.pan);
     result.tilt.push_back(f.camera.head.tilt);
-    active += d.behavior == gaze::HeadBehavior::ActiveGaze ? 1 : 0;
+    active += out.gaze && out.gaze->decision != nullptr &&
+                      out.gaze->decision->behavior == gaze::HeadBehavior::ActiveGaze
+                  ? 1
+                  : 0;
     ++frames;
     if (w.time() + 1e-9 >= nextSample) {
-      const Coverage c = observed(modeling.obstacleMap(), w.field(), f.truth.pose);
+      const Coverage c = observed(pipeline.mapping().obstacleMap(), w.field(), f.truth.pose);
       sum.ballValidity += f.ballModel.validity;
       sum.fieldObserved += c.fieldObserved;
       sum.frontObserved += c.frontObserved;
@@ -128,7 +131,8 @@ RunResult runScenario(const world::Scenario& scenario, const RunOptions& options
     result.mean.fieldObserved = sum.fieldObserved / result.samples;
     result.mean.frontObserved = sum.frontObserved / result.samples;
   }
-  result.targets = static_cast<int>(control.decision().targetCount);
+  const gaze::ActiveGazeControl* control = pipeline.gaze().control();
+  result.targets = control != nullptr ? static_cast<int>(control->decision().targetCount) : 0;
   result.activeShare = frames > 0 ? static_cast<double>(active) / frames : 0.0;
   return result;
 }

@@ -5,6 +5,8 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "eval/world_pipeline.hpp"
+
 namespace eval {
 
 namespace {
@@ -23,12 +25,20 @@ MappedRobot::MappedRobot(const world::Scenario& scenario, const std::string& rob
         }
         return *r;
       }()),
-      modeling_(world_.field(), world_.camera(), mapping) {}
+      stage_(
+          [&] {
+            pipeline::MappingStageParameters p;
+            p.mapping = mapping;
+            p.shareWithTeam = false;
+            return p;
+          }(),
+          {static_cast<std::uint16_t>(world_.robot(robot_).team),
+           static_cast<std::uint16_t>(world_.robot(robot_).id)}) {}
 
 void MappedRobot::step() {
   world_.step();
   const world::RobotFrame& f = world_.frame(robot_);
-  last_ = f.perceived ? modeling_.update(f.camera, f.state) : modeling_.update(f.state);
+  last_ = stage_.step(mappingInputsOf(f)).frame;
   const Eigen::Isometry2d truth = f.truth.pose.transform();
   const Eigen::Isometry2d odometry =
       havePose_ ? Eigen::Isometry2d(truth.inverse() * lastTruth_) : Eigen::Isometry2d::Identity();

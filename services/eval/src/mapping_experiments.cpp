@@ -12,11 +12,11 @@ namespace {
 
 // The end state as figure 7.2 compares it: the OccupancyGridMap, the truth's outlines, and the
 // sector model's representatives (blue on an obstacle, magenta for a phantom).
-void writeFigure(const MappedRobot& r, const std::string& path, const std::string& caption) {
+void writeFigure(MappedRobot& r, const std::string& path, const std::string& caption) {
   if (path.empty()) {
     return;
   }
-  grid::MapImage image = grid::renderMap(r.modeling().occupancyMap(), grid::GreyScale{}, 4);
+  grid::MapImage image = grid::renderMap(r.occupancyMap(), grid::GreyScale{}, 4);
   grid::drawFieldLines(image, r.modeling().field());
   const int self = r.world().robot(r.robot()).object;
   for (const world::WorldObject& o : r.world().objects()) {
@@ -59,7 +59,7 @@ ValidityResult runValidity(const world::Scenario& scenario, const ValidityOption
     if (r.world().time() + 1e-9 >= nextSample) {
       nextSample += options.sampleInterval;
       ++v.samples;
-      const GridCheck g = checkGrid(r, r.modeling().occupancyMap());
+      const GridCheck g = checkGrid(r, r.occupancyMap());
       v.gridPhantomSamples += g.phantoms > 0 ? 1 : 0;
       v.gridMaxPhantoms = std::max(v.gridMaxPhantoms, g.phantoms);
       v.sectorPhantomSamples += sectorNow > 0 ? 1 : 0;
@@ -67,7 +67,7 @@ ValidityResult runValidity(const world::Scenario& scenario, const ValidityOption
       sectorPhantomSum += sectorNow;
     }
   }
-  const grid::OccupancyGridMap& map = r.modeling().occupancyMap();
+  const grid::OccupancyGridMap& map = r.occupancyMap();
   for (const world::ObjectSpec& o : scenario.objects) {
     v.objectCells[o.name] = occupiedCellsOn(map, r.object(o.name).footprint);
   }
@@ -118,7 +118,7 @@ AccuracyResult runAccuracy(const world::Scenario& scenario, const AccuracyOption
       continue;
     }
     nextSample += options.sampleInterval;
-    const grid::OccupancyGridMap& map = r.modeling().occupancyMap();
+    const grid::OccupancyGridMap& map = r.occupancyMap();
     for (int y = 0; y < map.sizeY(); ++y) {
       for (int x = 0; x < map.sizeX(); ++x) {
         const grid::GridCellBase& cell = map.cell(x, y);

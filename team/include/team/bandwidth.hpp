@@ -13,10 +13,11 @@
 namespace team {
 
 struct BandwidthSettings {
-  double budget = 1250.0;  // B/s
-  double maxRate = 2.0;    // Hz, the rate when the budget allows
-  int minFactor = 4;       // finest down-sampling factor (share-downsampling-factor)
-  int maxFactor = 8;       // coarsest (share-max-downsampling-factor)
+  // From team.yaml's keys (TeamParameters states the defaults).
+  double budget = TeamParameters{}.bandwidthBudget;  // B/s
+  double maxRate = TeamParameters{}.shareRate;       // Hz, the rate when the budget allows
+  int minFactor = TeamParameters{}.shareDownsamplingFactor;     // finest down-sampling factor
+  int maxFactor = TeamParameters{}.shareMaxDownsamplingFactor;  // coarsest
   // Plans use this fraction of the budget, so that a share somewhat larger than the estimate
   // does not push the traffic over it.
   double headroom = 0.9;

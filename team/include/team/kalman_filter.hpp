@@ -6,7 +6,9 @@
 #include <Eigen/Core>
 
 #include "grid/map_object.hpp"
+#include "grid/field_geometry.hpp"
 #include "grid/percepts.hpp"
+#include "team/team_parameters.hpp"
 
 namespace team {
 
@@ -70,13 +72,14 @@ double predictionConfidence(const Eigen::Matrix2d& predicted, const Eigen::Matri
 // with the ball model whenever it carries a new percept, read at the map's time.
 class BallPredictor {
  public:
-  explicit BallPredictor(double accelerationStdDev = 1.0) : filter_(accelerationStdDev) {}
+  explicit BallPredictor(double accelerationStdDev = TeamParameters{}.ballAccelerationStdDev)
+      : filter_(accelerationStdDev) {}
 
   // A ball observation: position and its covariance at `time` (world frame).
   void observe(double time, const Eigen::Vector2d& position, const Eigen::Matrix2d& covariance);
   // The ball's MapObjectModel at `time`: predicted position, covariance for drawing and entropy,
   // confidence from predictionConfidence. Empty model (confidence 0) before the first percept.
-  grid::MapObjectModel model(double time, double diameter = 0.1) const;
+  grid::MapObjectModel model(double time, double diameter = grid::kBallDiameter) const;
   // The same prediction as the grid::BallModel that ObstacleMapModeling::updateBall and the gaze
   // service's EntropySources take, with validity = the prediction's confidence.
   grid::BallModel ballModel(double time) const;

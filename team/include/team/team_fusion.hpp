@@ -53,18 +53,20 @@ class MapObjectDrawingGrid final : public grid::MapObjectDrawing {
 
 // What the fusion needs to know: the robot's identity and the parameters of team.yaml and of
 // table 6.1 (max-teammodel-age, teammate-diameter live in grid::MappingParameters).
+// The defaults are those of the parameter structs, stated there once.
 struct FusionSettings {
   std::uint16_t team = 0;
   std::uint16_t robot = 0;
-  double maxTeammodelAge = 3.0;   // s
-  double teammateDiameter = 0.4;  // m
-  double maxClockSkew = 0.1;      // s
-  double minReliability = 0.3;
-  int ownEvidenceExponent = 2;
+  double maxTeammodelAge = grid::MappingParameters{}.maxTeammodelAge;    // s
+  double teammateDiameter = grid::MappingParameters{}.teammateDiameter;  // m
+  double maxClockSkew = TeamParameters{}.shareMaxClockSkew;              // s
+  double minReliability = TeamParameters{}.shareMinReliability;
+  int ownEvidenceExponent = TeamParameters{}.shareOwnEvidenceExponent;
   bool writeTeammatePoses = true;
 
   static FusionSettings from(const TeamParameters& team, const grid::MappingParameters& mapping,
                              std::uint16_t teamId, std::uint16_t robotId);
+  bool operator==(const FusionSettings&) const = default;
 };
 
 // The outcome of one received share. `reason` None: the pose and the grid were fused;

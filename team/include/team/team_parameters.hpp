@@ -87,6 +87,8 @@ struct TeamParameters {
   // model does not know; with 0.6 the velocity lags a rolling ball more and a 0.3 s prediction
   // is 2 cm worse on average (kalman_filter_test); the world's own ball model uses 1 m/s² too.
   double ballAccelerationStdDev = 1.0;  // m/s²
+
+  bool operator==(const TeamParameters&) const = default;
 };
 
 // Binds every field of `parameters` to its name, unit and range; the table stores pointers into

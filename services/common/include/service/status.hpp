@@ -35,6 +35,7 @@ class StatusReporter {
   void parameterChanged(double sourceTime, const std::string& name, const std::string& value);
   void setSourceTime(double t) { sourceTime_ = t; }
   void setExtra(const std::string& key, std::uint64_t value) { extra_[key] = value; }
+  void setStat(const std::string& key, std::uint64_t value) { extra_[key] = value; }
 
   bool due(std::chrono::steady_clock::time_point now) const {
     return now - lastPublish_ >= period_;

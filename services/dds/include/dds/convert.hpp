@@ -76,7 +76,9 @@ Sample<gridgaze_Percepts> toDds(const grid::CameraFrame& frame, RobotId who,
 gridgaze_RobotState toDds(const grid::RobotState& state, RobotId who);  // no dynamic members
 gridgaze_BallModel toDds(const grid::BallModel& ball, RobotId who);     // no dynamic members
 
+gridgaze_HeadState toDds(const grid::HeadState& head);
 grid::CameraFrame fromDds(const gridgaze_Percepts& sample);
+grid::HeadState fromDds(const gridgaze_HeadState& head);
 grid::RobotState fromDds(const gridgaze_RobotState& sample);
 grid::BallModel fromDds(const gridgaze_BallModel& sample);
 

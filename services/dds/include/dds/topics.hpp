@@ -24,6 +24,7 @@
 // | gridgaze/ball          | gridgaze::BallModel                | sensor-data  | robot     |
 // | gridgaze/obstacle_map  | gridgaze::Grid                     | latest-state | robot     |
 // | gridgaze/occupancy_map | gridgaze::Grid                     | latest-state | robot     |
+// | gridgaze/gaze_feed     | gridgaze::GazeFeed                 | latest-state | robot     |
 // | gridgaze/gaze_command  | gridgaze::GazeCommand              | commands     | robot     |
 // | gridgaze/param_request | gridgaze::ParamRequest             | commands     | robot     |
 // | gridgaze/param_reply   | gridgaze::ParamReply               | commands     | robot     |
@@ -49,6 +50,7 @@ enum class TopicId {
   Ball,
   ObstacleMap,
   OccupancyMap,
+  GazeFeed,
   GazeCommand,
   ParamRequest,
   ParamReply,
@@ -129,6 +131,10 @@ struct TopicTypeOf<TopicId::ObstacleMap> {
 template <>
 struct TopicTypeOf<TopicId::OccupancyMap> {
   using type = gridgaze_Grid;
+};
+template <>
+struct TopicTypeOf<TopicId::GazeFeed> {
+  using type = gridgaze_GazeFeed;
 };
 template <>
 struct TopicTypeOf<TopicId::GazeCommand> {

@@ -6,6 +6,7 @@
 
 #include "ball.h"
 #include "gaze.h"
+#include "gaze_feed.h"
 #include "grid.h"
 #include "param.h"
 #include "percepts.h"
@@ -32,6 +33,7 @@ GRIDGAZE_DDS_TYPE(gridgaze_BallModel);
 GRIDGAZE_DDS_TYPE(gridgaze_Grid);
 GRIDGAZE_DDS_TYPE(gridgaze_TeamShare);
 GRIDGAZE_DDS_TYPE(gridgaze_GazeCommand);
+GRIDGAZE_DDS_TYPE(gridgaze_GazeFeed);
 GRIDGAZE_DDS_TYPE(gridgaze_ParamRequest);
 GRIDGAZE_DDS_TYPE(gridgaze_ParamReply);
 GRIDGAZE_DDS_TYPE(gridgaze_ServiceStatus);

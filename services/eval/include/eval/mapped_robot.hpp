@@ -1,6 +1,6 @@
-// One robot of the simulated world mapped by the grid pipeline (ObstacleMapModeling, 6.1, 6.2)
-// and, under the same percepts, by the sector model of 4.2: the pair that chapter 7's validity
-// (7.2) and accuracy (7.3) experiments compare, with the ground-truth measures they use.
+// One robot of the simulated world mapped by the deployed MappingStage (6.1, 6.2; alone, no
+// team) and, under the same percepts, by the sector model of 4.2: the pair that chapter 7's
+// validity (7.2) and accuracy (7.3) experiments compare, with the ground-truth measures they use.
 #pragma once
 
 #include <Eigen/Core>
@@ -11,6 +11,7 @@
 
 #include "grid/obstacle_map_modeling.hpp"
 #include "grid/sector_model.hpp"
+#include "pipeline/mapping_stage.hpp"
 #include "world/scenario.hpp"
 #include "world/world.hpp"
 
@@ -26,8 +27,12 @@ class MappedRobot {
 
   world::World& world() { return world_; }
   const world::World& world() const { return world_; }
-  grid::ObstacleMapModeling& modeling() { return modeling_; }
-  const grid::ObstacleMapModeling& modeling() const { return modeling_; }
+  const grid::ObstacleMapModeling& modeling() const { return stage_.modeling(); }
+  pipeline::MappingStage& stage() { return stage_; }
+  // Table 6.1, live (as gridgaze-param changes it).
+  grid::ParameterTable& parameterTable() { return *stage_.parameterTables().front(); }
+  // The OccupancyGridMap composed from the current state (6.2).
+  const grid::OccupancyGridMap& occupancyMap() { return stage_.composeOccupancyMap(); }
   grid::SectorModel& sectors() { return sectors_; }
   std::size_t robot() const { return robot_; }
   const world::RobotFrame& frame() const { return world_.frame(robot_); }
@@ -50,7 +55,7 @@ class MappedRobot {
  private:
   world::World world_;
   std::size_t robot_;
-  grid::ObstacleMapModeling modeling_;
+  pipeline::MappingStage stage_;
   grid::SectorModel sectors_;
   grid::FrameResult last_;
   bool havePose_ = false;

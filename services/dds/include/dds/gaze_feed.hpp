@@ -1,0 +1,20 @@
+// gridgaze/gaze_feed at the DDS edge: pipeline::GazeFeed (what the GazeStage needs from the
+// MappingStage besides the ObstacleGridMap) to and from gridgaze::GazeFeed, and the validation
+// that refuses a malformed sample, with a reason, before any of it reaches the gaze.
+#pragma once
+
+#include "dds/convert.hpp"
+#include "dds/sample.hpp"
+#include "pipeline/gaze_feed.hpp"
+
+namespace gridgaze::dds {
+
+// The feed as a sample of robot `who`. The team coverage travels in `coverageEncoding`:
+// GRID_ENCODING_UINT8 (a quarter of the octets, error <= 1/510 in a factor) or FLOAT32 (exact).
+Sample<gridgaze_GazeFeed> toDds(const pipeline::GazeFeed& feed, RobotId who,
+                                gridgaze_GridEncoding coverageEncoding);
+Validation validate(const gridgaze_GazeFeed& sample);
+// A validated sample into `feed`, reusing its buffers.
+void fromDds(const gridgaze_GazeFeed& sample, pipeline::GazeFeed& feed);
+
+}  // namespace gridgaze::dds

@@ -1,0 +1,103 @@
+#include "pipeline/gaze_stage.hpp"
+
+#include <cmath>
+#include <string>
+
+namespace pipeline {
+
+GazeStage::GazeStage(const GazeStageParameters& parameters, RobotIdentity identity)
+    : params_(parameters),
+      id_(identity),
+      gaze_(parameters.gaze),
+      static_(grid::FieldGeometry(parameters.field)),
+      noDrawing_(std::make_shared<grid::MapObjectDrawingNone>()),
+      gaussian_(std::make_shared<grid::MapObjectEntropyEstimatorGaussian>()) {
+  gaze::addGazeParameters(table_, gaze_);
+}
+
+void GazeStage::request(gaze::HeadBehavior behavior, const std::optional<Eigen::Vector2d>& point) {
+  requested_ = behavior;
+  requestedPoint_ = point;
+  if (control_) {
+    control_->request(behavior, point);
+  }
+}
+
+void GazeStage::ensureControl(const grid::GridMapBase& geometry) {
+  if (control_ && control_->entropyMap().sameGeometry(geometry)) {
+    return;
+  }
+  // The robot's number seeds the particles, so that teammates do not scatter alike.
+  control_ = std::make_unique<gaze::ActiveGazeControl>(geometry, grid::CameraModel(params_.camera),
+                                                       gaze_, params_.behaviours, id_.robot);
+  control_->request(requested_, requestedPoint_);
+}
+
+// The dynamic objects the gaze weighs (6.3.1): the feed's teammates and opponents, each with the
+// Gaussian entropy estimator; the gaze draws nothing, so they get no drawing.
+void GazeStage::takeObjects(const GazeFeed& feed) {
+  dynamic_.clear();
+  for (const MapObjectState& object : feed.objects) {
+    const grid::MapObjectKind kind = grid::guidKind(object.guid);
+    if (carriedToGaze(kind)) {
+      dynamic_.upsert(object.guid,
+                      {kind, grid::toString(kind), object.model, noDrawing_, gaussian_});
+    }
+  }
+}
+
+GazeOutputs GazeStage::step(const GazeInputs& in) {
+  rejections_.clear();
+  GazeOutputs out;
+  if (in.obstacles == nullptr || in.feed == nullptr) {
+    rejections_.add("gaze_input_missing", "no obstacle map or no feed");
+    out.rejections = rejections_.list();
+    return out;
+  }
+  const GazeFeed& feed = *in.feed;
+  if (!feed.teamCoverage.empty() && feed.teamCoverage.size() != in.obstacles->cellCount()) {
+    rejections_.add("bad_team_coverage", "team coverage of " +
+                                             std::to_string(feed.teamCoverage.size()) +
+                                             " cells for an obstacle map of " +
+                                             std::to_string(in.obstacles->cellCount()));
+    out.rejections = rejections_.list();
+    return out;
+  }
+  ensureControl(*in.obstacles);
+  if (started_ && std::isfinite(feed.time) &&
+      feed.time + params_.clock.restartThreshold < lastTime_) {
+    // A new time base (the perception process restarted): targets, inhibition marks and the
+    // fallback rule's timers belong to the old clock.
+    control_->restartClock();
+    out.clockRestarted = true;
+    ++clockRestarts_;
+  }
+  control_->parameters() = gaze_;
+  takeObjects(feed);
+  gaze::GazeInput input;
+  input.time = feed.time;
+  input.obstacles = in.obstacles;
+  input.staticObjects = &static_;
+  input.dynamicObjects = &dynamic_;
+  input.robot = feed.robot;
+  input.ball = feed.ball;
+  input.head = feed.head;
+  input.teamCoverage = feed.teamCoverage;
+  const gaze::GazeDecision& decision = control_->update(input);
+  if (!decision.error.empty()) {
+    rejections_.add("gaze_input_refused", decision.error);
+  }
+  lastTime_ = feed.time;
+  started_ = true;
+  out.decision = &decision;
+  out.head = decision.target.angles;
+  out.rejections = rejections_.list();
+  return out;
+}
+
+std::vector<Statistic> GazeStage::statistics() const {
+  return {{"targets_chosen", control_ ? control_->decision().targetCount : 0},
+          {"clock_restarts", clockRestarts_}};
+}
+
+}  // namespace pipeline

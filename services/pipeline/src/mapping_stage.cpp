@@ -1,0 +1,366 @@
+#include "pipeline/mapping_stage.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+namespace pipeline {
+namespace {
+
+constexpr double kNever = -std::numeric_limits<double>::infinity();
+// Shares waiting for the frame after their source time: a frame's worth from a dozen teammates.
+constexpr std::size_t kMaxHeldShares = 16;
+
+team::ShareEncoding shareEncoding(const team::TeamParameters& p) {
+  return p.shareFineQuantisation ? team::ShareEncoding::Uint8Zstd
+                                 : team::ShareEncoding::Levels11Zstd;
+}
+
+}  // namespace
+
+MappingStage::MappingStage(const MappingStageParameters& parameters, RobotIdentity identity)
+    : params_(parameters),
+      id_(identity),
+      modeling_(grid::FieldGeometry(parameters.field), grid::CameraModel(parameters.camera),
+                parameters.mapping),
+      teamTable_(team::teamParameterTable(params_.team)),
+      explanations_(modeling_.obstacleMap()),
+      opponentScratch_(modeling_.obstacleMap()),
+      ballPredictor_(parameters.team.ballAccelerationStdDev) {
+  // The OccupancyGridMap is composed when it is due (occupancy rate) or asked for, not in every
+  // frame: nothing downstream of the stage reads it at 30 Hz.
+  modeling_.setComposeEachFrame(false);
+  applyTeamParameters();
+}
+
+std::vector<grid::ParameterTable*> MappingStage::parameterTables() {
+  std::vector<grid::ParameterTable*> tables{&modeling_.parameterTable()};
+  if (params_.shareWithTeam) {
+    tables.push_back(&teamTable_);
+  }
+  return tables;
+}
+
+MappingOutputs MappingStage::step(const MappingInputs& in) {
+  rejections_.clear();
+  share_.reset();
+  MappingOutputs out;
+  const double now = in.robot.time;
+  if (started_ && std::isfinite(now) && now + params_.clock.restartThreshold < lastTime_) {
+    restartClock(now);
+    out.clockRestarted = true;
+  }
+  applyTeamParameters();
+  takeBall(in.ball);
+  // Shares are fused at the frame's time, before the frame, so that this frame's composition,
+  // opponent search and coverage already see them.
+  const double fuseTime = std::isfinite(now) ? now : lastTime_;
+  if (fusion_) {
+    takeTeamEvents(in, fuseTime);
+    fusion_->refresh(fuseTime, modeling_.dynamicObjects());
+  }
+  out.frame =
+      in.camera != nullptr ? modeling_.update(*in.camera, in.robot) : modeling_.update(in.robot);
+  out.obstacleMap = &modeling_.obstacleMap();
+  if (out.frame.status == grid::FrameStatus::Rejected) {
+    rejections_.add("frame_rejected", out.frame.rejection != nullptr ? out.frame.rejection : "");
+    out.rejections = rejections_.list();
+    return out;
+  }
+  lastTime_ = now;
+  started_ = true;
+  if (in.camera != nullptr) {
+    head_ = in.camera->head;
+  }
+  if (fusion_) {
+    shareOwnMap(in.robot);
+    if (++framesSinceTracking_ >= params_.opponentTrackingInterval) {
+      framesSinceTracking_ = 0;
+      trackOpponents(in.robot);
+    }
+    refreshCoverage(now);
+  }
+  if (now - lastOccupancy_ >= 1.0 / params_.occupancyRate - 1e-9) {
+    lastOccupancy_ = now;
+    out.occupancyMap = &composeOccupancyMap();
+  }
+  fillGazeFeed(in, now);
+  out.share = share_ ? &*share_ : nullptr;
+  out.gaze = &feed_;
+  out.rejections = rejections_.list();
+  return out;
+}
+
+const grid::OccupancyGridMap& MappingStage::composeOccupancyMap() {
+  // generate-occupancy-map off: the OccupancyGridMap keeps its last content (table 6.1).
+  if (modeling_.parameters().generateOccupancyMap) {
+    modeling_.composeOccupancyMap();
+  }
+  return modeling_.occupancyMap();
+}
+
+// The robot's time base restarted (its perception process, here gridgaze-world, came back with a
+// new clock): every cell's age, every object's and share's time, the ball filter and the
+// bandwidth plan belong to the old clock. Start afresh; the teammates' next shares fill the map
+// again within a share period.
+void MappingStage::restartClock(double now) {
+  modeling_.reset();
+  fusion_.reset();  // applyTeamParameters rebuilds every team part
+  held_.clear();
+  ballPredictor_ = team::BallPredictor(params_.team.ballAccelerationStdDev);
+  haveBall_ = false;
+  lastBallTime_ = kNever;
+  lastOccupancy_ = kNever;
+  lastTime_ = now;
+  ++clockRestarts_;
+}
+
+team::FusionSettings MappingStage::fusionSettings() const {
+  return team::FusionSettings::from(params_.team, modeling_.parameters(), id_.team, id_.robot);
+}
+
+// Builds the team parts from the current team parameters, again when a live change (team.yaml's
+// keys, or max-teammodel-age, teammate-diameter, map-resolution of table 6.1) altered what they
+// were built with. Teammates then return with their next share; a teammate whose writer is gone
+// stays marked so.
+void MappingStage::applyTeamParameters() {
+  if (!params_.shareWithTeam) {
+    return;
+  }
+  const grid::ObstacleGridMap& map = modeling_.obstacleMap();
+  const team::FusionSettings settings = fusionSettings();
+  if (fusion_ && params_.team == appliedTeam_ && settings == appliedFusion_ &&
+      fusion_->mapGeometry().sameGeometry(map)) {
+    return;
+  }
+  if (fusion_) {
+    for (const team::TeamFusion::TeammateView& mate : fusion_->teammates()) {
+      fusion_->forget(mate.robot, modeling_.dynamicObjects());
+    }
+  }
+  fusion_ = std::make_unique<team::TeamFusion>(settings, map);
+  for (const auto& [robot, present] : present_) {
+    if (!present) {
+      fusion_->livelinessLost(robot);
+    }
+  }
+  if (!encoder_ || shareEncoding(params_.team) != shareEncoding(appliedTeam_) ||
+      params_.team.shareZstdLevel != appliedTeam_.shareZstdLevel) {
+    encoder_ = std::make_unique<team::ShareEncoder>(shareEncoding(params_.team),
+                                                    params_.team.shareZstdLevel);
+  }
+  bandwidth_.emplace(team::BandwidthSettings::from(params_.team), map);
+  opponents_.emplace(params_.team);
+  opponentObjects_.clear();
+  framesSinceTracking_ = 0;
+  coverage_.emplace(map, params_.team.teamCoverageWeight);
+  coverageTime_.reset();
+  if (!explanations_.mask().sameGeometry(map)) {
+    explanations_ = team::Explanations(map);
+    opponentScratch_ = grid::OccupancyGridMap(map);
+  }
+  appliedTeam_ = params_.team;
+  appliedFusion_ = settings;
+}
+
+void MappingStage::takeBall(const std::optional<grid::BallModel>& ball) {
+  if (!ball || (haveBall_ && !(ball->time > lastBallTime_))) {
+    return;  // nothing newer than what the stage has
+  }
+  if (!modeling_.updateBall(*ball)) {
+    rejections_.add("bad_ball_model", "the ball model has non-finite numbers");
+    return;
+  }
+  lastBall_ = *ball;
+  lastBallTime_ = ball->time;
+  haveBall_ = true;
+  if (ball->validity > 0.0) {
+    ballPredictor_.observe(ball->time, ball->position, ball->covariance);
+  }
+}
+
+void MappingStage::takeTeamEvents(const MappingInputs& in, double now) {
+  for (const std::uint16_t robot : in.teammatesLost) {
+    if (robot == id_.robot) {
+      continue;
+    }
+    bool& present = present_[robot];
+    if (present) {
+      ++teammateLosses_;
+      fusion_->livelinessLost(robot);
+    }
+    present = false;
+  }
+  for (const team::TeamShare& share : in.shares) {
+    if (share.robot == id_.robot && share.team == id_.team) {
+      continue;  // the own share, seen because the robot reads its whole team
+    }
+    if (held_.size() >= kMaxHeldShares) {
+      fuse(held_.front(), now);  // more than a frame's worth waiting: no reason to wait longer
+      held_.erase(held_.begin());
+    }
+    held_.push_back(share);
+  }
+  // A share stamped at or after this frame (and no later than the skew the fusion accepts) waits
+  // for the next frame; one stamped too far ahead goes to the fusion now, which refuses it.
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < held_.size(); ++i) {
+    const double t = held_[i].sourceTime;
+    if (t >= now && t <= now + params_.team.shareMaxClockSkew) {
+      if (kept != i) {
+        held_[kept] = std::move(held_[i]);
+      }
+      ++kept;
+    } else {
+      fuse(held_[i], now);
+    }
+  }
+  held_.resize(kept);
+}
+
+void MappingStage::fuse(const team::TeamShare& share, double now) {
+  bool& present = present_[share.robot];
+  if (!present) {
+    fusion_->livelinessRegained(share.robot);  // a no-op for a teammate seen the first time
+    present = true;
+  }
+  const team::FusionResult result = fusion_->receive(share, now, modeling_.dynamicObjects());
+  if (result.ok() || result.reason == team::RejectReason::UnreliableSender) {
+    coverageTime_.reset();  // a new grid or pose: the coverage is recomputed this frame
+  }
+  if (!result.ok()) {
+    rejections_.add(std::string("team_share_") + team::toString(result.reason), result.detail);
+  }
+}
+
+// The own ObstacleGridMap (never the OccupancyGridMap, which holds the teammates' shares and
+// would echo them back) at the factor and rate the bandwidth plan allows (8.1).
+void MappingStage::shareOwnMap(const grid::RobotState& robot) {
+  const double now = robot.time;
+  if (!bandwidth_->due(now)) {
+    return;
+  }
+  const team::SharePlan plan = bandwidth_->plan();
+  team::ShareSender sender;
+  sender.team = id_.team;
+  sender.robot = id_.robot;
+  sender.sourceTime = now;
+  sender.pose = robot.pose;
+  sender.localizationReliability = robot.localizationReliability;
+  share_ = encoder_->encode(modeling_.obstacleMap(), plan.factor, sender);
+  bandwidth_->recordSent(now, plan.factor, share_->wireSize());
+  ++sharesSent_;
+  lastShareBytes_ = share_->wireSize();
+  lastShareFactor_ = plan.factor;
+}
+
+// Opponents (8.1) are clusters of occupied cells that neither the robot itself, its teammates
+// nor the static objects explain, in the ObstacleGridMap with the teammates' shares drawn into a
+// scratch copy: never in the OccupancyGridMap, and the tracks never go back into either.
+void MappingStage::trackOpponents(const grid::RobotState& robot) {
+  const double now = robot.time;
+  opponentScratch_.copyValuesFrom(modeling_.obstacleMap());
+  fusion_->drawSharesInto(opponentScratch_, now);
+  const double radius =
+      0.5 * modeling_.parameters().teammateDiameter + params_.team.opponentExplainedMargin;
+  explanations_.clear();
+  explanations_.addDisc(robot.pose.position(), radius);
+  for (const team::TeamFusion::TeammateView& mate : fusion_->teammates()) {
+    if (mate.hasPose) {
+      explanations_.addDisc(mate.pose.position(), radius);
+    }
+  }
+  explanations_.addObjects(modeling_.staticObjects(), params_.team.opponentExplainedMargin);
+  opponents_->update(opponentScratch_, explanations_, now);
+  opponents_->writeTo(opponentObjects_, now);
+}
+
+// The factors follow the shares' age: recomputed with each new share and every
+// coverage-refresh-interval.
+void MappingStage::refreshCoverage(double now) {
+  if (!(params_.team.teamCoverageWeight > 0.0) || fusion_->teammates().empty()) {
+    feed_.teamCoverage.clear();
+    coverageTime_.reset();
+    return;
+  }
+  if (!coverageTime_ || now - *coverageTime_ >= params_.coverageRefreshInterval ||
+      now < *coverageTime_) {
+    coverage_->update(*fusion_, now);
+    coverageTime_ = now;
+    const std::span<const float> factors = coverage_->factors();
+    feed_.teamCoverage.assign(factors.begin(), factors.end());
+  }
+}
+
+void MappingStage::fillGazeFeed(const MappingInputs& in, double now) {
+  feed_.time = now;
+  feed_.robot = in.robot;
+  feed_.head = head_;
+  feed_.ball = haveBall_ ? lastBall_ : grid::BallModel{};
+  // A ball model older than the frame (a lost best-effort sample) is predicted to the frame by
+  // the constant-velocity Kalman filter (8.1), its covariance grown.
+  if (haveBall_ && lastBall_.time + 1e-6 < now && ballPredictor_.filter().initialised()) {
+    const grid::BallModel predicted = ballPredictor_.ballModel(now);
+    feed_.ball.position = predicted.position;
+    feed_.ball.velocity = predicted.velocity;
+    feed_.ball.covariance = predicted.covariance;
+    ++ballPredictions_;
+  }
+  feed_.objects.clear();
+  for (const grid::DynamicMapObjectList* list : {&modeling_.dynamicObjects(), &opponentObjects_}) {
+    for (const auto& [guid, object] : list->objects()) {
+      if (carriedToGaze(object.kind)) {
+        feed_.objects.push_back({guid, object.model});
+      }
+    }
+  }
+  std::sort(feed_.objects.begin(), feed_.objects.end(),
+            [](const MapObjectState& a, const MapObjectState& b) { return a.guid < b.guid; });
+}
+
+int MappingStage::teammatesAlive() const {
+  return static_cast<int>(std::count_if(present_.begin(), present_.end(),
+                                        [](const auto& entry) { return entry.second; }));
+}
+
+std::uint64_t MappingStage::sharesFused() const {
+  return fusion_ ? fusion_->counters().accepted() : 0;
+}
+
+double MappingStage::shareBytesPerSecond(double now) const {
+  return bandwidth_ ? bandwidth_->bytesPerSecond(now) : 0.0;
+}
+
+std::vector<Statistic> MappingStage::statistics() const {
+  const grid::MappingCounters& c = modeling_.counters();
+  std::uint64_t occupied = 0;
+  for (const auto& cell : modeling_.obstacleMap().cells()) {
+    occupied += cell.isOccupied() ? 1 : 0;
+  }
+  std::vector<Statistic> stats{
+      {"occupied_cells", occupied},
+      {"frames_updated", c.updated},
+      {"frames_suspended", c.suspendedFallen + c.suspendedPose + c.suspendedNoCamera},
+      {"clock_restarts", clockRestarts_},
+      {"ball_predictions", ballPredictions_},
+  };
+  if (fusion_) {
+    std::uint64_t confirmed = 0;
+    for (const team::OpponentTracker::Track& track : opponents_->tracks()) {
+      confirmed += opponents_->confirmed(track) ? 1 : 0;
+    }
+    stats.push_back({"share_bytes_per_second",
+                     static_cast<std::uint64_t>(std::lround(shareBytesPerSecond(lastTime_)))});
+    stats.push_back({"share_bytes_last", lastShareBytes_});
+    stats.push_back({"share_factor", static_cast<std::uint64_t>(lastShareFactor_)});
+    stats.push_back({"shares_sent", sharesSent_});
+    stats.push_back({"shares_fused", sharesFused()});
+    stats.push_back({"teammates_alive", static_cast<std::uint64_t>(teammatesAlive())});
+    stats.push_back({"teammate_losses", teammateLosses_});
+    stats.push_back({"opponent_tracks", confirmed});
+  }
+  return stats;
+}
+
+}  // namespace pipeline
