@@ -14,7 +14,9 @@ TEST(Topics, NamesAndTypeNamesAreUniqueAndMatchTheGeneratedTypes) {
     EXPECT_TRUE(names.insert(info.name).second) << info.name;
     EXPECT_EQ(&topicInfo(info.id), &info);
   }
-  EXPECT_EQ(names.size(), 11U);
+  EXPECT_EQ(names.size(), 12U);
+  EXPECT_STREQ(DdsType<TopicType_t<TopicId::GazeFeed>>::descriptor().m_typename,
+               std::string(topicInfo(TopicId::GazeFeed).typeName).c_str());
   EXPECT_STREQ(DdsType<TopicType_t<TopicId::Status>>::descriptor().m_typename,
                std::string(topicInfo(TopicId::Status).typeName).c_str());
   EXPECT_STREQ(DdsType<TopicType_t<TopicId::Percepts>>::descriptor().m_typename,
@@ -29,6 +31,9 @@ TEST(Topics, EndpointsPutRobotTopicsTeamTopicsAndTheRosMapInTheirPartitions) {
   EXPECT_EQ(percepts.topic, "gridgaze/percepts");
   EXPECT_EQ(percepts.partition, "gridgaze/team3/robot2");
   EXPECT_EQ(percepts.qos, QosPreset::SensorData);
+  // What the gaze needs from its own mapper stays in the robot's partition.
+  EXPECT_EQ(endpointFor(TopicId::GazeFeed, who).partition, "gridgaze/team3/robot2");
+  EXPECT_EQ(endpointFor(TopicId::GazeFeed, who).qos, QosPreset::LatestState);
   const Endpoint share = endpointFor(TopicId::TeamShare, who);
   EXPECT_EQ(share.topic, "gridgaze/team_share");
   // A share is written in its sender's own partition and read from the whole team's.

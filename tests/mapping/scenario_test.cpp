@@ -157,7 +157,7 @@ TEST(MappingScenario, AMovingObstacleLeavesNoTrailAfterMaxAge) {
     MappedRobot r(scenario, "robot-1");
     // The head watches the left half of the rectangle for 10 s, then looks to the right: what
     // the walker left on the left is out of view from then on and goes only by aging.
-    r.modeling().parameterTable().set("do-aging", aging);
+    r.parameterTable().set("do-aging", aging);
     const double maxAge = r.modeling().parameters().maxAge;
     const std::size_t walkerIndex = *r.world().findRobot("walker");
     const int walkerObject = r.world().robot(walkerIndex).object;
@@ -268,8 +268,8 @@ TEST(MappingScenario, NothingIsMappedInTheShadowOfAnObstacle) {
   const world::Footprint& boxPrint = r.object("box").footprint;
   const world::Footprint& polePrint = r.object("hidden-pole").footprint;
   const Eigen::Vector2d eye = r.frame().truth.pose.position();
-  EXPECT_GE(occupiedCellsOn(r.modeling().occupancyMap(), boxPrint), 4);
-  EXPECT_EQ(occupiedCellsOn(r.modeling().occupancyMap(), polePrint), 0);
+  EXPECT_GE(occupiedCellsOn(r.occupancyMap(), boxPrint), 4);
+  EXPECT_EQ(occupiedCellsOn(r.occupancyMap(), polePrint), 0);
   // Deep shadow: cells beyond the box whose line of sight passes at least one cell deep
   // through it; none may have been updated.
   int deep = 0;

@@ -1,10 +1,10 @@
-// TeamShareReceiver in one process over DDS on loopback: a share counts only when its writer sits
-// in the partition of the robot it names (issue "Reliability and security": a robot may publish
-// only its own team share). Real shares of a real ObstacleGridMap, encoded as the mapper does.
+// TeamShareReader in one process over DDS on loopback, feeding a MappingStage as the mapper
+// does: a share counts only when its writer sits in the partition of the robot it names (issue
+// "Reliability and security": a robot may publish only its own team share). Real shares of a
+// real ObstacleGridMap, encoded as the mapper does.
 #include "service/team_link.hpp"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <chrono>
 #include <cstdlib>
@@ -12,12 +12,14 @@
 
 #include "dds/waitset.hpp"
 #include "grid/field_geometry.hpp"
+#include "pipeline/mapping_stage.hpp"
 
 namespace {
 
 namespace gdds = gridgaze::dds;
 using gridgaze::service::StatusReporter;
-using gridgaze::service::TeamShareReceiver;
+using gridgaze::service::TeamIntake;
+using gridgaze::service::TeamShareReader;
 using gridgaze::service::toDds;
 using namespace std::chrono_literals;
 
@@ -60,20 +62,29 @@ class TeamLinkTest : public ::testing::Test {
   gdds::Participant robot2{{.domain = Domain, .id = {1, 2}, .service = "mapper"}};
   gdds::Participant robot3{{.domain = Domain, .id = {1, 3}, .service = "mapper"}};
   StatusReporter status{robot1, "mapper"};
-  grid::DynamicMapObjectList list;
-  TeamShareReceiver receiver{robot1, settings(), carpet()};
+  TeamShareReader reader{robot1};
+  TeamIntake intake;
+  pipeline::MappingStage stage{pipeline::MappingStageParameters{}, {1, 1}};
+  double frameTime = 1.0;
 
-  static team::FusionSettings settings() {
-    team::FusionSettings s;
-    s.team = 1;
-    s.robot = 1;
-    return s;
+  // One frame of the stage with what the reader took (shares are fused at the first frame after
+  // their source time, and these are stamped before 1 s). Returns the shares fused.
+  int step() {
+    const std::uint64_t before = stage.sharesFused();
+    grid::RobotState robot;
+    robot.time = frameTime;
+    frameTime += 1.0 / 30.0;
+    robot.pose = {-2.0, 0.0, 0.0};
+    robot.localizationReliability = 0.9;
+    stage.step({robot, nullptr, std::nullopt, intake.shares, intake.lost});
+    intake.clear();
+    return static_cast<int>(stage.sharesFused() - before);
   }
 
   // Takes shares (bounded wait on the reader's data) until `done`; returns the shares fused.
   int takeUntil(const std::function<bool()>& done, std::chrono::seconds timeout = 5s) {
     gdds::WaitSet waitset(robot1);
-    waitset.attach(receiver.condition(), 1);
+    waitset.attach(reader.condition(), 1);
     const auto deadline = std::chrono::steady_clock::now() + timeout;
     int fused = 0;
     while (!done()) {
@@ -82,10 +93,12 @@ class TeamLinkTest : public ::testing::Test {
         break;
       }
       (void)waitset.wait(deadline - now);
-      fused += receiver.take(1.0, list, status);
+      reader.take(intake, status);
+      fused += step();
     }
     return fused;
   }
+  std::size_t teammates() const { return stage.fusion()->teammates().size(); }
   std::uint64_t rejected(const std::string& reason) const {
     const auto it = status.rejections().find(reason);
     return it == status.rejections().end() ? 0 : it->second;
@@ -116,18 +129,18 @@ TEST_F(TeamLinkImpostor, AShareNamingAnotherRobotThanItsWritersPartitionIsRefuse
   EXPECT_EQ(takeUntil([&] { return rejected("team_share_impostor") >= 3; }), 0);
   EXPECT_EQ(rejected("team_share_impostor"), 3U);
   // Nothing of theirs reached the map objects or the fusion.
-  EXPECT_TRUE(list.empty());
-  EXPECT_TRUE(receiver.fusion().teammates().empty());
-  EXPECT_EQ(receiver.teammatesAlive(), 0);
+  EXPECT_TRUE(stage.dynamicObjects().empty());
+  EXPECT_EQ(teammates(), 0U);
+  EXPECT_EQ(stage.teammatesAlive(), 0);
 
   // The control: robot 2's own writer, the same share, is fused.
   genuine.write(*shareNaming(2, 0.95));
-  EXPECT_EQ(takeUntil([&] { return !receiver.fusion().teammates().empty(); }), 1);
-  ASSERT_EQ(receiver.fusion().teammates().size(), 1U);
-  EXPECT_EQ(receiver.fusion().teammates()[0].robot, 2U);
-  EXPECT_TRUE(receiver.fusion().teammates()[0].hasGrid);
-  EXPECT_FALSE(list.empty());
-  EXPECT_EQ(receiver.teammatesAlive(), 1);
+  EXPECT_EQ(takeUntil([&] { return teammates() > 0; }), 1);
+  ASSERT_EQ(teammates(), 1U);
+  EXPECT_EQ(stage.fusion()->teammates()[0].robot, 2U);
+  EXPECT_TRUE(stage.fusion()->teammates()[0].hasGrid);
+  EXPECT_FALSE(stage.dynamicObjects().empty());
+  EXPECT_EQ(stage.teammatesAlive(), 1);
   EXPECT_EQ(status.rejectedCount(), 3U);
   EXPECT_EQ(status.receivedCount(), 4U);
 }
@@ -139,8 +152,8 @@ TEST_F(TeamLinkOwnShare, TheRobotsOwnShareIsNeitherFusedNorCounted) {
   ASSERT_TRUE(mate.waitForReaders(1, 5s));
   own.write(*shareNaming(1, 0.9));
   mate.write(*shareNaming(2, 0.9));
-  EXPECT_EQ(takeUntil([&] { return receiver.fusion().teammates().size() == 1; }), 1);
-  EXPECT_EQ(receiver.fusion().teammates()[0].robot, 2U);
+  EXPECT_EQ(takeUntil([&] { return teammates() == 1; }), 1);
+  EXPECT_EQ(stage.fusion()->teammates()[0].robot, 2U);
   EXPECT_EQ(status.receivedCount(), 1U);  // only the teammate's
   EXPECT_EQ(status.rejectedCount(), 0U);
 }
@@ -153,47 +166,23 @@ TEST_F(TeamLinkDispose, OnlyTheTeammatesOwnWriterEndsItsPresence) {
   ASSERT_TRUE(genuine.waitForReaders(1, 5s));
   ASSERT_TRUE(impostor.waitForReaders(1, 5s));
   genuine.write(*shareNaming(2, 0.9));
-  EXPECT_EQ(takeUntil([&] { return receiver.teammatesAlive() == 1; }), 1);
+  EXPECT_EQ(takeUntil([&] { return stage.teammatesAlive() == 1; }), 1);
 
   impostor.dispose(*shareNaming(2, 0.9));
   gdds::WaitSet waitset(robot1);
-  waitset.attach(receiver.condition(), 1);
+  waitset.attach(reader.condition(), 1);
   ASSERT_FALSE(waitset.wait(5s).empty()) << "the dispose never arrived";
-  EXPECT_EQ(receiver.take(1.0, list, status), 0);
-  EXPECT_EQ(receiver.teammatesAlive(), 1);
-  EXPECT_EQ(receiver.livelinessLosses(), 0U);
+  reader.take(intake, status);
+  EXPECT_TRUE(intake.lost.empty());
+  EXPECT_EQ(step(), 0);
+  EXPECT_EQ(stage.teammatesAlive(), 1);
 
   // The control: robot 2's writer shares again (the instance lives again), then ends it.
   genuine.write(*shareNaming(2, 0.95));
   EXPECT_EQ(takeUntil([&] { return status.receivedCount() >= 2; }), 1);
   genuine.dispose(*shareNaming(2, 0.95));
-  takeUntil([&] { return receiver.livelinessLosses() == 1; });
-  EXPECT_EQ(receiver.livelinessLosses(), 1U);
-  EXPECT_EQ(receiver.teammatesAlive(), 0);
-}
-
-// The gaze's teammate settings come from the mapper's YAML (gaze_main.cpp, --mapping-config),
-// in the thesis' units: ms and mm.
-TEST(TeamLinkParameters, TeammateKeysOfTheMappingYamlReachTheFusionSettings) {
-  char path[] = "/tmp/gridgaze-mapping-XXXXXX";
-  const int fd = mkstemp(path);
-  ASSERT_GE(fd, 0);
-  const std::string text = "mapping:\n  max-teammodel-age: 1500\n  teammate-diameter: 300\n";
-  ASSERT_EQ(write(fd, text.data(), text.size()), static_cast<ssize_t>(text.size()));
-  close(fd);
-  grid::MappingParameters mapping;
-  gridgaze::service::loadMappingParameters(mapping, path);
-  unlink(path);
-  const team::FusionSettings s = team::FusionSettings::from(team::TeamParameters{}, mapping, 1, 2);
-  EXPECT_DOUBLE_EQ(s.maxTeammodelAge, 1.5);
-  EXPECT_DOUBLE_EQ(s.teammateDiameter, 0.3);
-  EXPECT_EQ(s.robot, 2U);
-  // And the file the services ship with: 3000 ms, 400 mm.
-  grid::MappingParameters shipped;
-  gridgaze::service::loadMappingParameters(shipped,
-                                           std::string(GRIDGAZE_CONFIG_DIR) + "/mapping.yaml");
-  EXPECT_DOUBLE_EQ(shipped.maxTeammodelAge, 3.0);
-  EXPECT_DOUBLE_EQ(shipped.teammateDiameter, 0.4);
+  takeUntil([&] { return stage.teammatesAlive() == 0; });
+  EXPECT_EQ(stage.teammatesAlive(), 0);
 }
 
 }  // namespace

@@ -397,6 +397,8 @@ int echo(const Options& o, Participant& participant, GuardCondition& stop) {
       return echo<TopicId::ObstacleMap>(o, participant, stop, rosRobot);
     case TopicId::OccupancyMap:
       return echo<TopicId::OccupancyMap>(o, participant, stop, rosRobot);
+    case TopicId::GazeFeed:
+      return echo<TopicId::GazeFeed>(o, participant, stop, rosRobot);
     case TopicId::GazeCommand:
       return echo<TopicId::GazeCommand>(o, participant, stop, rosRobot);
     case TopicId::ParamRequest:
@@ -462,6 +464,7 @@ int rates(const Options& o, Participant& participant, GuardCondition& stop) {
   auto balls = rateReader<TopicId::Ball>(participant, o, {});
   auto obstacle = rateReader<TopicId::ObstacleMap>(participant, o, {});
   auto occupancy = rateReader<TopicId::OccupancyMap>(participant, o, {});
+  auto feeds = rateReader<TopicId::GazeFeed>(participant, o, {});
   auto commands = rateReader<TopicId::GazeCommand>(participant, o, {});
   auto status = rateReader<TopicId::Status>(participant, o, {});
   auto shares = rateReader<TopicId::TeamShare>(participant, o, {});
@@ -475,6 +478,7 @@ int rates(const Options& o, Participant& participant, GuardCondition& stop) {
       {"gridgaze/ball", balls.handle()},
       {"gridgaze/obstacle_map", obstacle.handle()},
       {"gridgaze/occupancy_map", occupancy.handle()},
+      {"gridgaze/gaze_feed", feeds.handle()},
       {"gridgaze/gaze_command", commands.handle()},
       {"gridgaze/status", status.handle()},
       {"gridgaze/team_share", shares.handle()},

@@ -204,18 +204,21 @@ void octets(Json& j, std::string_view name, const dds_sequence_octet& data) {
   sequence(j, name, data, [&](std::uint8_t v) { j.value(static_cast<std::uint64_t>(v)); });
 }
 
+void head(Json& j, const gridgaze_HeadState& h) {
+  j.key("head").beginObject();
+  j.key("pan").value(h.pan).key("tilt").value(h.tilt);
+  j.key("pan_std_dev").value(h.pan_std_dev).key("tilt_std_dev").value(h.tilt_std_dev);
+  j.key("pan_velocity").value(h.pan_velocity).key("tilt_velocity").value(h.tilt_velocity);
+  j.endObject();
+}
+
 }  // namespace
 
 void print(Json& j, const gridgaze_Percepts& s) {
   j.beginObject();
   printKey(j, s);
   j.key("source_time").value(s.source_time).key("frame").value(s.frame);
-  const auto& h = s.head;
-  j.key("head").beginObject();
-  j.key("pan").value(h.pan).key("tilt").value(h.tilt);
-  j.key("pan_std_dev").value(h.pan_std_dev).key("tilt_std_dev").value(h.tilt_std_dev);
-  j.key("pan_velocity").value(h.pan_velocity).key("tilt_velocity").value(h.tilt_velocity);
-  j.endObject();
+  head(j, s.head);
   j.key("field_of_view").beginObject().key("corners").beginArray();
   for (const auto& c : s.field_of_view.corners) {
     j.beginObject().key("x").value(c.x).key("y").value(c.y).endObject();
@@ -293,6 +296,31 @@ void print(Json& j, const gridgaze_GazeCommand& s) {
     j.key("weight").value(c.weight).key("fove").value(c.fove);
     j.endObject();
   });
+  j.endObject();
+}
+
+void print(Json& j, const gridgaze_GazeFeed& s) {
+  j.beginObject();
+  printKey(j, s);
+  j.key("source_time").value(s.source_time);
+  j.key("robot_state");
+  print(j, s.robot_state);
+  head(j, s.head);
+  j.key("ball");
+  print(j, s.ball);
+  sequence(j, "objects", s.objects, [&](const gridgaze_MapObjectState& o) {
+    j.beginObject().key("guid").value(o.guid);
+    vector(j, "position", o.position);
+    j.key("orientation").value(o.orientation);
+    vector(j, "size", o.size);
+    j.key("confidence").value(o.confidence).key("has_covariance").value(o.has_covariance);
+    doubles(j, "covariance", o.covariance, 4);
+    vector(j, "uncertainty_stretch", o.uncertainty_stretch);
+    j.key("source_time").value(o.source_time);
+    j.endObject();
+  });
+  j.key("coverage_encoding").value(encoding(s.coverage_encoding));
+  octets(j, "team_coverage", s.team_coverage);
   j.endObject();
 }
 

@@ -48,6 +48,7 @@ void print(Json& json, const gridgaze_BallModel& s);
 void print(Json& json, const gridgaze_Grid& s);
 void print(Json& json, const gridgaze_TeamShare& s);
 void print(Json& json, const gridgaze_GazeCommand& s);
+void print(Json& json, const gridgaze_GazeFeed& s);
 void print(Json& json, const gridgaze_ParamRequest& s);
 void print(Json& json, const gridgaze_ParamReply& s);
 void print(Json& json, const gridgaze_ServiceStatus& s);
