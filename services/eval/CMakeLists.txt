@@ -9,6 +9,16 @@ add_library(gridgaze_eval
   src/octomap_comparison.cpp
   src/plot.cpp
   src/report.cpp
+  src/markdown.cpp
+  src/experiments/context.cpp
+  src/experiments/runtime.cpp
+  src/experiments/octomap.cpp
+  src/experiments/validity.cpp
+  src/experiments/accuracy.cpp
+  src/experiments/coverage.cpp
+  src/experiments/inhibition_of_return.cpp
+  src/experiments/team.cpp
+  src/experiments/targets.cpp
   src/evaluation.cpp
 )
 add_library(gridgaze::eval ALIAS gridgaze_eval)

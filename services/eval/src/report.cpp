@@ -93,6 +93,20 @@ const Target& Report::target(const std::string& name, const std::string& metric,
   return targets_.back();
 }
 
+void defineMetrics(Report& report, const std::string& prefix,
+                   std::initializer_list<MetricSpec> specs) {
+  for (const MetricSpec& spec : specs) {
+    report.define(prefix + spec.key, spec.unit, spec.definition, spec.thesis);
+  }
+}
+
+void recordMetrics(Report& report, const std::string& prefix,
+                   std::initializer_list<std::pair<std::string_view, double>> values) {
+  for (const auto& [key, value] : values) {
+    report.record(prefix + std::string(key), value);
+  }
+}
+
 void Report::setting(const std::string& key, const std::string& value) {
   settings_.emplace_back(key, jsonString(value));
 }

@@ -3,9 +3,12 @@
 // read against them; written as report.json (a small writer of our own) and report.md.
 #pragma once
 
+#include <initializer_list>
 #include <optional>
 #include <ostream>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 #include "eval/stats.hpp"
@@ -60,6 +63,23 @@ class Report {
   std::vector<Target> targets_;
   std::vector<std::pair<std::string, std::string>> settings_;  // value as JSON text
 };
+
+// One metric of a list an experiment declares together (key relative to the list's prefix).
+struct MetricSpec {
+  std::string key;
+  std::string unit;
+  std::string definition;
+  std::optional<double> thesis = std::nullopt;
+};
+
+// Declares each metric of `specs` as `prefix` + key, in the list's order (the order of
+// report.json and of report.md's definitions).
+void defineMetrics(Report& report, const std::string& prefix,
+                   std::initializer_list<MetricSpec> specs);
+
+// Records one value of each metric `prefix` + key of `values`.
+void recordMetrics(Report& report, const std::string& prefix,
+                   std::initializer_list<std::pair<std::string_view, double>> values);
 
 // JSON text of a string and of a number (17 significant digits; null when not finite).
 std::string jsonString(const std::string& s);

@@ -1,0 +1,183 @@
+#include "eval/experiments/team.hpp"
+
+#include <algorithm>
+#include <string>
+
+#include "eval/markdown.hpp"
+#include "eval/team_experiment.hpp"
+#include "grid/mapping_parameters.hpp"
+
+namespace eval {
+
+namespace {
+
+void defineTeamMetrics(Report& report) {
+  defineMetrics(
+      report, "team.",
+      {{"solo.field_observed", "%",
+        "Mean over the team's robots and the 500 ms samples of the share of field cells the "
+        "robot's own ObstacleGridMap has observed (one robot alone)."},
+       {"solo.accuracy", "%",
+        "Share of the known field cells of the own ObstacleGridMap that agree with the truth "
+        "(occupied within 0.1 m of an obstacle, free touching none), mean over robots and "
+        "samples."},
+       {"union.field_observed", "%",
+        "Mean over the 500 ms samples of the share of field cells at least one of the three "
+        "robots has observed."},
+       {"fused.field_observed", "%",
+        "Mean over robots and samples of the share of field cells the robot's fused "
+        "OccupancyGridMap (own map with the teammates' shares) knows."},
+       {"fused.min_field_observed", "%",
+        "The lowest per-robot mean of the fused map's known share of the field."},
+       {"fused.accuracy", "%",
+        "Share of the known field cells of the fused OccupancyGridMap that agree with the "
+        "truth, mean over robots and samples."},
+       {"min_ball_validity", "%", "The lowest per-robot mean ball validity of the team's robots."},
+       {"min_front_observed", "%",
+        "The lowest per-robot mean share of the robot's front (1 m, ±60°) its own map has "
+        "observed."},
+       {"union.reachable", "%",
+        "Mean over the 500 ms samples of the share of field cells within max(max-beam-length, "
+        "max-obstacle-distance) of at least one team robot's true position: the most "
+        "team.union.field_observed could be."},
+       {"bytes_per_s", "B/s",
+        "Mean over the robots of the share bytes each sent per second (XCDR1 wire size)."}});
+}
+
+// Defines (on the first seed) and records team.robotN.*.
+void recordTeamRobot(Report& report, const TeamRobotResult& r) {
+  const std::string n = std::to_string(r.id);
+  const std::string p = "team.robot" + n + ".";
+  defineMetrics(
+      report, p,
+      {{"ball_validity", "%", "Mean ball validity of team robot " + n + "."},
+       {"front_observed", "%",
+        "Mean share of team robot " + n + "'s front its own map has observed."},
+       {"fused_field_observed", "%",
+        "Mean share of the field team robot " + n + "'s fused map knows."},
+       {"ball_in_reach", "%",
+        "Share of samples in which the true ball lay within team robot " + n +
+            "'s camera reach (nearer than the camera's maximum distance, bearing within the pan "
+            "limit plus half the opening angle; occlusion not counted)."},
+       {"ball_distance", "m", "Mean distance from team robot " + n + " to the ball."}});
+  recordMetrics(report, p,
+                {{"ball_validity", 100.0 * r.own.ballValidity},
+                 {"ball_in_reach", 100.0 * r.ballInReach},
+                 {"ball_distance", r.ballDistance},
+                 {"front_observed", 100.0 * r.own.frontObserved},
+                 {"fused_field_observed", 100.0 * r.fusedObserved}});
+}
+
+// The team's figures of one run: means over the robots and the weakest robot's.
+struct TeamSummary {
+  double soloField = 0.0;
+  double soloAccuracy = 0.0;
+  double fusedField = 0.0;
+  double fusedMin = 1.0;
+  double fusedAccuracy = 0.0;
+  double minBall = 1.0;
+  double minFront = 1.0;
+  double bytes = 0.0;
+};
+
+TeamSummary summarizeTeam(const TeamResult& t) {
+  TeamSummary s;
+  const auto n = static_cast<double>(t.robots.size());
+  for (const TeamRobotResult& r : t.robots) {
+    s.soloField += r.own.fieldObserved / n;
+    s.soloAccuracy += r.ownAccuracy / n;
+    s.fusedField += r.fusedObserved / n;
+    s.fusedAccuracy += r.fusedAccuracy / n;
+    s.fusedMin = std::min(s.fusedMin, r.fusedObserved);
+    s.minBall = std::min(s.minBall, r.own.ballValidity);
+    s.minFront = std::min(s.minFront, r.own.frontObserved);
+    s.bytes += r.bytesPerSecond / n;
+  }
+  return s;
+}
+
+}  // namespace
+
+void runTeamExperiment(const ExperimentContext& context, const world::Scenario& team,
+                       const std::vector<std::uint64_t>& seeds, double duration) {
+  defineTeamMetrics(context.report);
+  for (const std::uint64_t seed : seeds) {
+    TeamOptions o;
+    o.duration = duration;
+    o.seed = seed;
+    const TeamResult t = runTeam(team, o);
+    for (const TeamRobotResult& r : t.robots) {
+      recordTeamRobot(context.report, r);
+    }
+    const TeamSummary s = summarizeTeam(t);
+    recordMetrics(context.report, "team.",
+                  {{"solo.field_observed", 100.0 * s.soloField},
+                   {"solo.accuracy", 100.0 * s.soloAccuracy},
+                   {"union.field_observed", 100.0 * t.unionObserved},
+                   {"union.reachable", 100.0 * t.unionReachable},
+                   {"fused.field_observed", 100.0 * s.fusedField},
+                   {"fused.min_field_observed", 100.0 * s.fusedMin},
+                   {"fused.accuracy", 100.0 * s.fusedAccuracy},
+                   {"min_ball_validity", 100.0 * s.minBall},
+                   {"min_front_observed", 100.0 * s.minFront},
+                   {"bytes_per_s", s.bytes}});
+    context.progress.done("team of three, seed " + std::to_string(seed) + ": union " +
+                          format(100.0 * t.unionObserved, 1) + " % of the field, fused " +
+                          format(100.0 * s.fusedField, 1) + " %, alone " +
+                          format(100.0 * s.soloField, 1) + " %, " + format(s.bytes, 0) +
+                          " B/s per robot");
+  }
+}
+
+namespace {
+
+void writeRobotTable(std::ostream& md, const Report& report) {
+  static const char* const kRoles[] = {"goalie", "striker", "defender (random walk)"};
+  tableHeader(md, {"robot", "role", "ball validity [%]", "ball in reach [%]",
+                   "distance to ball [m]", "front observed [%]", "fused field [%]"});
+  for (int id = 1; id <= 3; ++id) {
+    const std::string p = "team.robot" + std::to_string(id) + ".";
+    if (report.find(p + "ball_validity") != nullptr) {
+      tableRow(
+          md, {std::to_string(id), kRoles[id - 1], cell(report, p + "ball_validity", 1),
+               cell(report, p + "ball_in_reach", 1), cell(report, p + "ball_distance", 2),
+               cell(report, p + "front_observed", 1), cell(report, p + "fused_field_observed", 1)});
+    }
+  }
+}
+
+}  // namespace
+
+void writeTeamSection(std::ostream& md, const Report& report) {
+  const grid::MappingParameters mapping{};
+  md << "## Team: one robot against three sharing maps\n\n"
+     << "team.yaml: goalie, striker and defender of team 1 against three scripted opponents, each "
+        "with active gaze, sharing its ObstacleGridMap at the rate its 1250 B/s budget allows "
+        "and fusing the others' (8.1), in one process without DDS, as the services run it: "
+        "teammates' poses become teammate objects of the gaze's DynamicMapObjectList, and their "
+        "grids the team coverage (team-coverage-weight 0.5, recomputed with each share and "
+        "every 100 ms) that lowers the entropy of cells they observe.\n\n";
+  tableHeader(md, {"measure", "one robot (own map)", "team (fused / union)"});
+  tableRow(md, {"field observed [%]", cell(report, "team.solo.field_observed", 1),
+                cell(report, "team.fused.field_observed", 1) + " / " +
+                    cell(report, "team.union.field_observed", 1)});
+  tableRow(md, {"accuracy of known field cells [%]", cell(report, "team.solo.accuracy", 1),
+                cell(report, "team.fused.accuracy", 1)});
+  tableRow(md, {"bytes sent per robot [B/s]", "0", cell(report, "team.bytes_per_s", 0)});
+  md << "\nThe field cells within reach of some robot (max-beam-length "
+     << format(mapping.maxBeamLength, 1) << " m, max-obstacle-distance "
+     << format(mapping.maxObstacleDistance, 1)
+     << " m) bound the union: " << cell(report, "team.union.reachable", 1)
+     << " %. Team 1 keeps to its own half (goalie, defender's region x ≤ −0.3 m), so the far "
+        "corners of the opponents' half lie beyond every robot's reach: where the reach stays "
+        "below 95 % of the field, so does the union.\n\n";
+  writeRobotTable(md, report);
+  md << "\nBall validity can only be as high as the ball is within a robot's reach: the goalie "
+        "stays in its goal, about 3 m from a ball played around the centre, and the defender "
+        "walks at random with the ball behind or beyond 4.5 m for much of the time, so the "
+        "per-robot 90 % target asks of them what their camera cannot give. Only the striker "
+        "(robot 2) has the ball within reach nearly always; its validity is what its gaze makes "
+        "of the trade-off between ball and map (7.4).\n";
+}
+
+}  // namespace eval

@@ -1,0 +1,102 @@
+#include "eval/experiments/validity.hpp"
+
+#include <string>
+
+#include "eval/mapping_experiments.hpp"
+#include "eval/markdown.hpp"
+#include "eval/thesis_values.hpp"
+
+namespace eval {
+
+namespace {
+
+void defineValidityMetrics(Report& report) {
+  defineMetrics(
+      report, "validity.",
+      {{"grid.max_phantom_cells", "cells",
+        "Most occupied cells (p > 0.55) farther than 0.3 m from every obstacle of the truth in "
+        "any 500 ms sample after the first 3 s of figure-7.2.yaml.",
+        thesis::kGridPhantomsFigure72},
+       {"grid.phantom_cells_end", "cells",
+        "Occupied cells farther than 0.3 m from every obstacle at the end of the run."},
+       {"grid.phantom_sample_percent", "%",
+        "Share of the 500 ms samples in which the grid has at least one phantom cell."},
+       {"sector.max_phantoms", "sectors",
+        "Most sector representatives (4.2) farther than 0.3 m from every obstacle in any 500 ms "
+        "sample.",
+        thesis::kSectorPhantomsFigure72},
+       {"sector.mean_phantoms", "sectors",
+        "Phantom sector representatives per 500 ms sample, on average."},
+       {"sector.phantom_sample_percent", "%",
+        "Share of the 500 ms samples in which the sector model has at least one phantom."},
+       {"objects_mapped", "objects",
+        "Test objects (three poles, one box) with at least two occupied cells within 0.1 m of "
+        "their footprint at the end."},
+       {"outliers_injected", "percepts",
+        "False obstacle percepts the simulated perceptor produced during the run."}});
+}
+
+// Percent of `count` in `samples` (0 without samples).
+double percentOf(int count, int samples) {
+  return samples > 0 ? 100.0 * count / samples : 0.0;
+}
+
+void recordValidity(Report& report, const ValidityResult& v) {
+  int mapped = 0;
+  for (const auto& [name, cells] : v.objectCells) {
+    mapped += cells >= 2 ? 1 : 0;
+  }
+  recordMetrics(report, "validity.",
+                {{"grid.max_phantom_cells", v.gridMaxPhantoms},
+                 {"grid.phantom_cells_end", v.gridPhantoms},
+                 {"grid.phantom_sample_percent", percentOf(v.gridPhantomSamples, v.samples)},
+                 {"sector.max_phantoms", v.sectorMaxPhantoms},
+                 {"sector.mean_phantoms", v.sectorMeanPhantoms},
+                 {"sector.phantom_sample_percent", percentOf(v.sectorPhantomSamples, v.samples)},
+                 {"objects_mapped", mapped},
+                 {"outliers_injected", v.outliersInjected}});
+}
+
+}  // namespace
+
+void runValidityExperiment(const ExperimentContext& context, const world::Scenario& figure72,
+                           const std::vector<std::uint64_t>& seeds, double duration) {
+  defineValidityMetrics(context.report);
+  for (std::size_t i = 0; i < seeds.size(); ++i) {
+    ValidityOptions o;
+    o.duration = duration;
+    o.seed = seeds[i];
+    if (i == 0) {
+      o.figurePath = (context.out / "figure-7.2-validity.png").string();
+    }
+    const ValidityResult v = runValidity(figure72, o);
+    recordValidity(context.report, v);
+    context.progress.done("7.2 validity, seed " + std::to_string(seeds[i]) + ": grid " +
+                          std::to_string(v.gridMaxPhantoms) +
+                          " phantom cells at most, sector model " +
+                          std::to_string(v.sectorMaxPhantoms));
+  }
+}
+
+void writeValiditySection(std::ostream& md, const Report& report) {
+  md << "## 7.2 Validity (figure 7.2)\n\n"
+     << "Three poles and a box (figure-7.2.yaml); the head sweeps over them at up to 1.9 rad/s, "
+        "the world injects false obstacle percepts. A phantom is an occupied cell or a sector "
+        "representative farther than 0.3 m from every obstacle.\n\n";
+  tableHeader(md, {"measure", "sector model", "occupancy grid", "thesis (sector / grid)"});
+  tableRow(md, {"most phantoms in a 500 ms sample", cell(report, "validity.sector.max_phantoms", 1),
+                cell(report, "validity.grid.max_phantom_cells", 1),
+                "≥ " + format(thesis::kSectorPhantomsFigure72, 0) + " / " +
+                    format(thesis::kGridPhantomsFigure72, 0)});
+  tableRow(md,
+           {"samples with a phantom [%]", cell(report, "validity.sector.phantom_sample_percent", 1),
+            cell(report, "validity.grid.phantom_sample_percent", 1), "–"});
+  tableRow(md, {"phantoms per sample (sector) / at the end (grid)",
+                cell(report, "validity.sector.mean_phantoms", 2),
+                cell(report, "validity.grid.phantom_cells_end", 1), "–"});
+  md << "\nObjects in the grid (of 4): " << cell(report, "validity.objects_mapped", 1)
+     << "; false percepts injected: " << cell(report, "validity.outliers_injected", 0) << ".\n\n"
+     << "![figure 7.2](figure-7.2-validity.png)\n\n";
+}
+
+}  // namespace eval
