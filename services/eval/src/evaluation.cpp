@@ -6,15 +6,7 @@
 #include <vector>
 
 #include "eval/coverage.hpp"
-#include "eval/experiments/accuracy.hpp"
-#include "eval/experiments/context.hpp"
-#include "eval/experiments/coverage.hpp"
-#include "eval/experiments/inhibition_of_return.hpp"
-#include "eval/experiments/octomap.hpp"
-#include "eval/experiments/runtime.hpp"
-#include "eval/experiments/targets.hpp"
-#include "eval/experiments/team.hpp"
-#include "eval/experiments/validity.hpp"
+#include "eval/experiments.hpp"
 #include "eval/markdown.hpp"
 #include "world/scenario.hpp"
 

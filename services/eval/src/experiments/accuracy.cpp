@@ -1,8 +1,7 @@
-#include "eval/experiments/accuracy.hpp"
-
 #include <string>
 
 #include "eval/coverage.hpp"
+#include "eval/experiments.hpp"
 #include "eval/mapping_experiments.hpp"
 #include "eval/markdown.hpp"
 #include "eval/thesis_values.hpp"

@@ -1,5 +1,4 @@
-#include "eval/experiments/context.hpp"
-
+#include "eval/experiments.hpp"
 #include "eval/markdown.hpp"
 
 namespace eval {

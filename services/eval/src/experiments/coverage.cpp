@@ -1,7 +1,6 @@
-#include "eval/experiments/coverage.hpp"
-
 #include <span>
 
+#include "eval/experiments.hpp"
 #include "eval/markdown.hpp"
 #include "eval/thesis_values.hpp"
 

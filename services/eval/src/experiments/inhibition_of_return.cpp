@@ -1,10 +1,9 @@
-#include "eval/experiments/inhibition_of_return.hpp"
-
 #include <map>
 #include <numbers>
 #include <opencv2/core.hpp>
 #include <string>
 
+#include "eval/experiments.hpp"
 #include "eval/markdown.hpp"
 #include "eval/plot.hpp"
 #include "grid/map_rendering.hpp"

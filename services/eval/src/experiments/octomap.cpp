@@ -1,7 +1,6 @@
-#include "eval/experiments/octomap.hpp"
-
 #include <string>
 
+#include "eval/experiments.hpp"
 #include "eval/markdown.hpp"
 #include "grid/field_geometry.hpp"
 #include "grid/mapping_parameters.hpp"

@@ -1,9 +1,8 @@
-#include "eval/experiments/runtime.hpp"
-
 #include <array>
 #include <string>
 
 #include "eval/coverage.hpp"
+#include "eval/experiments.hpp"
 #include "eval/markdown.hpp"
 #include "eval/plot.hpp"
 #include "eval/thesis_values.hpp"

@@ -1,7 +1,6 @@
-#include "eval/experiments/targets.hpp"
-
 #include <string>
 
+#include "eval/experiments.hpp"
 #include "eval/markdown.hpp"
 #include "eval/thesis_values.hpp"
 

@@ -1,8 +1,7 @@
-#include "eval/experiments/team.hpp"
-
 #include <algorithm>
 #include <string>
 
+#include "eval/experiments.hpp"
 #include "eval/markdown.hpp"
 #include "eval/team_experiment.hpp"
 #include "grid/mapping_parameters.hpp"
@@ -68,32 +67,24 @@ void recordTeamRobot(Report& report, const TeamRobotResult& r) {
                  {"fused_field_observed", 100.0 * r.fusedObserved}});
 }
 
-// The team's figures of one run: means over the robots and the weakest robot's.
-struct TeamSummary {
-  double soloField = 0.0;
-  double soloAccuracy = 0.0;
-  double fusedField = 0.0;
-  double fusedMin = 1.0;
-  double fusedAccuracy = 0.0;
-  double minBall = 1.0;
-  double minFront = 1.0;
-  double bytes = 0.0;
-};
-
-TeamSummary summarizeTeam(const TeamResult& t) {
-  TeamSummary s;
-  const auto n = static_cast<double>(t.robots.size());
+// Mean over the team's robots of `of`, summed robot by robot as of(r) / robots.
+template <class Of>
+double meanOverRobots(const TeamResult& t, Of of) {
+  double mean = 0.0;
   for (const TeamRobotResult& r : t.robots) {
-    s.soloField += r.own.fieldObserved / n;
-    s.soloAccuracy += r.ownAccuracy / n;
-    s.fusedField += r.fusedObserved / n;
-    s.fusedAccuracy += r.fusedAccuracy / n;
-    s.fusedMin = std::min(s.fusedMin, r.fusedObserved);
-    s.minBall = std::min(s.minBall, r.own.ballValidity);
-    s.minFront = std::min(s.minFront, r.own.frontObserved);
-    s.bytes += r.bytesPerSecond / n;
+    mean += of(r) / static_cast<double>(t.robots.size());
   }
-  return s;
+  return mean;
+}
+
+// The least over the team's robots of `of` (a share: 1 without robots).
+template <class Of>
+double minOverRobots(const TeamResult& t, Of of) {
+  double least = 1.0;
+  for (const TeamRobotResult& r : t.robots) {
+    least = std::min(least, of(r));
+  }
+  return least;
 }
 
 }  // namespace
@@ -109,22 +100,27 @@ void runTeamExperiment(const ExperimentContext& context, const world::Scenario& 
     for (const TeamRobotResult& r : t.robots) {
       recordTeamRobot(context.report, r);
     }
-    const TeamSummary s = summarizeTeam(t);
-    recordMetrics(context.report, "team.",
-                  {{"solo.field_observed", 100.0 * s.soloField},
-                   {"solo.accuracy", 100.0 * s.soloAccuracy},
-                   {"union.field_observed", 100.0 * t.unionObserved},
-                   {"union.reachable", 100.0 * t.unionReachable},
-                   {"fused.field_observed", 100.0 * s.fusedField},
-                   {"fused.min_field_observed", 100.0 * s.fusedMin},
-                   {"fused.accuracy", 100.0 * s.fusedAccuracy},
-                   {"min_ball_validity", 100.0 * s.minBall},
-                   {"min_front_observed", 100.0 * s.minFront},
-                   {"bytes_per_s", s.bytes}});
+    using R = const TeamRobotResult&;
+    const double soloField = meanOverRobots(t, [](R r) { return r.own.fieldObserved; });
+    const double fusedField = meanOverRobots(t, [](R r) { return r.fusedObserved; });
+    const double bytes = meanOverRobots(t, [](R r) { return r.bytesPerSecond; });
+    recordMetrics(
+        context.report, "team.",
+        {{"solo.field_observed", 100.0 * soloField},
+         {"solo.accuracy", 100.0 * meanOverRobots(t, [](R r) { return r.ownAccuracy; })},
+         {"union.field_observed", 100.0 * t.unionObserved},
+         {"union.reachable", 100.0 * t.unionReachable},
+         {"fused.field_observed", 100.0 * fusedField},
+         {"fused.min_field_observed",
+          100.0 * minOverRobots(t, [](R r) { return r.fusedObserved; })},
+         {"fused.accuracy", 100.0 * meanOverRobots(t, [](R r) { return r.fusedAccuracy; })},
+         {"min_ball_validity", 100.0 * minOverRobots(t, [](R r) { return r.own.ballValidity; })},
+         {"min_front_observed", 100.0 * minOverRobots(t, [](R r) { return r.own.frontObserved; })},
+         {"bytes_per_s", bytes}});
     context.progress.done("team of three, seed " + std::to_string(seed) + ": union " +
                           format(100.0 * t.unionObserved, 1) + " % of the field, fused " +
-                          format(100.0 * s.fusedField, 1) + " %, alone " +
-                          format(100.0 * s.soloField, 1) + " %, " + format(s.bytes, 0) +
+                          format(100.0 * fusedField, 1) + " %, alone " +
+                          format(100.0 * soloField, 1) + " %, " + format(bytes, 0) +
                           " B/s per robot");
   }
 }
