@@ -1,0 +1,124 @@
+// The GazeStage's contract: everything it weighs comes from the ObstacleGridMap and the GazeFeed
+// it is given (issue "One robot pipeline": opponents reach the gaze, priority-opponents acts;
+// one team fusion per robot, the mapper's).
+#include "pipeline/gaze_stage.hpp"
+
+#include <gtest/gtest.h>
+
+#include "grid/field_geometry.hpp"
+
+namespace pipeline {
+namespace {
+
+// At a cell centre of the 5 cm carpet grid, so that the Gaussian is sampled at its mean.
+const Eigen::Vector2d kOpponent(1.025, 0.025);
+
+GazeFeed feedAt(double time) {
+  GazeFeed feed;
+  feed.time = time;
+  feed.robot.time = time;
+  feed.robot.pose = {0.0, 0.0, 0.0};
+  feed.robot.localizationReliability = 1.0;
+  feed.ball.time = time;
+  feed.ball.position = Eigen::Vector2d(-1.0, 1.0);
+  feed.ball.validity = 1.0;
+  feed.head.tilt = 0.4;
+  return feed;
+}
+
+MapObjectState opponentAt(const Eigen::Vector2d& p, double confidence) {
+  MapObjectState o;
+  o.guid = grid::makeGuid(grid::MapObjectKind::Opponent, 7);
+  o.model.position = p;
+  o.model.size = Eigen::Vector2d::Constant(0.4);
+  o.model.confidence = confidence;
+  o.model.covariance = Eigen::Matrix2d::Identity() * 0.01;
+  return o;
+}
+
+float entropyAt(const GazeStage& stage, const Eigen::Vector2d& p) {
+  const gaze::EntropyGridMap& map = stage.control()->entropyMap();
+  return map.cell(map.worldToCell(p)).getValue();
+}
+
+TEST(GazeStage, OpponentsOfTheFeedCarryTheirEntropyWithPriorityOpponents) {
+  const grid::ObstacleGridMap map(grid::FieldGeometry().carpetGrid(0.05));
+  GazeFeed feed = feedAt(1.0);
+  feed.objects.push_back(opponentAt(kOpponent, 0.0));
+  GazeStageParameters ignoring;
+  ignoring.gaze.priorityOpponents = 0.0;
+  GazeStageParameters watching;
+  watching.gaze.priorityOpponents = 1.0;
+  GazeStage a(ignoring, {1, 1});
+  GazeStage b(watching, {1, 1});
+  ASSERT_NE(a.step({&map, &feed}).decision, nullptr);
+  ASSERT_NE(b.step({&map, &feed}).decision, nullptr);
+  ASSERT_EQ(b.dynamicObjects().size(), 1U);
+  EXPECT_EQ(b.dynamicObjects().objects().begin()->second.kind, grid::MapObjectKind::Opponent);
+  // An unknown cell holds 1 bit (2.20); an opponent of confidence 0 adds (1 − 0) bit at its mean
+  // with priority 1, nothing with priority 0.
+  EXPECT_NEAR(entropyAt(a, kOpponent), 1.0F, 1e-3F);
+  EXPECT_NEAR(entropyAt(b, kOpponent), 2.0F, 1e-2F);
+}
+
+TEST(GazeStage, ATeamCoverageOfAnotherSizeIsRefused) {
+  const grid::ObstacleGridMap map(grid::FieldGeometry().carpetGrid(0.05));
+  GazeFeed feed = feedAt(1.0);
+  feed.teamCoverage.assign(10, 1.0F);
+  GazeStage stage(GazeStageParameters{}, {1, 1});
+  const GazeOutputs out = stage.step({&map, &feed});
+  EXPECT_EQ(out.decision, nullptr);
+  ASSERT_EQ(out.rejections.size(), 1U);
+  EXPECT_EQ(out.rejections[0].reason, "bad_team_coverage");
+}
+
+TEST(GazeStage, TheCoverageLowersTheEntropyOfTheCellsItCovers) {
+  const grid::ObstacleGridMap map(grid::FieldGeometry().carpetGrid(0.05));
+  GazeFeed feed = feedAt(1.0);
+  feed.teamCoverage.assign(map.cellCount(), 1.0F);
+  const grid::CellIndex covered = map.worldToCell({0.525, -1.175});
+  feed.teamCoverage[map.linearIndex(covered.x(), covered.y())] = 0.25F;
+  GazeStage stage(GazeStageParameters{}, {1, 1});
+  stage.step({&map, &feed});
+  EXPECT_NEAR(entropyAt(stage, {0.525, -1.175}), 0.25F, 1e-3F);  // 1 bit × 0.25
+}
+
+TEST(GazeStage, TheControlFollowsTheGeometryOfTheMapItIsGiven) {
+  GazeStage stage(GazeStageParameters{}, {1, 1});
+  stage.request(gaze::HeadBehavior::LookAround);
+  const grid::ObstacleGridMap fine(grid::FieldGeometry().carpetGrid(0.05));
+  const grid::ObstacleGridMap coarse(grid::FieldGeometry().carpetGrid(0.1));
+  GazeFeed feed = feedAt(1.0);
+  stage.step({&fine, &feed});
+  EXPECT_TRUE(stage.control()->entropyMap().sameGeometry(fine));
+  feed = feedAt(1.0 + 1.0 / 30.0);
+  const GazeOutputs out = stage.step({&coarse, &feed});
+  EXPECT_TRUE(stage.control()->entropyMap().sameGeometry(coarse));
+  EXPECT_EQ(out.decision->behavior, gaze::HeadBehavior::LookAround);  // the request survives
+}
+
+TEST(GazeStage, ATimeBaseThatWentBackRestartsTheControl) {
+  const grid::ObstacleGridMap map(grid::FieldGeometry().carpetGrid(0.05));
+  GazeStage stage(GazeStageParameters{}, {1, 1});
+  for (int i = 0; i < 10; ++i) {
+    GazeFeed feed = feedAt(100.0 + i / 30.0);
+    EXPECT_FALSE(stage.step({&map, &feed}).clockRestarted);
+  }
+  GazeFeed feed = feedAt(0.5);
+  EXPECT_TRUE(stage.step({&map, &feed}).clockRestarted);
+  EXPECT_EQ(stage.statistics()[1].name, "clock_restarts");
+  EXPECT_EQ(stage.statistics()[1].value, 1U);
+}
+
+TEST(GazeStage, TheHeadAnglesAreTheDecisionsTarget) {
+  const grid::ObstacleGridMap map(grid::FieldGeometry().carpetGrid(0.05));
+  GazeFeed feed = feedAt(1.0);
+  GazeStage stage(GazeStageParameters{}, {1, 1});
+  const GazeOutputs out = stage.step({&map, &feed});
+  ASSERT_NE(out.decision, nullptr);
+  EXPECT_EQ(out.head.pan, out.decision->target.angles.pan);
+  EXPECT_EQ(out.head.tilt, out.decision->target.angles.tilt);
+}
+
+}  // namespace
+}  // namespace pipeline
