@@ -17,6 +17,7 @@ gridgaze_test(dds_tests
   liveliness_test.cpp
   waitset_test.cpp
   validation_test.cpp
+  gaze_feed_test.cpp
   inspect_test.cpp
   json_print_test.cpp
 )

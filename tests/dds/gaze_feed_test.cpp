@@ -1,0 +1,137 @@
+// gridgaze/gaze_feed at the DDS edge: a feed survives the round trip exactly (FLOAT32 coverage)
+// or within the UINT8 quantisation, and a malformed sample is refused with the reason and the
+// field that was wrong, so that nothing of it reaches the gaze.
+#include "dds/gaze_feed.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+namespace gridgaze::dds {
+namespace {
+
+constexpr RobotId kWho{1, 2};
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+pipeline::GazeFeed feed() {
+  pipeline::GazeFeed f;
+  f.time = 2.5;
+  f.robot.time = 2.5;
+  f.robot.pose = {0.5, -1.0, 0.3};
+  f.robot.localizationReliability = 0.8;
+  f.head = {0.2, 0.4, 0.01, 0.02, 0.5, -0.1};
+  f.ball.time = 2.4;
+  f.ball.position = {1.0, 2.0};
+  f.ball.velocity = {0.3, 0.0};
+  f.ball.validity = 0.7;
+  pipeline::MapObjectState mate;
+  mate.guid = grid::makeGuid(grid::MapObjectKind::Teammate, 3);
+  mate.model.position = {1.5, 0.5};
+  mate.model.orientation = 0.7;
+  mate.model.size = {0.4, 0.4};
+  mate.model.confidence = 0.6;
+  mate.model.time = 2.3;
+  pipeline::MapObjectState opponent = mate;
+  opponent.guid = grid::makeGuid(grid::MapObjectKind::Opponent, 9);
+  Eigen::Matrix2d c;
+  c << 0.04, 0.01, 0.01, 0.09;
+  opponent.model.covariance = c;
+  f.objects = {mate, opponent};
+  f.teamCoverage = {1.0F, 0.5F, 0.25F, 0.7F};
+  return f;
+}
+
+void expectRejected(const Validation& v, std::string_view why, std::string_view field) {
+  ASSERT_TRUE(v.has_value()) << "accepted, expected " << why;
+  EXPECT_EQ(v->reason, why) << v->detail;
+  EXPECT_NE(v->detail.find(field), std::string::npos) << v->detail;
+}
+
+TEST(GazeFeedSample, RoundTripsExactlyWithFloatCoverage) {
+  const pipeline::GazeFeed in = feed();
+  const auto sample = toDds(in, kWho, gridgaze_GRID_ENCODING_FLOAT32);
+  ASSERT_FALSE(validate(*sample));
+  pipeline::GazeFeed out;
+  fromDds(*sample, out);
+  EXPECT_EQ(out.time, in.time);
+  EXPECT_EQ(out.robot.pose.theta, in.robot.pose.theta);
+  EXPECT_EQ(out.robot.localizationReliability, in.robot.localizationReliability);
+  EXPECT_EQ(out.head.tiltStdDev, in.head.tiltStdDev);
+  EXPECT_EQ(out.ball.position, in.ball.position);
+  EXPECT_EQ(out.ball.time, in.ball.time);
+  ASSERT_EQ(out.objects.size(), 2U);
+  EXPECT_EQ(out.objects[0].guid, in.objects[0].guid);
+  EXPECT_FALSE(out.objects[0].model.covariance.has_value());
+  EXPECT_EQ(out.objects[0].model.orientation, 0.7);
+  ASSERT_TRUE(out.objects[1].model.covariance.has_value());
+  EXPECT_EQ(*out.objects[1].model.covariance, *in.objects[1].model.covariance);
+  EXPECT_EQ(out.teamCoverage, in.teamCoverage);
+}
+
+TEST(GazeFeedSample, Uint8CoverageIsWithinHalfAStep) {
+  const pipeline::GazeFeed in = feed();
+  const auto sample = toDds(in, kWho, gridgaze_GRID_ENCODING_UINT8);
+  EXPECT_EQ(sample->team_coverage._length, 4U);
+  pipeline::GazeFeed out;
+  fromDds(*sample, out);
+  ASSERT_EQ(out.teamCoverage.size(), 4U);
+  for (std::size_t i = 0; i < 4; ++i) {
+    EXPECT_NEAR(out.teamCoverage[i], in.teamCoverage[i], 0.5F / 255.0F + 1e-7F);
+  }
+  EXPECT_EQ(out.teamCoverage[0], 1.0F);  // 255 / 255: a cell nobody covers stays exactly 1
+}
+
+TEST(GazeFeedSample, MalformedSamplesAreRefusedWithTheirReason) {
+  auto sample = toDds(feed(), kWho, gridgaze_GRID_ENCODING_FLOAT32);
+  sample->robot_state.robot = 3;
+  expectRejected(validate(*sample), reason::kInconsistent, "robot_state");
+
+  sample = toDds(feed(), kWho, gridgaze_GRID_ENCODING_FLOAT32);
+  sample->robot_state.pose.x = kNaN;
+  expectRejected(validate(*sample), reason::kNonFinite, "robot_state: pose.x");
+
+  sample = toDds(feed(), kWho, gridgaze_GRID_ENCODING_FLOAT32);
+  sample->ball.validity = 1.5;
+  expectRejected(validate(*sample), reason::kReliabilityOutOfRange, "ball: validity");
+
+  sample = toDds(feed(), kWho, gridgaze_GRID_ENCODING_FLOAT32);
+  sample->head.pan_std_dev = -0.1;
+  expectRejected(validate(*sample), reason::kOutOfRange, "standard deviation");
+
+  sample = toDds(feed(), kWho, gridgaze_GRID_ENCODING_FLOAT32);
+  sample->objects._buffer[1].guid = grid::makeGuid(grid::MapObjectKind::TeamShare, 2);
+  expectRejected(validate(*sample), reason::kUnknownEnum, "objects[1]");
+
+  sample = toDds(feed(), kWho, gridgaze_GRID_ENCODING_FLOAT32);
+  sample->objects._buffer[0].confidence = kNaN;
+  expectRejected(validate(*sample), reason::kNonFinite, "objects[0].confidence");
+
+  sample = toDds(feed(), kWho, gridgaze_GRID_ENCODING_FLOAT32);
+  sample->objects._buffer[1].covariance[1] = 0.5;  // no longer symmetric
+  expectRejected(validate(*sample), reason::kBadCovariance, "objects[1].covariance");
+
+  sample = toDds(feed(), kWho, gridgaze_GRID_ENCODING_FLOAT32);
+  sample->objects._buffer[0].size.x = -0.4;
+  expectRejected(validate(*sample), reason::kOutOfRange, "objects[0]");
+
+  sample = toDds(feed(), kWho, gridgaze_GRID_ENCODING_FLOAT32);
+  const float bad = 1.5F;
+  std::memcpy(sample->team_coverage._buffer + 4, &bad, sizeof bad);
+  expectRejected(validate(*sample), reason::kOutOfRange, "team_coverage cell 1");
+
+  sample = toDds(feed(), kWho, gridgaze_GRID_ENCODING_FLOAT32);
+  sample->team_coverage._length = 7;  // not a whole number of floats
+  expectRejected(validate(*sample), reason::kDataSizeMismatch, "team_coverage");
+
+  sample = toDds(feed(), kWho, gridgaze_GRID_ENCODING_FLOAT32);
+  sample->coverage_encoding = gridgaze_GRID_ENCODING_UINT8_ZSTD;
+  expectRejected(validate(*sample), reason::kUnsupportedEncoding, "team_coverage");
+
+  sample = toDds(feed(), kWho, gridgaze_GRID_ENCODING_FLOAT32);
+  sample->source_time = -1.0;
+  expectRejected(validate(*sample), reason::kNegativeTime, "source_time");
+}
+
+}  // namespace
+}  // namespace gridgaze::dds
