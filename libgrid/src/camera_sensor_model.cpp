@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "grid/bresenham.hpp"
 #include "grid/drawing_beam.hpp"
@@ -35,10 +36,6 @@ struct MergeMaxRecording {
 bool finite(const Eigen::Vector2d& v) {
   return std::isfinite(v.x()) && std::isfinite(v.y());
 }
-
-// Longest accepted frame: a real perceptor uses tens of scanlines, a malformed sample should not
-// make a frame arbitrarily expensive.
-constexpr std::size_t kMaxScanlines = 4096;
 
 }  // namespace
 
@@ -133,7 +130,9 @@ const char* CameraSensorModel::validate(const CameraFrame& frame) {
     }
   }
   if (frame.scanlines.size() > kMaxScanlines) {
-    return "too many scanlines in one frame (at most 4096)";
+    static const std::string tooMany =
+        "too many scanlines in one frame (at most " + std::to_string(kMaxScanlines) + ")";
+    return tooMany.c_str();
   }
   for (const ScanlinePercept& s : frame.scanlines) {
     if (s.kind != PerceptClass::Obstacle && s.kind != PerceptClass::Partial &&

@@ -360,6 +360,11 @@ TEST(CameraSensorModel, ValidateRefusesBadFrames) {
   f = good;
   f.time = std::nan("");
   EXPECT_NE(CameraSensorModel::validate(f), nullptr);
+  f = good;
+  f.scanlines.resize(kMaxScanlines, good.scanlines[0]);
+  EXPECT_EQ(CameraSensorModel::validate(f), nullptr);
+  f.scanlines.push_back(good.scanlines[0]);
+  EXPECT_STREQ(CameraSensorModel::validate(f), "too many scanlines in one frame (at most 4096)");
 }
 
 }  // namespace

@@ -6,12 +6,17 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
 #include "grid/frames.hpp"
 
 namespace grid {
+
+// Most scanlines one frame may carry: a real perceptor uses tens, and a malformed sample must
+// not make a frame arbitrarily expensive (CameraSensorModel::validate, the DDS conversion).
+inline constexpr std::size_t kMaxScanlines = 4096;
 
 // Classes of 5.2: red = obstacle, orange = obstacle without a visible base point, green = free.
 enum class PerceptClass : std::uint8_t { Obstacle = 0, Partial = 1, Free = 2 };
