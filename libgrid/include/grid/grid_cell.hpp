@@ -138,50 +138,24 @@ class LogOddsGridCell {
   int updateIndex_ = kNeverUpdated;
 };
 
-// CountGridCell (6.1.2, equations 6.1-6.7): counts how often the cell was seen free and
-// occupied, bounded by c_max, with the contrary counter decreased on every update so that moving
-// obstacles are followed. Aging (6.2) lowers only a separate reliability, so that knowledge is
-// kept while the head looks elsewhere for less than t_max; at reliability 0 the cell resets.
-// `update`/`updateValue` take a measurement probability: above 0.5 it counts as occupied with
-// weight 2(p − 0.5), below as free with weight 2(0.5 − p).
-class CountGridCell {
+// What CountGridCell and EMACountGridCell share (6.1.2, 6.2, 6.3): a free and an occupied
+// counter, the reliability that aging lowers, the occupancy cached from them and the UpdateIndex.
+// `Cell` (CRTP) supplies the counter rule as updateFree and updateOccupied, which hand the new
+// counters to setCounts(). Aging (6.2) lowers only the reliability, so that knowledge is kept
+// while the head looks elsewhere for less than t_max; at reliability 0 the cell resets.
+template <class Cell>
+class CountingCellBase {
  public:
-  // c_max of 6.5. The default (10) lets a cell flip after a third of a second of contrary
-  // evidence at 30 Hz; the mapping parameters override it.
-  static constexpr float kDefaultMaxCount = 10.0F;
-
-  CountGridCell() = default;
-  explicit CountGridCell(float maxCount) : maxCount_(maxCount) {}
-
-  // Sets counters that reproduce p = value at full reliability.
-  void setValue(float value) {
-    const float p = std::clamp(value, 0.0F, 1.0F);
-    occupied_ = p * maxCount_;
-    free_ = (1.0F - p) * maxCount_;
-    reliability_ = 1.0F;
-    recompute();
-  }
+  // `update`/`updateValue` take a measurement probability: above 0.5 it counts as occupied with
+  // weight 2(p − 0.5), below as free with weight 2(0.5 − p).
   void update(float measurement) { updateValue(measurement); }
   void updateValue(float measurement) {
+    Cell& self = static_cast<Cell&>(*this);
     if (measurement > kUnknown) {
-      updateOccupied(2.0F * (measurement - kUnknown));
+      self.updateOccupied(2.0F * (measurement - kUnknown));
     } else if (measurement < kUnknown) {
-      updateFree(2.0F * (kUnknown - measurement));
+      self.updateFree(2.0F * (kUnknown - measurement));
     }
-  }
-  // 6.5 for the free counter, 6.6 for the occupied one.
-  void updateFree(float count) {
-    free_ = std::min(maxCount_, free_ + count);
-    occupied_ = std::max(0.0F, occupied_ - count * occupied_ * 0.5F);
-    reliability_ = 1.0F;
-    recompute();
-  }
-  // 6.5 for the occupied counter, 6.7 for the free one.
-  void updateOccupied(float count) {
-    occupied_ = std::min(maxCount_, occupied_ + count);
-    free_ = std::max(0.0F, free_ - count * free_ * 0.5F);
-    reliability_ = 1.0F;
-    recompute();
   }
   float getValue() const { return value_; }
   bool isOccupied() const { return value_ > kOccupiedThreshold; }
@@ -211,7 +185,15 @@ class CountGridCell {
   float freeCount() const { return free_; }
   float occupiedCount() const { return occupied_; }
   float reliability() const { return reliability_; }
-  float maxCount() const { return maxCount_; }
+
+ protected:
+  // The counters after an update or setValue: fresh evidence, so full reliability again.
+  void setCounts(float free, float occupied) {
+    free_ = free;
+    occupied_ = occupied;
+    reliability_ = 1.0F;
+    recompute();
+  }
 
  private:
   // 6.3: p = c_occ/(c_free + c_occ)·rel + 0.5 − rel/2, or 0.5 without counts. Cached because
@@ -226,15 +208,47 @@ class CountGridCell {
   float occupied_ = 0.0F;
   float reliability_ = 1.0F;
   float value_ = kUnknown;
-  float maxCount_ = kDefaultMaxCount;
   int updateIndex_ = kNeverUpdated;
+};
+
+// CountGridCell (6.1.2, equations 6.1-6.7): counts how often the cell was seen free and
+// occupied, bounded by c_max, with the contrary counter decreased on every update so that moving
+// obstacles are followed. Aging and occupancy: CountingCellBase (6.2, 6.3).
+class CountGridCell : public CountingCellBase<CountGridCell> {
+ public:
+  // c_max of 6.5. The default (10) lets a cell flip after a third of a second of contrary
+  // evidence at 30 Hz; the mapping parameters override it.
+  static constexpr float kDefaultMaxCount = 10.0F;
+
+  CountGridCell() = default;
+  explicit CountGridCell(float maxCount) : maxCount_(maxCount) {}
+
+  // Sets counters that reproduce p = value at full reliability.
+  void setValue(float value) {
+    const float p = std::clamp(value, 0.0F, 1.0F);
+    setCounts((1.0F - p) * maxCount_, p * maxCount_);
+  }
+  // 6.5 for the free counter, 6.6 for the occupied one.
+  void updateFree(float count) {
+    setCounts(std::min(maxCount_, freeCount() + count),
+              std::max(0.0F, occupiedCount() - count * occupiedCount() * 0.5F));
+  }
+  // 6.5 for the occupied counter, 6.7 for the free one.
+  void updateOccupied(float count) {
+    setCounts(std::max(0.0F, freeCount() - count * freeCount() * 0.5F),
+              std::min(maxCount_, occupiedCount() + count));
+  }
+  float maxCount() const { return maxCount_; }
+
+ private:
+  float maxCount_ = kDefaultMaxCount;
 };
 
 // EMACountGridCell (6.8): the counters follow an exponential moving average,
 // c_t = α·c_update + (1 − α)·c_{t−1}; an update of one counter feeds 0 into the other.
 // Experimental in the thesis (one α cannot both update fast and forget slowly); kept for
-// comparison. Aging and occupancy are those of CountGridCell (6.2, 6.3).
-class EMACountGridCell {
+// comparison. Aging and occupancy are those of CountGridCell (CountingCellBase, 6.2, 6.3).
+class EMACountGridCell : public CountingCellBase<EMACountGridCell> {
  public:
   static constexpr float kDefaultAlpha = 0.3F;
 
@@ -243,71 +257,17 @@ class EMACountGridCell {
 
   void setValue(float value) {
     const float p = std::clamp(value, 0.0F, 1.0F);
-    occupied_ = p;
-    free_ = 1.0F - p;
-    reliability_ = 1.0F;
-    recompute();
-  }
-  void update(float measurement) { updateValue(measurement); }
-  void updateValue(float measurement) {
-    if (measurement > kUnknown) {
-      updateOccupied(2.0F * (measurement - kUnknown));
-    } else if (measurement < kUnknown) {
-      updateFree(2.0F * (kUnknown - measurement));
-    }
+    setCounts(1.0F - p, p);
   }
   void updateFree(float count) {
-    free_ = alpha_ * count + (1.0F - alpha_) * free_;
-    occupied_ = (1.0F - alpha_) * occupied_;
-    reliability_ = 1.0F;
-    recompute();
+    setCounts(alpha_ * count + (1.0F - alpha_) * freeCount(), (1.0F - alpha_) * occupiedCount());
   }
   void updateOccupied(float count) {
-    occupied_ = alpha_ * count + (1.0F - alpha_) * occupied_;
-    free_ = (1.0F - alpha_) * free_;
-    reliability_ = 1.0F;
-    recompute();
+    setCounts((1.0F - alpha_) * freeCount(), alpha_ * count + (1.0F - alpha_) * occupiedCount());
   }
-  float getValue() const { return value_; }
-  bool isOccupied() const { return value_ > kOccupiedThreshold; }
-  bool isFree() const { return value_ < kFreeThreshold; }
-  void doAging(float elapsed, float maxAge) {
-    if (free_ + occupied_ <= 0.0F) {
-      return;
-    }
-    reliability_ = std::max(0.0F, reliability_ - elapsed / maxAge);
-    if (reliability_ <= 0.0F) {
-      resetGridCell();
-    } else {
-      recompute();
-    }
-  }
-  void resetGridCell() {
-    free_ = 0.0F;
-    occupied_ = 0.0F;
-    reliability_ = 1.0F;
-    value_ = kUnknown;
-  }
-  float getInitialValue() const { return kUnknown; }
-  void setUpdateIndex(int index) { updateIndex_ = index; }
-  int getUpdateIndex() const { return updateIndex_; }
-
-  float freeCount() const { return free_; }
-  float occupiedCount() const { return occupied_; }
 
  private:
-  void recompute() {
-    const float total = free_ + occupied_;
-    value_ =
-        total > 0.0F ? occupied_ / total * reliability_ + kUnknown - 0.5F * reliability_ : kUnknown;
-  }
-
-  float free_ = 0.0F;
-  float occupied_ = 0.0F;
-  float reliability_ = 1.0F;
-  float value_ = kUnknown;
   float alpha_ = kDefaultAlpha;
-  int updateIndex_ = kNeverUpdated;
 };
 
 // WrapperCell (6.1.2): lets a plain number type be a cell, e.g. the float cells of the
