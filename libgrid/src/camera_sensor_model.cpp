@@ -195,16 +195,25 @@ void CameraSensorModel::prepareScratch(const GridMapBase& geometry) {
 SensorUpdateStats CameraSensorModel::update(ObstacleGridMap& map, const CameraFrame& frame,
                                             const Pose2& worldTrobot, float valueScaling) {
   SensorUpdateStats stats;
-  const std::span<const ScanlinePercept> scanlines = frame.scanlines;
-  const Eigen::Isometry2d worldT = worldTrobot.transform();
-  const int updateIndex = map.currentUpdateIndex();
-  prepareScratch(map);
-  EvidenceMap& evidence = evidence_.front();
+  classifyPercepts(frame.scanlines, worldTrobot, stats);
+  drawObstacleGaussians(map, frame, worldTrobot, valueScaling, stats);
+  // Without any trust in the pose there are no beams to draw (and cells stamped with zero
+  // updates would skip this frame's aging).
+  if (valueScaling > 0.0F) {
+    drawBeams(map, frame, worldTrobot, valueScaling, stats);
+  }
+  return stats;
+}
 
+double CameraSensorModel::quantileBound() const {
+  return std::sqrt(chiSquare2Quantile(params_.gaussianQuantile));
+}
+
+void CameraSensorModel::classifyPercepts(std::span<const ScanlinePercept> scanlines,
+                                         const Pose2& worldTrobot, SensorUpdateStats& stats) {
+  const Eigen::Isometry2d worldT = worldTrobot.transform();
   decisions_.assign(scanlines.size(), ScanlineDecision{});
   outlierFilter(scanlines, params_.filterMaxObstacleWithinDistance, accepted_);
-
-  // Step 1: classify every scanline.
   for (std::size_t i = 0; i < scanlines.size(); ++i) {
     const ScanlinePercept& s = scanlines[i];
     ScanlineDecision& d = decisions_[i];
@@ -232,11 +241,9 @@ SensorUpdateStats CameraSensorModel::update(ObstacleGridMap& map, const CameraFr
         break;
     }
   }
+}
 
-  // Step 2: the Gaussians, nearest first, as the largest weight per cell, applied once per cell.
-  const double quantileBound = std::sqrt(chiSquare2Quantile(params_.gaussianQuantile));
-  const MergeMaxRecording recording{&touched_, evidence.cells().data(), params_.minOccupiedCount};
-  touched_.clear();
+void CameraSensorModel::sortObstaclesNearestFirst(std::span<const ScanlinePercept> scanlines) {
   order_.clear();
   for (std::size_t i = 0; i < scanlines.size(); ++i) {
     if (decisions_[i].use == PerceptUse::Obstacle) {
@@ -246,10 +253,27 @@ SensorUpdateStats CameraSensorModel::update(ObstacleGridMap& map, const CameraFr
   std::sort(order_.begin(), order_.end(), [&](std::uint32_t a, std::uint32_t b) {
     return scanlines[a].point.squaredNorm() < scanlines[b].point.squaredNorm();
   });
-  const CellIndex robotCell = map.worldToCell(worldTrobot.position());
-  const Eigen::Vector2d robotMapCells = map.worldToMapCells(worldTrobot.position());
+}
+
+void CameraSensorModel::drawObstacleGaussians(ObstacleGridMap& map, const CameraFrame& frame,
+                                              const Pose2& worldTrobot, float valueScaling,
+                                              SensorUpdateStats& stats) {
+  prepareScratch(map);
+  EvidenceMap& evidence = evidence_.front();
+  const std::span<const ScanlinePercept> scanlines = frame.scanlines;
+  const double bound = quantileBound();
+  const MergeMaxRecording recording{&touched_, evidence.cells().data(), params_.minOccupiedCount};
+  touched_.clear();
+  sortObstaclesNearestFirst(scanlines);
+  // How far before its own Gaussian's radial extent a percept's line of sight must be clear.
   const double gapBeyondOwnExtent =
       std::max(params_.filterMaxObstacleWithinDistance, map.resolution());
+  // A percept that draws no Gaussian after all is counted where it went instead.
+  auto refuse = [&](ScanlineDecision& d, PerceptUse use, int& counter) {
+    d.use = use;
+    --stats.obstaclePercepts;
+    ++counter;
+  };
   for (const std::uint32_t i : order_) {
     ScanlineDecision& d = decisions_[i];
     const Eigen::Vector2d& p = scanlines[i].point;
@@ -258,34 +282,12 @@ SensorUpdateStats CameraSensorModel::update(ObstacleGridMap& map, const CameraFr
     // cell would actually receive.
     const float peak = perceptPeak(sigma) * valueScaling;
     if (!(peak > 0.0F) || peak < params_.minOccupiedCount) {
-      d.use = PerceptUse::Uncertain;
-      --stats.obstaclePercepts;
-      ++stats.uncertain;
+      refuse(d, PerceptUse::Uncertain, stats.uncertain);
       continue;
     }
-    // Line of sight: cells nearer than `clearUpTo` (in cells from the robot) must be free of
-    // this frame's evidence and of occupied cells.
-    const double clearUpTo =
-        (p.norm() - quantileBound * sigma.x() - gapBeyondOwnExtent) / map.resolution();
-    bool hidden = false;
-    if (clearUpTo > 0.0) {
-      const double limit2 = clearUpTo * clearUpTo;
-      for (BresenhamLine line(robotCell, map.worldToCell(d.point)); !line.done(); line.next()) {
-        const CellIndex c = line.cell();
-        const Eigen::Vector2d offset = c.cast<double>() + Eigen::Vector2d(0.5, 0.5) - robotMapCells;
-        if (offset.squaredNorm() > limit2) {
-          break;
-        }
-        if (map.contains(c) && (evidence.cell(c).getValue() > 0.0F || map.cell(c).isOccupied())) {
-          hidden = true;
-          break;
-        }
-      }
-    }
-    if (hidden) {
-      d.use = PerceptUse::Hidden;
-      --stats.obstaclePercepts;
-      ++stats.hidden;
+    const double clearUpTo = (p.norm() - bound * sigma.x() - gapBeyondOwnExtent) / map.resolution();
+    if (lineOfSightBlocked(map, worldTrobot, d.point, clearUpTo)) {
+      refuse(d, PerceptUse::Hidden, stats.hidden);
       continue;
     }
     const double bearing = std::atan2(p.y(), p.x());
@@ -294,28 +296,81 @@ SensorUpdateStats CameraSensorModel::update(ObstacleGridMap& map, const CameraFr
         params_.gaussianQuantile};
     drawGaussian(evidence, gaussian, peak, recording);
   }
-  {
-    const std::span<CountGridCell> cells = map.cells();
-    const std::span<WrapperCell<float>> scratch = evidence.cells();
-    const MergeOptions stamp{std::nullopt, updateIndex};
-    for (const std::uint32_t index : touched_) {
-      CountGridCell& cell = cells[index];
-      const float weight = scratch[index].getValue();
-      scratch[index].setValue(0.0F);
-      if (cell.getUpdateIndex() == updateIndex) {
-        continue;  // only when the caller drew into this frame before
-      }
-      mergeCell(cell, weight, MergeCount{}, stamp);  // ValueScaling is in the weight already
-      ++stats.cellsOccupied;
-    }
-    touched_.clear();
-  }
+  applyEvidence(map, stats);
+}
 
-  // Step 3: the beams. Without any trust in the pose there is nothing to draw (and cells stamped
-  // with zero updates would skip this frame's aging).
-  if (!(valueScaling > 0.0F)) {
-    return stats;
+bool CameraSensorModel::lineOfSightBlocked(const ObstacleGridMap& map, const Pose2& worldTrobot,
+                                           const Eigen::Vector2d& pointWorld,
+                                           double clearUpTo) const {
+  if (!(clearUpTo > 0.0)) {
+    return false;
   }
+  const EvidenceMap& evidence = evidence_.front();
+  const CellIndex robotCell = map.worldToCell(worldTrobot.position());
+  const Eigen::Vector2d robotMapCells = map.worldToMapCells(worldTrobot.position());
+  const double limit2 = clearUpTo * clearUpTo;
+  for (BresenhamLine line(robotCell, map.worldToCell(pointWorld)); !line.done(); line.next()) {
+    const CellIndex c = line.cell();
+    const Eigen::Vector2d offset = c.cast<double>() + Eigen::Vector2d(0.5, 0.5) - robotMapCells;
+    if (offset.squaredNorm() > limit2) {
+      return false;
+    }
+    if (map.contains(c) && (evidence.cell(c).getValue() > 0.0F || map.cell(c).isOccupied())) {
+      return true;
+    }
+  }
+  return false;
+}
+
+void CameraSensorModel::applyEvidence(ObstacleGridMap& map, SensorUpdateStats& stats) {
+  const int updateIndex = map.currentUpdateIndex();
+  const std::span<CountGridCell> cells = map.cells();
+  const std::span<WrapperCell<float>> scratch = evidence_.front().cells();
+  const MergeOptions stamp{std::nullopt, updateIndex};
+  for (const std::uint32_t index : touched_) {
+    CountGridCell& cell = cells[index];
+    const float weight = scratch[index].getValue();
+    scratch[index].setValue(0.0F);
+    if (cell.getUpdateIndex() == updateIndex) {
+      continue;  // only when the caller drew into this frame before
+    }
+    mergeCell(cell, weight, MergeCount{}, stamp);  // ValueScaling is in the weight already
+    ++stats.cellsOccupied;
+  }
+  touched_.clear();
+}
+
+std::optional<Eigen::Vector2d> CameraSensorModel::freeBeamEnd(const ScanlinePercept& percept,
+                                                              PerceptUse use,
+                                                              const HeadState& head) const {
+  switch (use) {
+    case PerceptUse::Partial:
+    case PerceptUse::Outlier:
+      return std::nullopt;
+    case PerceptUse::TooFar:
+    case PerceptUse::Hidden:
+    case PerceptUse::Uncertain: {
+      // The free space before a far or hidden obstacle percept is still seen; its own
+      // neighbourhood (the Gaussian it would have had) is not cleared.
+      const Eigen::Vector2d along = percept.point - percept.start;
+      const double length = along.norm();
+      const double keep = quantileBound() * perceptStdDev(percept.point, head).x();
+      if (length <= keep) {
+        return std::nullopt;
+      }
+      return Eigen::Vector2d(percept.start + along * ((length - keep) / length));
+    }
+    case PerceptUse::Obstacle:
+    case PerceptUse::Free:
+      break;
+  }
+  return percept.point;
+}
+
+void CameraSensorModel::drawBeams(ObstacleGridMap& map, const CameraFrame& frame,
+                                  const Pose2& worldTrobot, float valueScaling,
+                                  SensorUpdateStats& stats) {
+  const Eigen::Isometry2d worldT = worldTrobot.transform();
   BeamParameters beam;
   beam.robotPosition = worldTrobot.position();
   beam.maxTrustedDistance = params_.maxTrustedDistance;
@@ -323,39 +378,17 @@ SensorUpdateStats CameraSensorModel::update(ObstacleGridMap& map, const CameraFr
   beam.freeValue = -params_.freeCount;
   DrawOptions options;
   options.valueScaling = valueScaling;
-  options.updateIndex = updateIndex;
-  for (std::size_t i = 0; i < scanlines.size(); ++i) {
+  options.updateIndex = map.currentUpdateIndex();
+  for (std::size_t i = 0; i < frame.scanlines.size(); ++i) {
     ScanlineDecision& d = decisions_[i];
-    const ScanlinePercept& s = scanlines[i];
+    const ScanlinePercept& s = frame.scanlines[i];
     d.beamStart = worldT * s.start;
     d.beamEnd = d.beamStart;
-    Eigen::Vector2d end = s.point;
-    switch (d.use) {
-      case PerceptUse::Partial:
-      case PerceptUse::Outlier:
-        continue;
-      case PerceptUse::TooFar:
-      case PerceptUse::Hidden:
-      case PerceptUse::Uncertain: {
-        // The free space before a far or hidden obstacle percept is still seen; its own
-        // neighbourhood (the Gaussian it would have had) is not cleared.
-        const Eigen::Vector2d along = s.point - s.start;
-        const double length = along.norm();
-        const double keep = quantileBound * perceptStdDev(s.point, frame.head).x();
-        if (length <= keep) {
-          continue;
-        }
-        end = s.start + along * ((length - keep) / length);
-        break;
-      }
-      case PerceptUse::Obstacle:
-      case PerceptUse::Free:
-        break;
-    }
-    if (!clipBeamToRange(s.start, end, params_.maxBeamLength)) {
+    std::optional<Eigen::Vector2d> end = freeBeamEnd(s, d.use, frame.head);
+    if (!end || !clipBeamToRange(s.start, *end, params_.maxBeamLength)) {
       continue;
     }
-    d.beamEnd = worldT * end;
+    d.beamEnd = worldT * *end;
     const BeamResult r = drawBeam(map, d.beamStart, d.beamEnd, beam, MergeCount{}, options);
     d.beamDrawn = true;
     d.shaded = r.shaded;
@@ -366,7 +399,6 @@ SensorUpdateStats CameraSensorModel::update(ObstacleGridMap& map, const CameraFr
     stats.beamsShaded += r.shaded ? 1 : 0;
     stats.cellsFree += r.cellsUpdated;
   }
-  return stats;
 }
 
 }  // namespace grid

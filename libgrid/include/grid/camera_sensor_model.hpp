@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -149,6 +150,31 @@ class CameraSensorModel {
   // Max-weight evidence of this frame's Gaussians (step 2), reused across frames.
   using EvidenceMap = GridMap<WrapperCell<float>>;
   void prepareScratch(const GridMapBase& geometry);
+
+  // The steps of update(), in its order.
+  // 1. A decision per scanline: the outlier filter and the percept's class.
+  void classifyPercepts(std::span<const ScanlinePercept> scanlines, const Pose2& worldTrobot,
+                        SensorUpdateStats& stats);
+  // 2. The Gaussians of the trusted obstacle percepts, nearest first, into the evidence scratch,
+  //    then once per cell into the map.
+  void drawObstacleGaussians(ObstacleGridMap& map, const CameraFrame& frame,
+                             const Pose2& worldTrobot, float valueScaling,
+                             SensorUpdateStats& stats);
+  void sortObstaclesNearestFirst(std::span<const ScanlinePercept> scanlines);
+  // Whether a cell on the line from the robot to the percept, nearer to the robot than
+  // `clearUpTo` cells, holds this frame's evidence or is occupied in the map.
+  bool lineOfSightBlocked(const ObstacleGridMap& map, const Pose2& worldTrobot,
+                          const Eigen::Vector2d& pointWorld, double clearUpTo) const;
+  void applyEvidence(ObstacleGridMap& map, SensorUpdateStats& stats);
+  // 3. A free beam per scanline.
+  void drawBeams(ObstacleGridMap& map, const CameraFrame& frame, const Pose2& worldTrobot,
+                 float valueScaling, SensorUpdateStats& stats);
+  // Where a scanline's free beam ends (robot frame, before max-beam-length), or nothing when it
+  // has none.
+  std::optional<Eigen::Vector2d> freeBeamEnd(const ScanlinePercept& percept, PerceptUse use,
+                                             const HeadState& head) const;
+  // sqrt(χ²₂(gaussian-quantile)): a Gaussian's extent in σ.
+  double quantileBound() const;
 
   CameraModel camera_;
   CameraSensorModelParameters params_;
