@@ -197,21 +197,58 @@ void EntropyGridMap::drawIsotropic(const ObjectEntropy& o, const MergeAddThisFra
   }
 }
 
+// The value of an EntropyGridMap cell (6.3.1): max(0, coverage·H(p) + the object entropy drawn
+// into it this frame), H of the ObstacleGridMap cell's p through the LUT of 7.1 or exactly by
+// 2.20. The one formula for the pass and for the particles placed before it; the switches are
+// template parameters so that the pass's loop has no test for them.
+template <bool kLookup, bool kObstacles>
+struct EntropyGridMap::CellValue {
+  const grid::CountGridCell* obstacles = nullptr;  // the ObstacleGridMap's cells (kObstacles)
+  const float* coverage = nullptr;                 // EntropySources::teamCoverage, or null
+  const grid::EntropyCell* objects = nullptr;      // this map's cells: the objects' entropy
+  int frame = 0;                                   // cells stamped with it hold this frame's
+  const grid::EntropyLookupTable* lut = &grid::EntropyLookupTable::instance();
+
+  float operator()(std::size_t i) const {
+    float h = 0.0F;
+    if constexpr (kObstacles) {
+      const float p = obstacles[i].getValue();
+      if constexpr (kLookup) {
+        h = (*lut)(p);
+      } else {
+        h = grid::cellEntropy(p);
+      }
+      if (coverage != nullptr) {
+        h *= coverage[i];
+      }
+    }
+    if (objects[i].getUpdateIndex() == frame) {
+      h += objects[i].getValue();
+    }
+    return std::max(h, 0.0F);
+  }
+};
+
+template <bool kLookup, bool kObstacles>
+EntropyGridMap::CellValue<kLookup, kObstacles> EntropyGridMap::cellValue(
+    const grid::ObstacleGridMap* obstacles) const {
+  CellValue<kLookup, kObstacles> value;
+  if constexpr (kObstacles) {
+    value.obstacles = obstacles->cells().data();
+  }
+  value.coverage = coverage_;
+  value.objects = cells().data();
+  value.frame = currentUpdateIndex();
+  return value;
+}
+
 float EntropyGridMap::finalEntropy(std::size_t index, const grid::ObstacleGridMap* obstacles,
                                    bool useLookupTable) const {
-  float h = 0.0F;
-  if (obstacles != nullptr) {
-    const float p = obstacles->cells()[index].getValue();
-    h = useLookupTable ? grid::EntropyLookupTable::instance()(p) : grid::cellEntropy(p);
-    if (coverage_ != nullptr) {
-      h *= coverage_[index];
-    }
+  if (obstacles == nullptr) {
+    return cellValue<false, false>(nullptr)(index);
   }
-  const grid::EntropyCell& c = cells()[index];
-  if (c.getUpdateIndex() == currentUpdateIndex()) {
-    h += c.getValue();
-  }
-  return std::max(h, 0.0F);
+  return useLookupTable ? cellValue<true, true>(obstacles)(index)
+                        : cellValue<false, true>(obstacles)(index);
 }
 
 bool EntropyGridMap::particleAt(const Eigen::Vector2d& world,
@@ -283,37 +320,15 @@ void EntropyGridMap::placeForcedAndSeeds(const EntropySources& sources,
 template <bool kLookup, bool kObstacles, bool kTrack>
 void EntropyGridMap::pass(const grid::ObstacleGridMap* obstacles, const SearchSpace* space,
                           float threshold, int block) {
-  const int frame = currentUpdateIndex();
   const std::span<grid::EntropyCell> out = cells();
-  const grid::CountGridCell* in = nullptr;
-  if constexpr (kObstacles) {
-    in = obstacles->cells().data();
-  }
-  const grid::EntropyLookupTable& lut = grid::EntropyLookupTable::instance();
-  const float* coverage = coverage_;
+  const CellValue<kLookup, kObstacles> value = cellValue<kLookup, kObstacles>(obstacles);
   const int nx = sizeX();
   const int ny = sizeY();
   float maxH = 0.0F;
 
   auto write = [&](std::size_t i) {
-    grid::EntropyCell& c = out[i];
-    float h = 0.0F;
-    if constexpr (kObstacles) {
-      const float p = in[i].getValue();
-      if constexpr (kLookup) {
-        h = lut(p);
-      } else {
-        h = grid::cellEntropy(p);
-      }
-      if (coverage != nullptr) {
-        h *= coverage[i];
-      }
-    }
-    if (c.getUpdateIndex() == frame) {
-      h += c.getValue();
-    }
-    h = std::max(h, 0.0F);
-    c.setValue(h);
+    const float h = value(i);
+    out[i].setValue(h);
     return h;
   };
 
@@ -392,31 +407,15 @@ void EntropyGridMap::setCoverage(std::span<const float> coverage) {
 
 void EntropyGridMap::build(const EntropySources& sources, const EntropyMapOptions& options,
                            const SearchSpace& space, const ParticleOptions& particles) {
-  const grid::ObstacleGridMap* obstacles = options.addObstaclesMap ? sources.obstacles : nullptr;
-  if (obstacles != nullptr && !sameGeometry(*obstacles)) {
-    throw std::invalid_argument("EntropyGridMap: the ObstacleGridMap differs in size or placement");
-  }
-  setCoverage(sources.teamCoverage);
-  beginFrame();
-  collectObjects(sources, options);
-  drawObjects();
-  particles_.reset(particles.count, particles.minDistance / resolution());
-  placeForcedAndSeeds(sources, obstacles, options, space, particles);
-  const auto threshold = static_cast<float>(particles.weightThreshold);
-  const int block =
-      std::clamp(static_cast<int>(std::lround(particles.blockSize / resolution())), 1, 64);
-  blockEntropy_.resize(static_cast<std::size_t>((sizeX() + block - 1) / block));
-  blockCell_.resize(blockEntropy_.size());
-  if (obstacles == nullptr) {
-    pass<false, false, true>(nullptr, &space, threshold, block);
-  } else if (options.useLookupTable) {
-    pass<true, true, true>(obstacles, &space, threshold, block);
-  } else {
-    pass<false, true, true>(obstacles, &space, threshold, block);
-  }
+  rebuild(sources, options, &space, &particles);
 }
 
 void EntropyGridMap::build(const EntropySources& sources, const EntropyMapOptions& options) {
+  rebuild(sources, options, nullptr, nullptr);
+}
+
+void EntropyGridMap::rebuild(const EntropySources& sources, const EntropyMapOptions& options,
+                             const SearchSpace* space, const ParticleOptions* particles) {
   const grid::ObstacleGridMap* obstacles = options.addObstaclesMap ? sources.obstacles : nullptr;
   if (obstacles != nullptr && !sameGeometry(*obstacles)) {
     throw std::invalid_argument("EntropyGridMap: the ObstacleGridMap differs in size or placement");
@@ -425,13 +424,30 @@ void EntropyGridMap::build(const EntropySources& sources, const EntropyMapOption
   beginFrame();
   collectObjects(sources, options);
   drawObjects();
-  particles_.reset(0, 0.0);
+  if (particles == nullptr) {
+    particles_.reset(0, 0.0);
+    writeCells<false>(obstacles, options.useLookupTable, nullptr, 0.0F, 1);
+    return;
+  }
+  particles_.reset(particles->count, particles->minDistance / resolution());
+  placeForcedAndSeeds(sources, obstacles, options, *space, *particles);
+  const auto threshold = static_cast<float>(particles->weightThreshold);
+  const int block =
+      std::clamp(static_cast<int>(std::lround(particles->blockSize / resolution())), 1, 64);
+  blockEntropy_.resize(static_cast<std::size_t>((sizeX() + block - 1) / block));
+  blockCell_.resize(blockEntropy_.size());
+  writeCells<true>(obstacles, options.useLookupTable, space, threshold, block);
+}
+
+template <bool kTrack>
+void EntropyGridMap::writeCells(const grid::ObstacleGridMap* obstacles, bool useLookupTable,
+                                const SearchSpace* space, float threshold, int block) {
   if (obstacles == nullptr) {
-    pass<false, false, false>(nullptr, nullptr, 0.0F, 1);
-  } else if (options.useLookupTable) {
-    pass<true, true, false>(obstacles, nullptr, 0.0F, 1);
+    pass<false, false, kTrack>(nullptr, space, threshold, block);
+  } else if (useLookupTable) {
+    pass<true, true, kTrack>(obstacles, space, threshold, block);
   } else {
-    pass<false, true, false>(obstacles, nullptr, 0.0F, 1);
+    pass<false, true, kTrack>(obstacles, space, threshold, block);
   }
 }
 

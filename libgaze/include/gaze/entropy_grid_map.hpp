@@ -124,12 +124,23 @@ class EntropyGridMap : public grid::EntropyCellMap {
   void drawObjects();
   struct MergeAddThisFrame;
   void drawIsotropic(const ObjectEntropy& object, const MergeAddThisFrame& merge);
+  // What both builds do; without `particles` (and `space`) no particles are tracked.
+  void rebuild(const EntropySources& sources, const EntropyMapOptions& options,
+               const SearchSpace* space, const ParticleOptions* particles);
+  template <bool kLookup, bool kObstacles>
+  struct CellValue;
+  template <bool kLookup, bool kObstacles>
+  CellValue<kLookup, kObstacles> cellValue(const grid::ObstacleGridMap* obstacles) const;
   // The value the pass writes into cell i: max(0, H(obstacle p) + object entropy this frame).
   float finalEntropy(std::size_t index, const grid::ObstacleGridMap* obstacles,
                      bool useLookupTable) const;
   void placeForcedAndSeeds(const EntropySources& sources, const grid::ObstacleGridMap* obstacles,
                            const EntropyMapOptions& options, const SearchSpace& space,
                            const ParticleOptions& particles);
+  // The pass for the given sources: every cell written, and with kTrack offered to the particles.
+  template <bool kTrack>
+  void writeCells(const grid::ObstacleGridMap* obstacles, bool useLookupTable,
+                  const SearchSpace* space, float threshold, int block);
   template <bool kLookup, bool kObstacles, bool kTrack>
   void pass(const grid::ObstacleGridMap* obstacles, const SearchSpace* space, float threshold,
             int block);
