@@ -41,6 +41,10 @@ FallbackThresholds thresholdsOf(const GazeParameters& p) {
           p.ballRecoveredValidity};
 }
 
+HeadContext headContext(const GazeInput& in) {
+  return {in.time, in.robot, in.ball, in.head};
+}
+
 bool followsBall(HeadBehavior b) {
   return b == HeadBehavior::BallTracking || b == HeadBehavior::LookAtBall ||
          b == HeadBehavior::LookLateral;
@@ -136,124 +140,158 @@ const GazeDecision& ActiveGazeControl::update(const GazeInput& in) {
   d.newTarget = false;
   d.mapBuilt = false;
   d.requested = requested_;
-  const grid::HeadState& head = in.head;
-  if (!std::isfinite(in.time) || !in.robot.pose.isFinite() || !std::isfinite(head.pan) ||
-      !std::isfinite(head.tilt)) {
-    d.error = "gaze input refused: time, pose or head angles are not finite";
-    d.behavior = HeadBehavior::Hold;
-    d.candidates.clear();
-    const grid::PanTilt hold = std::isfinite(head.pan) && std::isfinite(head.tilt)
-                                   ? grid::PanTilt{head.pan, head.tilt}
-                                   : grid::PanTilt{};
-    d.target = resolveTarget(HeadCommand::headAngles(hold), camera_,
-                             in.robot.pose.isFinite() ? in.robot.pose : grid::Pose2{});
+  if (refuseNonFinite(in)) {
     return d;
   }
   d.time = in.time;
   syncParameters();
-
-  const FallbackReason reason = fallback_.update(in.robot, in.ball, thresholdsOf(params_));
-  HeadBehavior behavior = requested_;
-  d.fallback = FallbackReason::None;
-  if (requested_ == HeadBehavior::ActiveGaze && reason != FallbackReason::None) {
-    behavior = FallbackRule::behaviorFor(reason);
-    d.fallback = reason;
-  } else if (followsBall(requested_) && fallback_.ballLost()) {
-    // The fixed ball behaviours of 4.4 switch to a search too when the ball model's validity
-    // is gone ("the behavior control will change its state, so another camera head moving is
-    // used"): looking at a stale estimate never finds the ball again.
-    behavior = HeadBehavior::LookForBall;
-    d.fallback = FallbackReason::BallLost;
-  }
+  HeadBehavior behavior = chooseBehavior(in);
   const bool active = behavior == HeadBehavior::ActiveGaze;
-
   // 6.30/6.31 are relative to the current head state: its focus is the image centre's ground
   // point (clipped at the camera's range when the head looks above the horizon).
-  const grid::PanTilt headAngles{head.pan, head.tilt};
+  const grid::PanTilt headAngles{in.head.pan, in.head.tilt};
   const Eigen::Vector2d focus = camera_.groundPointClipped(headAngles, 0.0, 0.0);
   d.space = SearchSpace(limitsOf(params_), in.robot.pose, focus, &body_);
-
-  // Is a new target due? (before the map is built, so that the old target's inhibition mark is
-  // in the map the new choice is made on)
-  bool due = false;
+  // Decided before the map is built, so that the old target's inhibition mark is in the map the
+  // new choice is made on.
+  const bool due = active && targetDue(in);
+  updateInhibition(in.time, due);
+  buildEntropyMap(in);
   if (active) {
-    if (!hasTarget_ || lastBehavior_ != HeadBehavior::ActiveGaze) {
-      due = true;
-    } else {
-      const grid::PanTilt wanted = camera_.lookAt(d.space.robotTworld() * target_);
-      if (headReached(head, wanted, params_.targetReachedAngle)) {
-        if (!reachedSince_) {
-          reachedSince_ = in.time;
-        }
-      }
-      due = (reachedSince_ && in.time - *reachedSince_ >= params_.targetDwellTime) ||
-            in.time - targetSince_ >= params_.targetTimeout;
+    if (due) {
+      switchTarget(in.time);
     }
-    if (due && hasTarget_ && params_.inhibitionOfReturn &&
-        lastBehavior_ == HeadBehavior::ActiveGaze) {
-      inhibition_.add(target_, in.time);
-    }
-  }
-  inhibition_.prune(in.time);
-  if (!params_.inhibitionOfReturn) {
-    inhibition_.clear();
-  }
-
-  // 6.3.1 and 6.3.3: the map and its particles, then 6.3.4 for the candidates.
-  d.candidates.clear();
-  if (params_.generateEntropyMap) {
-    if (in.obstacles != nullptr && !map_.sameGeometry(*in.obstacles)) {
-      d.error = "gaze input refused: the ObstacleGridMap is " +
-                std::to_string(in.obstacles->sizeX()) + " x " +
-                std::to_string(in.obstacles->sizeY()) + " cells, expected " +
-                std::to_string(map_.sizeX()) + " x " + std::to_string(map_.sizeY()) +
-                " at the same resolution and placement";
-    } else if (!in.teamCoverage.empty() && in.teamCoverage.size() != map_.cellCount()) {
-      d.error = "gaze input refused: the team coverage has " +
-                std::to_string(in.teamCoverage.size()) + " cells, the map " +
-                std::to_string(map_.cellCount());
-    } else {
-      EntropySources sources;
-      sources.obstacles = in.obstacles;
-      sources.staticObjects = in.staticObjects;
-      sources.dynamicObjects = in.dynamicObjects;
-      sources.ball = &in.ball;
-      sources.localizationReliability = in.robot.localizationReliability;
-      sources.inhibition = params_.inhibitionOfReturn ? &inhibition_ : nullptr;
-      sources.time = in.time;
-      sources.teamCoverage = in.teamCoverage;
-      map_.build(sources, mapOptionsOf(params_), d.space, particleOptionsOf(params_));
-      d.mapBuilt = true;
-      rankCandidates(in.robot.pose);
-    }
-  }
-
-  HeadContext context{in.time, in.robot, in.ball, head};
-  if (active) {
-    if (due && !d.candidates.empty()) {
-      target_ = d.candidates.front().world;
-      hasTarget_ = true;
-      targetSince_ = in.time;
-      reachedSince_.reset();
-      ++d.targetCount;
-      d.newTarget = true;
-    }
-    if (hasTarget_ && d.mapBuilt) {
-      d.targetSince = targetSince_;
-      d.target = resolveTarget(HeadCommand::worldPoint(target_), camera_, in.robot.pose);
-    } else {
-      // No map (switched off or refused this frame): explore with the sweep rather than stare at
-      // a target nothing can replace.
-      behavior = HeadBehavior::LookAround;
-      d.target = resolveTarget(behaviors_.run(behavior, context), camera_, in.robot.pose);
-    }
+    behavior = resolveActiveGaze(in);
   } else {
-    d.target =
-        resolveTarget(behaviors_.run(behavior, context, requestedPoint_), camera_, in.robot.pose);
+    d.target = resolveTarget(behaviors_.run(behavior, headContext(in), requestedPoint_), camera_,
+                             in.robot.pose);
   }
   d.behavior = behavior;
   lastBehavior_ = behavior;
   return d;
+}
+
+bool ActiveGazeControl::refuseNonFinite(const GazeInput& in) {
+  const grid::HeadState& head = in.head;
+  if (std::isfinite(in.time) && in.robot.pose.isFinite() && std::isfinite(head.pan) &&
+      std::isfinite(head.tilt)) {
+    return false;
+  }
+  GazeDecision& d = decision_;
+  d.error = "gaze input refused: time, pose or head angles are not finite";
+  d.behavior = HeadBehavior::Hold;
+  d.candidates.clear();
+  const grid::PanTilt hold = std::isfinite(head.pan) && std::isfinite(head.tilt)
+                                 ? grid::PanTilt{head.pan, head.tilt}
+                                 : grid::PanTilt{};
+  d.target = resolveTarget(HeadCommand::headAngles(hold), camera_,
+                           in.robot.pose.isFinite() ? in.robot.pose : grid::Pose2{});
+  return true;
+}
+
+HeadBehavior ActiveGazeControl::chooseBehavior(const GazeInput& in) {
+  const FallbackReason reason = fallback_.update(in.robot, in.ball, thresholdsOf(params_));
+  decision_.fallback = FallbackReason::None;
+  if (requested_ == HeadBehavior::ActiveGaze && reason != FallbackReason::None) {
+    decision_.fallback = reason;
+    return FallbackRule::behaviorFor(reason);
+  }
+  if (followsBall(requested_) && fallback_.ballLost()) {
+    // The fixed ball behaviours of 4.4 switch to a search too when the ball model's validity
+    // is gone ("the behavior control will change its state, so another camera head moving is
+    // used"): looking at a stale estimate never finds the ball again.
+    decision_.fallback = FallbackReason::BallLost;
+    return HeadBehavior::LookForBall;
+  }
+  return requested_;
+}
+
+bool ActiveGazeControl::targetDue(const GazeInput& in) {
+  if (!hasTarget_ || lastBehavior_ != HeadBehavior::ActiveGaze) {
+    return true;
+  }
+  const grid::PanTilt wanted = camera_.lookAt(decision_.space.robotTworld() * target_);
+  if (headReached(in.head, wanted, params_.targetReachedAngle) && !reachedSince_) {
+    reachedSince_ = in.time;
+  }
+  return (reachedSince_ && in.time - *reachedSince_ >= params_.targetDwellTime) ||
+         in.time - targetSince_ >= params_.targetTimeout;
+}
+
+void ActiveGazeControl::updateInhibition(double time, bool newTargetDue) {
+  if (newTargetDue && hasTarget_ && params_.inhibitionOfReturn &&
+      lastBehavior_ == HeadBehavior::ActiveGaze) {
+    inhibition_.add(target_, time);
+  }
+  inhibition_.prune(time);
+  if (!params_.inhibitionOfReturn) {
+    inhibition_.clear();
+  }
+}
+
+std::string ActiveGazeControl::mapInputProblem(const GazeInput& in) const {
+  if (in.obstacles != nullptr && !map_.sameGeometry(*in.obstacles)) {
+    return "gaze input refused: the ObstacleGridMap is " + std::to_string(in.obstacles->sizeX()) +
+           " x " + std::to_string(in.obstacles->sizeY()) + " cells, expected " +
+           std::to_string(map_.sizeX()) + " x " + std::to_string(map_.sizeY()) +
+           " at the same resolution and placement";
+  }
+  if (!in.teamCoverage.empty() && in.teamCoverage.size() != map_.cellCount()) {
+    return "gaze input refused: the team coverage has " + std::to_string(in.teamCoverage.size()) +
+           " cells, the map " + std::to_string(map_.cellCount());
+  }
+  return {};
+}
+
+void ActiveGazeControl::buildEntropyMap(const GazeInput& in) {
+  GazeDecision& d = decision_;
+  d.candidates.clear();
+  if (!params_.generateEntropyMap) {
+    return;
+  }
+  d.error = mapInputProblem(in);
+  if (!d.error.empty()) {
+    return;
+  }
+  EntropySources sources;
+  sources.obstacles = in.obstacles;
+  sources.staticObjects = in.staticObjects;
+  sources.dynamicObjects = in.dynamicObjects;
+  sources.ball = &in.ball;
+  sources.localizationReliability = in.robot.localizationReliability;
+  sources.inhibition = params_.inhibitionOfReturn ? &inhibition_ : nullptr;
+  sources.time = in.time;
+  sources.teamCoverage = in.teamCoverage;
+  map_.build(sources, mapOptionsOf(params_), d.space, particleOptionsOf(params_));
+  d.mapBuilt = true;
+  rankCandidates(in.robot.pose);
+}
+
+void ActiveGazeControl::switchTarget(double time) {
+  GazeDecision& d = decision_;
+  if (d.candidates.empty()) {
+    return;
+  }
+  target_ = d.candidates.front().world;
+  hasTarget_ = true;
+  targetSince_ = time;
+  reachedSince_.reset();
+  ++d.targetCount;
+  d.newTarget = true;
+}
+
+HeadBehavior ActiveGazeControl::resolveActiveGaze(const GazeInput& in) {
+  GazeDecision& d = decision_;
+  if (hasTarget_ && d.mapBuilt) {
+    d.targetSince = targetSince_;
+    d.target = resolveTarget(HeadCommand::worldPoint(target_), camera_, in.robot.pose);
+    return HeadBehavior::ActiveGaze;
+  }
+  // No map (switched off or refused this frame): explore with the sweep rather than stare at a
+  // target nothing can replace.
+  d.target = resolveTarget(behaviors_.run(HeadBehavior::LookAround, headContext(in)), camera_,
+                           in.robot.pose);
+  return HeadBehavior::LookAround;
 }
 
 void ActiveGazeControl::restartClock() {

@@ -108,7 +108,25 @@ class ActiveGazeControl {
 
  private:
   void syncParameters();
+  // The steps of update(), in its order.
+  // A decision that holds the head, when time, pose or head angles are not finite (true then).
+  bool refuseNonFinite(const GazeInput& input);
+  // The behaviour to run: the requested one, or the fallback (6.3.1) when its rule says so.
+  HeadBehavior chooseBehavior(const GazeInput& input);
+  // Whether active gaze takes a new target in this frame (target switching, 6.3.4).
+  bool targetDue(const GazeInput& input);
+  // Marks the target being left for inhibition of return and drops decayed marks.
+  void updateInhibition(double time, bool newTargetDue);
+  // 6.3.1/6.3.3 and the candidates of 6.3.4, unless switched off or refused.
+  void buildEntropyMap(const GazeInput& input);
+  // Why the input cannot be used for the map (empty when it can).
+  std::string mapInputProblem(const GazeInput& input) const;
   void rankCandidates(const grid::Pose2& pose);
+  // Takes the best candidate as the new target (when there is one).
+  void switchTarget(double time);
+  // Active gaze's command: the target, or the look_around sweep without a map; returns the
+  // behaviour that ran.
+  HeadBehavior resolveActiveGaze(const GazeInput& input);
 
   grid::CameraModel camera_;
   GazeParameters params_;
