@@ -8,6 +8,13 @@
 
 namespace grid {
 
+SectorModelParameters SectorModelParameters::from(const MappingParameters& parameters) {
+  SectorModelParameters s;
+  s.maxAge = parameters.maxAge;
+  s.maxDistance = parameters.maxObstacleDistance;
+  return s;
+}
+
 bool insideFieldOfView(const FieldOfView& fov, const Eigen::Vector2d& point) {
   // The corners go round the image (lower-left, lower-right, upper-right, upper-left), which on
   // the ground is one orientation or the other depending on the camera; inside means on the

@@ -68,6 +68,7 @@ TEST(DrawBeam, StopsBehindAnOccupiedCellOfThisFrame) {
   mergeCell(map.cell(5, 0), 3.0F, MergeCount{}, options.mergeOptions());
   BeamParameters beam;
   beam.robotPosition = {0.05, 0.05};
+  beam.maxTrustedDistance = 4.0;
   const BeamResult r = drawBeam(map, {0.05, 0.05}, {1.55, 0.05}, beam, MergeCount{}, options);
   EXPECT_TRUE(r.shaded);
   EXPECT_EQ(r.stopCell, CellIndex(5, 0));
@@ -92,6 +93,7 @@ TEST(DrawBeam, ClipsAtTheMapBorderWithoutError) {
   GridMap<CountGridCell> map(10, 10, 0.1, Eigen::Isometry2d::Identity());
   BeamParameters beam;
   beam.robotPosition = {-1.0, 0.55};
+  beam.maxTrustedDistance = 4.0;
   beam.isObstacle = true;
   const BeamResult r = drawBeam(map, {-1.0, 0.55}, {2.0, 0.55}, beam, MergeCount{});
   EXPECT_EQ(r.cellsUpdated, 10);  // only the 10 cells of row 5 inside the map

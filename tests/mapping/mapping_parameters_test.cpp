@@ -9,6 +9,9 @@
 #include <set>
 #include <sstream>
 
+#include "grid/camera_sensor_model.hpp"
+#include "grid/drawing_beam.hpp"
+#include "grid/sector_model.hpp"
 #include "grid/yaml_parameters.hpp"
 
 namespace grid {
@@ -179,6 +182,71 @@ TEST(MappingParameters, ABadFileIsRefusedWithItsKeyNamed) {
     EXPECT_NE(e.problems()[0].find("max-beam-length"), std::string::npos) << e.what();
     EXPECT_NE(e.problems()[0].find("[0, 20000] mm"), std::string::npos) << e.what();
   }
+}
+
+// The option structs derived from MappingParameters: a default-constructed one is the one
+// derived from the default parameters, field by field, and each field comes from its key.
+void expectSame(const CameraSensorModelParameters& a, const CameraSensorModelParameters& b) {
+  EXPECT_EQ(a.filterMaxObstacleWithinDistance, b.filterMaxObstacleWithinDistance);
+  EXPECT_EQ(a.maxBeamLength, b.maxBeamLength);
+  EXPECT_EQ(a.maxObstacleDistance, b.maxObstacleDistance);
+  EXPECT_EQ(a.maxTrustedDistance, b.maxTrustedDistance);
+  EXPECT_EQ(a.freeCount, b.freeCount);
+  EXPECT_EQ(a.occupiedCount, b.occupiedCount);
+  EXPECT_EQ(a.gaussianQuantile, b.gaussianQuantile);
+  EXPECT_EQ(a.minStdDev, b.minStdDev);
+  EXPECT_EQ(a.referenceStdDev, b.referenceStdDev);
+  EXPECT_EQ(a.minOccupiedCount, b.minOccupiedCount);
+}
+
+TEST(DerivedFromMappingParameters, CameraSensorModelParameters) {
+  expectSame(CameraSensorModelParameters{}, CameraSensorModelParameters::from(MappingParameters{}));
+  const MappingParameters p = allChanged();
+  CameraSensorModelParameters expected;
+  expected.filterMaxObstacleWithinDistance = p.filterMaxObstacleWithinDistance;
+  expected.maxBeamLength = p.maxBeamLength;
+  expected.maxObstacleDistance = p.maxObstacleDistance;
+  expected.maxTrustedDistance = p.maxTrustedDistance;
+  expected.freeCount = static_cast<float>(p.freeCount);
+  expected.occupiedCount = static_cast<float>(p.occupiedCount);
+  expected.gaussianQuantile = p.gaussianQuantile;
+  expected.minStdDev = p.minStdDev;
+  expected.referenceStdDev = p.referenceStdDev;
+  expected.minOccupiedCount = static_cast<float>(p.minOccupiedCount);
+  expectSame(CameraSensorModelParameters::from(p), expected);
+}
+
+TEST(DerivedFromMappingParameters, BeamParameters) {
+  const BeamParameters defaults;
+  const BeamParameters derived = BeamParameters::from(MappingParameters{});
+  EXPECT_EQ(defaults.robotPosition, derived.robotPosition);
+  EXPECT_EQ(defaults.maxTrustedDistance, derived.maxTrustedDistance);
+  EXPECT_EQ(defaults.isObstacle, derived.isObstacle);
+  EXPECT_EQ(defaults.freeValue, derived.freeValue);
+  EXPECT_EQ(defaults.occupiedValue, derived.occupiedValue);
+  const MappingParameters p = allChanged();
+  const BeamParameters changed = BeamParameters::from(p);
+  EXPECT_EQ(changed.maxTrustedDistance, p.maxTrustedDistance);
+  EXPECT_EQ(changed.freeValue, -static_cast<float>(p.freeCount));
+  EXPECT_EQ(changed.occupiedValue, static_cast<float>(p.occupiedCount));
+}
+
+TEST(DerivedFromMappingParameters, SectorModelParameters) {
+  const SectorModelParameters defaults;
+  const SectorModelParameters derived = SectorModelParameters::from(MappingParameters{});
+  EXPECT_EQ(defaults.sectorCount, derived.sectorCount);
+  EXPECT_EQ(defaults.maxAge, derived.maxAge);
+  EXPECT_EQ(defaults.inViewAgingFactor, derived.inViewAgingFactor);
+  EXPECT_EQ(defaults.maxDistance, derived.maxDistance);
+  const MappingParameters p = allChanged();
+  const SectorModelParameters changed = SectorModelParameters::from(p);
+  EXPECT_EQ(changed.maxAge, p.maxAge);
+  EXPECT_EQ(changed.maxDistance, p.maxObstacleDistance);
+}
+
+TEST(DerivedFromMappingParameters, CountGridCellMaxCount) {
+  EXPECT_EQ(MappingParameters{}.maxCount, CountGridCell::kDefaultMaxCount);
+  EXPECT_EQ(CountGridCell{}.maxCount(), CountGridCell::kDefaultMaxCount);
 }
 
 }  // namespace

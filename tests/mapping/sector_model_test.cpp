@@ -70,7 +70,9 @@ TEST(SectorModel, NearestObstaclePerceptPerSectorWithoutFiltering) {
 }
 
 TEST(SectorModel, AgingIsFiveTimesFasterInView) {
-  SectorModel model;  // max-age 5 s
+  SectorModelParameters parameters;
+  parameters.maxAge = 5.0;
+  SectorModel model(parameters);
   model.update(framePercepts({obstacleAt(1.2, 0.06), obstacleAt(-1.0, 0.05)}),
                Eigen::Isometry2d::Identity(), 0.0);
   // 0.5 s later, nothing seen: the sector in view (1.2, 0.06) loses 5·0.5/5 = 0.5, the one

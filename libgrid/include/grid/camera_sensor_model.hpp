@@ -18,20 +18,21 @@
 
 namespace grid {
 
-// The part of MappingParameters the sensor model uses (SI units; see mapping_parameters.hpp for
-// the defaults and their reasons).
+// The part of MappingParameters the sensor model uses (SI units). A default-constructed one is
+// from(MappingParameters{}): the defaults and their reasons are those of mapping_parameters.hpp.
 struct CameraSensorModelParameters {
   // 0 switches the outlier filter off (every obstacle percept is drawn).
-  double filterMaxObstacleWithinDistance = 0.2;  // m
-  double maxBeamLength = 3.0;                    // m
-  double maxObstacleDistance = 3.5;              // m
-  double maxTrustedDistance = 5.0;               // m, d_max of 6.9
-  float freeCount = 1.0F;
-  float occupiedCount = 1.0F;
-  double gaussianQuantile = 0.95;
-  double minStdDev = 0.025;       // m
-  double referenceStdDev = 0.05;  // m
-  float minOccupiedCount = 0.2F;
+  double filterMaxObstacleWithinDistance =
+      MappingParameters{}.filterMaxObstacleWithinDistance;               // m
+  double maxBeamLength = MappingParameters{}.maxBeamLength;              // m
+  double maxObstacleDistance = MappingParameters{}.maxObstacleDistance;  // m
+  double maxTrustedDistance = MappingParameters{}.maxTrustedDistance;    // m, d_max of 6.9
+  float freeCount = static_cast<float>(MappingParameters{}.freeCount);
+  float occupiedCount = static_cast<float>(MappingParameters{}.occupiedCount);
+  double gaussianQuantile = MappingParameters{}.gaussianQuantile;
+  double minStdDev = MappingParameters{}.minStdDev;              // m
+  double referenceStdDev = MappingParameters{}.referenceStdDev;  // m
+  float minOccupiedCount = static_cast<float>(MappingParameters{}.minOccupiedCount);
 
   static CameraSensorModelParameters from(const MappingParameters& parameters);
 };

@@ -12,20 +12,32 @@
 #include "grid/drawing_options.hpp"
 #include "grid/grid_map.hpp"
 #include "grid/map_merger.hpp"
+#include "grid/mapping_parameters.hpp"
 
 namespace grid {
 
+// What one beam is drawn with. The parameters' part (d_max and the values) defaults to
+// from(MappingParameters{}); robotPosition and isObstacle belong to each beam.
 struct BeamParameters {
   // Where the robot stands (world frame): d_r of 6.9 is measured from here.
   Eigen::Vector2d robotPosition = Eigen::Vector2d::Zero();
-  // d_max of 6.9 (m): cells at or beyond it get no weight.
-  double maxTrustedDistance = 4.0;
+  // d_max of 6.9 (m, max-trusted-distance): cells at or beyond it get no weight.
+  double maxTrustedDistance = MappingParameters{}.maxTrustedDistance;
   // IsObstacle: the end cell is updated as occupied instead of free.
   bool isObstacle = false;
   // Values handed to the merge function, before 6.9 and ValueScaling scale them. The defaults
-  // suit MergeCount on CountGridCells (one count per visit); for MergeBayes use e.g. 0.4 / 0.7.
-  float freeValue = -1.0F;
-  float occupiedValue = 1.0F;
+  // are free-count and occupied-count, for MergeCount on CountGridCells; for MergeBayes use e.g.
+  // 0.4 / 0.7.
+  float freeValue = -static_cast<float>(MappingParameters{}.freeCount);
+  float occupiedValue = static_cast<float>(MappingParameters{}.occupiedCount);
+
+  static BeamParameters from(const MappingParameters& parameters) {
+    BeamParameters beam;
+    beam.maxTrustedDistance = parameters.maxTrustedDistance;
+    beam.freeValue = -static_cast<float>(parameters.freeCount);
+    beam.occupiedValue = static_cast<float>(parameters.occupiedCount);
+    return beam;
+  }
 };
 
 struct BeamResult {

@@ -216,8 +216,9 @@ class CountingCellBase {
 // obstacles are followed. Aging and occupancy: CountingCellBase (6.2, 6.3).
 class CountGridCell : public CountingCellBase<CountGridCell> {
  public:
-  // c_max of 6.5. The default (10) lets a cell flip after a third of a second of contrary
-  // evidence at 30 Hz; the mapping parameters override it.
+  // c_max of 6.5, the default of max-count (MappingParameters). 10: a cell flips after about a
+  // third of a second of contrary evidence at 30 Hz (6.6, 6.7 halve the contrary count on each
+  // full update).
   static constexpr float kDefaultMaxCount = 10.0F;
 
   CountGridCell() = default;

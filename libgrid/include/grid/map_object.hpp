@@ -76,7 +76,8 @@ class MapObjectDrawingCircle final : public MapObjectDrawing {
 
 class MapObjectDrawingGaussian final : public MapObjectDrawing {
  public:
-  explicit MapObjectDrawingGaussian(double quantile = 0.95) : quantile_(quantile) {}
+  explicit MapObjectDrawingGaussian(double quantile = GaussianParameters{}.quantile)
+      : quantile_(quantile) {}
   int draw(OccupancyGridMap& map, const MapObjectModel& model, ListMerge merge,
            const DrawOptions& options) const override;
   const char* name() const override { return "Gaussian"; }
@@ -120,7 +121,8 @@ class EntropyEstimator {
 
 class MapObjectEntropyEstimatorGaussian final : public EntropyEstimator {
  public:
-  explicit MapObjectEntropyEstimatorGaussian(double quantile = 0.95) : quantile_(quantile) {}
+  explicit MapObjectEntropyEstimatorGaussian(double quantile = GaussianParameters{}.quantile)
+      : quantile_(quantile) {}
   std::optional<EntropyContribution> estimate(const MapObjectModel& model) const override;
   const char* name() const override { return "Gaussian"; }
 

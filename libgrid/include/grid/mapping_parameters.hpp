@@ -4,6 +4,7 @@
 // thesis' names and units (mm, ms) for YAML files and live changes.
 #pragma once
 
+#include "grid/grid_cell.hpp"
 #include "grid/parameter_table.hpp"
 
 namespace grid {
@@ -65,9 +66,8 @@ struct MappingParameters {
   // --- Extra keys the thesis leaves open ------------------------------------------------------
   // map-resolution: cell edge of both grid maps (5 cm, the resolution of 7.1-7.3).
   double resolution = 0.05;  // m
-  // max-count: c_max of CountGridCell (6.5). 10: a cell flips after about a third of a second
-  // of contrary evidence at 30 Hz (6.6, 6.7 halve the contrary count on each full update).
-  double maxCount = 10.0;
+  // max-count: c_max of CountGridCell (6.5), whose default says why.
+  double maxCount = CountGridCell::kDefaultMaxCount;
   // max-trusted-distance: d_max of the beam's linear measurement reliability (6.9). 5 m, beyond
   // the longest beam, so that a free cell at max-beam-length still counts 0.4.
   double maxTrustedDistance = 5.0;  // m

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "grid/frames.hpp"
+#include "grid/mapping_parameters.hpp"
 #include "grid/percepts.hpp"
 
 namespace grid {
@@ -20,11 +21,15 @@ struct SectorModelParameters {
   int sectorCount = 36;
   // Confidence falls linearly from 1 to 0 in this time when the sector is out of view, the same
   // t_max as the grid's max-age so that both models forget equally fast.
-  double maxAge = 5.0;  // s
+  double maxAge = MappingParameters{}.maxAge;  // s
   // "Sectors within the field of view of the camera are aged five times faster".
   double inViewAgingFactor = 5.0;
   // Obstacle percepts farther than this are not entered (the grid's max-obstacle-distance).
-  double maxDistance = 3.5;  // m
+  double maxDistance = MappingParameters{}.maxObstacleDistance;  // m
+
+  // The sector model compared with a grid of these parameters: max-age and
+  // max-obstacle-distance from them, the rest as default-constructed.
+  static SectorModelParameters from(const MappingParameters& parameters);
 };
 
 struct Sector {

@@ -22,7 +22,7 @@ inline const cv::Scalar kView{160, 0, 160};        // FOVE ellipses
 }  // namespace colours
 
 struct GazePictureOptions {
-  int pixelsPerCell = 4;
+  int pixelsPerCell = grid::kDefaultPixelsPerCell;
   float maxBits = 1.0F;  // drawn black; the thesis' 6.9f is "already clamped" too
   bool searchSpace = true;
   bool costRegion = true;

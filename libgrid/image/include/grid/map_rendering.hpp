@@ -21,6 +21,10 @@ namespace grid {
 
 class ObstacleMapModeling;
 
+// Picture pixels per map cell unless a caller asks otherwise: a 5 cm cell becomes 4 pixels, the
+// 7.4 m × 5.4 m carpet a 592 × 432 picture.
+inline constexpr int kDefaultPixelsPerCell = 4;
+
 // A BGR picture of a map and the geometry to place world points on it. The map's y axis points
 // up in the picture (cell row sizeY−1 is the top pixel row), as in the thesis' figures.
 class MapImage {
@@ -54,11 +58,12 @@ struct GreyScale {
 // cell of `geometry`. Non-finite values are drawn magenta so that they cannot pass unnoticed, and
 // so is the whole picture when `values` does not have one value per cell.
 MapImage renderValues(std::span<const float> values, const GridMapBase& geometry,
-                      const GreyScale& scale = {}, int pixelsPerCell = 4);
+                      const GreyScale& scale = {}, int pixelsPerCell = kDefaultPixelsPerCell);
 
 // Any GridMap through its cells' getValue().
 template <GridCell Cell>
-MapImage renderMap(const GridMap<Cell>& map, const GreyScale& scale = {}, int pixelsPerCell = 4) {
+MapImage renderMap(const GridMap<Cell>& map, const GreyScale& scale = {},
+                   int pixelsPerCell = kDefaultPixelsPerCell) {
   std::vector<float> values;
   values.reserve(map.cellCount());
   for (const Cell& c : map.cells()) {
@@ -70,7 +75,7 @@ MapImage renderMap(const GridMap<Cell>& map, const GreyScale& scale = {}, int pi
 // A MapObjectList drawn alone into an unknown (0.5) OccupancyGridMap of `geometry`, with the
 // list's own merge (figure 6.7b, c).
 MapImage renderObjectList(const MapObjectList& list, const GridMapBase& geometry,
-                          int pixelsPerCell = 4);
+                          int pixelsPerCell = kDefaultPixelsPerCell);
 
 // Colours (BGR) of the overlays.
 namespace colours {
