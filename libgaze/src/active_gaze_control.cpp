@@ -6,41 +6,6 @@
 namespace gaze {
 namespace {
 
-SearchLimits limitsOf(const GazeParameters& p) {
-  return {p.searchMaxViewpointDist, p.searchOpeningAngle, p.costMaxTiltDist, p.costMaxPanAngle};
-}
-
-EntropyMapOptions mapOptionsOf(const GazeParameters& p) {
-  EntropyMapOptions o;
-  o.addObstaclesMap = p.addObstaclesMap;
-  o.addStaticModel = p.addStaticModel;
-  o.addDynamicModel = p.addDynamicModel;
-  o.useLookupTable = p.entropyLookupTable;
-  o.simulatorMode = p.simulatorMode;
-  o.priorityBall = p.priorityBall;
-  o.priorityLandmarks = p.priorityLandmarks;
-  o.priorityTeammodel = p.priorityTeammodel;
-  o.priorityOpponents = p.priorityOpponents;
-  return o;
-}
-
-ParticleOptions particleOptionsOf(const GazeParameters& p) {
-  ParticleOptions o;
-  o.count = p.numberOfParticles;
-  o.minDistance = p.minParticleDist;
-  o.startMaxDistance = p.particleStartMaxDist;
-  o.weightThreshold = p.particleWeightThreshold;
-  o.ballMinValidity = p.ballParticleMinValidity;
-  o.frontDistance = p.frontParticleDistance;
-  o.blockSize = p.particleBlockSize;
-  return o;
-}
-
-FallbackThresholds thresholdsOf(const GazeParameters& p) {
-  return {p.localizationLostReliability, p.localizationRecoveredReliability, p.ballLostValidity,
-          p.ballRecoveredValidity};
-}
-
 HeadContext headContext(const GazeInput& in) {
   return {in.time, in.robot, in.ball, in.head};
 }
@@ -81,7 +46,7 @@ void ActiveGazeControl::syncParameters() {
     body_ = bodyOn_ ? BodyExclusion::shoulders(bodyPan_, bodyTilt_, camera_.parameters())
                     : BodyExclusion();
   }
-  inhibition_.setParameters({params_.iorEntropy, params_.iorMaxAge, params_.iorRadius});
+  inhibition_.setParameters(InhibitionParameters::from(params_));
 }
 
 void ActiveGazeControl::rankCandidates(const grid::Pose2& pose) {
@@ -151,7 +116,7 @@ const GazeDecision& ActiveGazeControl::update(const GazeInput& in) {
   // point (clipped at the camera's range when the head looks above the horizon).
   const grid::PanTilt headAngles{in.head.pan, in.head.tilt};
   const Eigen::Vector2d focus = camera_.groundPointClipped(headAngles, 0.0, 0.0);
-  d.space = SearchSpace(limitsOf(params_), in.robot.pose, focus, &body_);
+  d.space = SearchSpace(SearchLimits::from(params_), in.robot.pose, focus, &body_);
   // Decided before the map is built, so that the old target's inhibition mark is in the map the
   // new choice is made on.
   const bool due = active && targetDue(in);
@@ -190,7 +155,8 @@ bool ActiveGazeControl::refuseNonFinite(const GazeInput& in) {
 }
 
 HeadBehavior ActiveGazeControl::chooseBehavior(const GazeInput& in) {
-  const FallbackReason reason = fallback_.update(in.robot, in.ball, thresholdsOf(params_));
+  const FallbackReason reason =
+      fallback_.update(in.robot, in.ball, FallbackThresholds::from(params_));
   decision_.fallback = FallbackReason::None;
   if (requested_ == HeadBehavior::ActiveGaze && reason != FallbackReason::None) {
     decision_.fallback = reason;
@@ -262,7 +228,7 @@ void ActiveGazeControl::buildEntropyMap(const GazeInput& in) {
   sources.inhibition = params_.inhibitionOfReturn ? &inhibition_ : nullptr;
   sources.time = in.time;
   sources.teamCoverage = in.teamCoverage;
-  map_.build(sources, mapOptionsOf(params_), d.space, particleOptionsOf(params_));
+  map_.build(sources, EntropyMapOptions::from(params_), d.space, ParticleOptions::from(params_));
   d.mapBuilt = true;
   rankCandidates(in.robot.pose);
 }

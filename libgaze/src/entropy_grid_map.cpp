@@ -44,6 +44,32 @@ bool isLandmark(grid::MapObjectKind kind) {
 
 }  // namespace
 
+EntropyMapOptions EntropyMapOptions::from(const GazeParameters& p) {
+  EntropyMapOptions o;
+  o.addObstaclesMap = p.addObstaclesMap;
+  o.addStaticModel = p.addStaticModel;
+  o.addDynamicModel = p.addDynamicModel;
+  o.useLookupTable = p.entropyLookupTable;
+  o.simulatorMode = p.simulatorMode;
+  o.priorityBall = p.priorityBall;
+  o.priorityLandmarks = p.priorityLandmarks;
+  o.priorityTeammodel = p.priorityTeammodel;
+  o.priorityOpponents = p.priorityOpponents;
+  return o;
+}
+
+ParticleOptions ParticleOptions::from(const GazeParameters& p) {
+  ParticleOptions o;
+  o.count = p.numberOfParticles;
+  o.minDistance = p.minParticleDist;
+  o.startMaxDistance = p.particleStartMaxDist;
+  o.weightThreshold = p.particleWeightThreshold;
+  o.ballMinValidity = p.ballParticleMinValidity;
+  o.frontDistance = p.frontParticleDistance;
+  o.blockSize = p.particleBlockSize;
+  return o;
+}
+
 EntropyGridMap::EntropyGridMap(const grid::GridMapBase& geometry, std::uint32_t seed)
     : grid::EntropyCellMap(geometry),
       expX_(static_cast<std::size_t>(geometry.sizeX())),

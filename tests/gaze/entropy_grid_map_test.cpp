@@ -267,7 +267,7 @@ struct Scene {
                  const Eigen::Vector2d& focus = Eigen::Vector2d(1.0, 0.2)) {
     ball.position = Eigen::Vector2d(1.0, -0.6);
     ball.validity = 0.0;
-    space = SearchSpace(SearchLimits{}, pose, focus);
+    space = SearchSpace({4.0, 2.6, 3.5, 2.5}, pose, focus);
     particles.frontDistance = 0.0;
     sources.obstacles = &obstacles;
     sources.ball = &ball;

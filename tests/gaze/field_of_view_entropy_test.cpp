@@ -42,7 +42,7 @@ TEST(FieldOfViewEntropy, WeightedMeanOfASmallEllipseByHand) {
   // Uniform 1 bit, clamped weight: Σ w = 1 + 4·(1/3) + 4·(1 − 0.942809) = 2.562097;
   // 6.36 divides by n = 9: 0.284677.
   const grid::EntropyCellMap uniform = smallMap(1.0F);
-  FoveResult r = fove.evaluate(uniform, kCircle);
+  FoveResult r = fove.evaluate(uniform, kCircle, FoveWeight::Clamped);
   EXPECT_EQ(r.cells, 9);
   EXPECT_EQ(r.samples, 9);
   EXPECT_NEAR(r.weightSum, 2.562097, 1e-6);
@@ -53,14 +53,14 @@ TEST(FieldOfViewEntropy, WeightedMeanOfASmallEllipseByHand) {
   // Only the centre cell has entropy: 1·1/9.
   grid::EntropyCellMap centre = smallMap(0.0F);
   centre.cell(10, 10).setValue(1.0F);
-  EXPECT_NEAR(fove.evaluate(centre, kCircle).mean, 1.0 / 9.0, 1e-9);
+  EXPECT_NEAR(fove.evaluate(centre, kCircle, FoveWeight::Clamped).mean, 1.0 / 9.0, 1e-9);
   // Rotation and a different y semi-axis: an ellipse 2.5 × 0.5 cells along x sees the centre
   // row only (0.5 cells leaves the rows above and below out).
   const grid::Ellipse thin{{kCentre, kCentre}, {0.125, 0.025}, 0.0};
-  EXPECT_EQ(fove.evaluate(uniform, thin).cells, 5);
+  EXPECT_EQ(fove.evaluate(uniform, thin, FoveWeight::Clamped).cells, 5);
   const grid::Ellipse upright{{kCentre, kCentre}, {0.125, 0.025}, M_PI / 2};
   centre.cell(10, 12).setValue(1.0F);  // two cells up: inside the upright one (Δ = 0.8)
-  EXPECT_NEAR(fove.evaluate(centre, upright).mean, (1.0 + 0.2) / 5.0, 1e-6);
+  EXPECT_NEAR(fove.evaluate(centre, upright, FoveWeight::Clamped).mean, (1.0 + 0.2) / 5.0, 1e-6);
 }
 
 TEST(FieldOfViewEntropy, CellsOffTheMapCountAsNothingToLearn) {
@@ -70,7 +70,7 @@ TEST(FieldOfViewEntropy, CellsOffTheMapCountAsNothingToLearn) {
   // the map. In the map: the centre (1), two edge neighbours (1/3 each), one corner
   // (0.057191): 1.723858 / 9 = 0.191540.
   const grid::Ellipse corner{{0.025, 0.025}, {0.075, 0.075}, 0.0};
-  const FoveResult r = fove.evaluate(uniform, corner);
+  const FoveResult r = fove.evaluate(uniform, corner, FoveWeight::Clamped);
   EXPECT_EQ(r.cells, 9);
   EXPECT_EQ(r.samples, 4);
   EXPECT_NEAR(r.mean, 0.191540, 1e-6);
@@ -85,8 +85,8 @@ TEST(FieldOfViewEntropy, LargeViewsAreSampledOnASubLattice) {
   const grid::Ellipse big{{5.0, 5.0}, {2.0, 1.5}, 0.4};
   const FieldOfViewEntropy all{grid::CameraModel{}, 1000000};
   const FieldOfViewEntropy sampled{grid::CameraModel{}, 256};
-  const FoveResult full = all.evaluate(map, big);
-  const FoveResult part = sampled.evaluate(map, big);
+  const FoveResult full = all.evaluate(map, big, FoveWeight::Clamped);
+  const FoveResult part = sampled.evaluate(map, big, FoveWeight::Clamped);
   EXPECT_NEAR(full.cells, 3770, 40);
   EXPECT_NEAR(full.mean, 1.0 / 3.0, 0.005);
   EXPECT_LT(part.samples, 400);

@@ -107,7 +107,8 @@ void BM_EntropyMapPass(benchmark::State& state) {
   gaze::EntropyMapOptions options;
   options.addDynamicModel = false;
   options.addStaticModel = false;
-  const gaze::SearchSpace space(gaze::SearchLimits{}, grid::Pose2{0.1, 0.2, 0.3},
+  // β_cost 2.5 rad, wider than cost-max-pan-angle: the limits of the figures measured so far.
+  const gaze::SearchSpace space(gaze::SearchLimits{4.0, 2.6, 3.5, 2.5}, grid::Pose2{0.1, 0.2, 0.3},
                                 Eigen::Vector2d(1.0, 0.3));
   std::vector<double> micros;
   micros.reserve(1 << 16);

@@ -7,6 +7,10 @@
 #include <filesystem>
 #include <fstream>
 
+#include "gaze/entropy_grid_map.hpp"
+#include "gaze/head_behaviors.hpp"
+#include "gaze/inhibition_of_return.hpp"
+#include "gaze/search_space.hpp"
 #include "grid/yaml_parameters.hpp"
 
 namespace gaze {
@@ -106,6 +110,123 @@ TEST(GazeParameters, BadFilesAreRefusedAsAWhole) {
   EXPECT_DOUBLE_EQ(p.minParticleDist, 0.3);
   const TempFile inconsistent("ball-lost-validity: 0.9\nball-recovered-validity: 0.5\n");
   EXPECT_THROW(loadGazeParameters(inconsistent.path()), grid::ParameterError);
+}
+
+// The option structs derived from GazeParameters: a default-constructed one is the one derived
+// from the default parameters, field by field, and each field comes from its own key.
+
+// Every field the option structs read moved off its default, each to a different value.
+GazeParameters allChanged() {
+  GazeParameters p;
+  p.addDynamicModel = !p.addDynamicModel;
+  p.addObstaclesMap = !p.addObstaclesMap;
+  p.addStaticModel = !p.addStaticModel;
+  p.entropyLookupTable = !p.entropyLookupTable;
+  p.simulatorMode = !p.simulatorMode;
+  p.priorityBall = 0.11;
+  p.priorityLandmarks = 0.12;
+  p.priorityTeammodel = 0.13;
+  p.priorityOpponents = 0.14;
+  p.numberOfParticles = 21;
+  p.minParticleDist = 0.22;
+  p.particleStartMaxDist = 0.23;
+  p.particleWeightThreshold = 0.24;
+  p.ballParticleMinValidity = 0.25;
+  p.frontParticleDistance = 0.26;
+  p.particleBlockSize = 0.27;
+  p.searchMaxViewpointDist = 3.1;
+  p.searchOpeningAngle = 3.2;
+  p.costMaxTiltDist = 3.3;
+  p.costMaxPanAngle = 3.4;
+  p.localizationLostReliability = 0.41;
+  p.localizationRecoveredReliability = 0.42;
+  p.ballLostValidity = 0.43;
+  p.ballRecoveredValidity = 0.44;
+  p.iorEntropy = 0.51;
+  p.iorMaxAge = 5.2;
+  p.iorRadius = 0.53;
+  return p;
+}
+
+void expectSame(const EntropyMapOptions& a, const EntropyMapOptions& b) {
+  EXPECT_EQ(a.addObstaclesMap, b.addObstaclesMap);
+  EXPECT_EQ(a.addStaticModel, b.addStaticModel);
+  EXPECT_EQ(a.addDynamicModel, b.addDynamicModel);
+  EXPECT_EQ(a.useLookupTable, b.useLookupTable);
+  EXPECT_EQ(a.simulatorMode, b.simulatorMode);
+  EXPECT_EQ(a.priorityBall, b.priorityBall);
+  EXPECT_EQ(a.priorityLandmarks, b.priorityLandmarks);
+  EXPECT_EQ(a.priorityTeammodel, b.priorityTeammodel);
+  EXPECT_EQ(a.priorityOpponents, b.priorityOpponents);
+}
+
+TEST(DerivedFromGazeParameters, EntropyMapOptions) {
+  expectSame(EntropyMapOptions{}, EntropyMapOptions::from(GazeParameters{}));
+  const GazeParameters p = allChanged();
+  expectSame(EntropyMapOptions::from(p),
+             {p.addObstaclesMap, p.addStaticModel, p.addDynamicModel, p.entropyLookupTable,
+              p.simulatorMode, p.priorityBall, p.priorityLandmarks, p.priorityTeammodel,
+              p.priorityOpponents});
+}
+
+void expectSame(const ParticleOptions& a, const ParticleOptions& b) {
+  EXPECT_EQ(a.count, b.count);
+  EXPECT_EQ(a.minDistance, b.minDistance);
+  EXPECT_EQ(a.startMaxDistance, b.startMaxDistance);
+  EXPECT_EQ(a.weightThreshold, b.weightThreshold);
+  EXPECT_EQ(a.ballMinValidity, b.ballMinValidity);
+  EXPECT_EQ(a.frontDistance, b.frontDistance);
+  EXPECT_EQ(a.blockSize, b.blockSize);
+}
+
+TEST(DerivedFromGazeParameters, ParticleOptions) {
+  expectSame(ParticleOptions{}, ParticleOptions::from(GazeParameters{}));
+  const GazeParameters p = allChanged();
+  expectSame(
+      ParticleOptions::from(p),
+      {p.numberOfParticles, p.minParticleDist, p.particleStartMaxDist, p.particleWeightThreshold,
+       p.ballParticleMinValidity, p.frontParticleDistance, p.particleBlockSize});
+}
+
+void expectSame(const SearchLimits& a, const SearchLimits& b) {
+  EXPECT_EQ(a.maxDistance, b.maxDistance);
+  EXPECT_EQ(a.openingAngle, b.openingAngle);
+  EXPECT_EQ(a.costMaxDistance, b.costMaxDistance);
+  EXPECT_EQ(a.costMaxAngle, b.costMaxAngle);
+}
+
+TEST(DerivedFromGazeParameters, SearchLimits) {
+  expectSame(SearchLimits{}, SearchLimits::from(GazeParameters{}));
+  const GazeParameters p = allChanged();
+  expectSame(SearchLimits::from(p), {p.searchMaxViewpointDist, p.searchOpeningAngle,
+                                     p.costMaxTiltDist, p.costMaxPanAngle});
+}
+
+void expectSame(const FallbackThresholds& a, const FallbackThresholds& b) {
+  EXPECT_EQ(a.localizationLost, b.localizationLost);
+  EXPECT_EQ(a.localizationRecovered, b.localizationRecovered);
+  EXPECT_EQ(a.ballLost, b.ballLost);
+  EXPECT_EQ(a.ballRecovered, b.ballRecovered);
+}
+
+TEST(DerivedFromGazeParameters, FallbackThresholds) {
+  expectSame(FallbackThresholds{}, FallbackThresholds::from(GazeParameters{}));
+  const GazeParameters p = allChanged();
+  expectSame(FallbackThresholds::from(p),
+             {p.localizationLostReliability, p.localizationRecoveredReliability, p.ballLostValidity,
+              p.ballRecoveredValidity});
+}
+
+void expectSame(const InhibitionParameters& a, const InhibitionParameters& b) {
+  EXPECT_EQ(a.entropy, b.entropy);
+  EXPECT_EQ(a.maxAge, b.maxAge);
+  EXPECT_EQ(a.radius, b.radius);
+}
+
+TEST(DerivedFromGazeParameters, InhibitionParameters) {
+  expectSame(InhibitionParameters{}, InhibitionParameters::from(GazeParameters{}));
+  const GazeParameters p = allChanged();
+  expectSame(InhibitionParameters::from(p), {p.iorEntropy, p.iorMaxAge, p.iorRadius});
 }
 
 }  // namespace

@@ -168,7 +168,7 @@ TEST(HeadBehaviors, NamesRoundTrip) {
 
 TEST(FallbackRule, HysteresisAndPriorities) {
   FallbackRule rule;
-  const FallbackThresholds t;  // localization 0.3 / 0.5, ball 0.1 / 0.8
+  const FallbackThresholds t{0.3, 0.5, 0.1, 0.8};  // localization lost / back, ball lost / back
   grid::RobotState robot;
   grid::BallModel ball;
   ball.validity = 1.0;

@@ -14,6 +14,10 @@ namespace {
 
 constexpr double kTol = 1e-9;
 
+// The limits the property tests below were written for (β_cost 2.5 rad: most of the surroundings
+// count).
+constexpr SearchLimits kWideLimits{4.0, 2.6, 3.5, 2.5};
+
 TEST(SearchSpace, OmegaIsTheClampOf629) {
   EXPECT_NEAR(omega(0.0, 4.0), 1.0, kTol);
   EXPECT_NEAR(omega(1.0, 4.0), 0.75, kTol);  // 1 − 1/4
@@ -100,7 +104,7 @@ TEST(SearchSpace, FastWeightAgreesWithTheExactOne) {
   std::uniform_real_distribution<double> u(-5.0, 5.0);
   const grid::CameraParameters camera;
   const BodyExclusion body = BodyExclusion::shoulders(1.2, 0.75, camera);
-  const SearchSpace space(SearchLimits{}, grid::Pose2{0.3, -0.2, 0.7}, Eigen::Vector2d(0.8, 0.9),
+  const SearchSpace space(kWideLimits, grid::Pose2{0.3, -0.2, 0.7}, Eigen::Vector2d(0.8, 0.9),
                           &body);
   for (int i = 0; i < 20000; ++i) {
     const Eigen::Vector2d p(u(rng), u(rng));
@@ -133,7 +137,7 @@ TEST(BodyExclusion, GroundTestMatchesTheAnglesLookAtGives) {
   EXPECT_TRUE(body.excludes({1.5, 1.0}));
   EXPECT_FALSE(body.excludes({1.5, 0.5}));
   // The weight of an excluded point is 0, its neighbour outside keeps its weight.
-  const SearchSpace space(SearchLimits{}, grid::Pose2{}, Eigen::Vector2d(0.5, 0.5), &body);
+  const SearchSpace space(kWideLimits, grid::Pose2{}, Eigen::Vector2d(0.5, 0.5), &body);
   EXPECT_EQ(space.weight({0.5 * std::cos(1.3), 0.5 * std::sin(1.3)}), 0.0);
   EXPECT_GT(space.weight({0.6 * std::cos(1.3), 0.6 * std::sin(1.3)}), 0.0);
   EXPECT_TRUE(BodyExclusion().empty());

@@ -72,7 +72,8 @@ class ActiveGazeControl {
   // `geometry`: the ObstacleGridMap's (usually FieldGeometry::carpetGrid(resolution)).
   ActiveGazeControl(const grid::GridMapBase& geometry, const grid::CameraModel& camera,
                     const GazeParameters& parameters = {},
-                    const HeadBehaviorParameters& behaviors = {}, std::uint32_t seed = 1);
+                    const HeadBehaviorParameters& behaviors = {},
+                    std::uint32_t seed = EntropyGridMap::kDefaultSeed);
   // The parameter table points into this object.
   ActiveGazeControl(const ActiveGazeControl&) = delete;
   ActiveGazeControl& operator=(const ActiveGazeControl&) = delete;

@@ -24,8 +24,7 @@ class BodyExclusion {
   BodyExclusion() = default;
   BodyExclusion(std::vector<BodyRegion> regions, const grid::CameraParameters& camera);
   // The two shoulders of a KidSize humanoid: |pan| ≥ minPan with tilt ≥ minTilt (looking down
-  // to the side). The defaults of GazeParameters (1.2 rad, 0.75 rad) put a shoulder 0.1 m
-  // beside the neck into the lower half of a 46° image.
+  // to the side); body-min-pan and body-min-tilt of GazeParameters.
   static BodyExclusion shoulders(double minPan, double minTilt,
                                  const grid::CameraParameters& camera);
 

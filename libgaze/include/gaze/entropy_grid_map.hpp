@@ -9,6 +9,7 @@
 #include <span>
 #include <vector>
 
+#include "gaze/gaze_parameters.hpp"
 #include "gaze/inhibition_of_return.hpp"
 #include "gaze/particles.hpp"
 #include "gaze/search_space.hpp"
@@ -34,32 +35,38 @@ struct EntropySources {
   std::span<const float> teamCoverage;
 };
 
-// 6.3.1's switches and priorities (table 6.2 names in GazeParameters).
+// 6.3.1's switches and priorities; a default-constructed one is from(GazeParameters{}), whose
+// table 6.2 names and reasons they carry.
 struct EntropyMapOptions {
-  bool addObstaclesMap = true;
-  bool addStaticModel = true;
-  bool addDynamicModel = true;
-  bool useLookupTable = true;
-  bool simulatorMode = false;
-  double priorityBall = 1.0;
-  double priorityLandmarks = 0.5;
-  double priorityTeammodel = 0.3;
-  double priorityOpponents = 0.0;
+  bool addObstaclesMap = GazeParameters{}.addObstaclesMap;
+  bool addStaticModel = GazeParameters{}.addStaticModel;
+  bool addDynamicModel = GazeParameters{}.addDynamicModel;
+  bool useLookupTable = GazeParameters{}.entropyLookupTable;
+  bool simulatorMode = GazeParameters{}.simulatorMode;
+  double priorityBall = GazeParameters{}.priorityBall;
+  double priorityLandmarks = GazeParameters{}.priorityLandmarks;
+  double priorityTeammodel = GazeParameters{}.priorityTeammodel;
+  double priorityOpponents = GazeParameters{}.priorityOpponents;
+
+  static EntropyMapOptions from(const GazeParameters& parameters);
 };
 
-// 6.3.3's particle settings (SI).
+// 6.3.3's particle settings (SI); a default-constructed one is from(GazeParameters{}).
 struct ParticleOptions {
-  int count = 10;                 // number-of-particles
-  double minDistance = 0.4;       // m, min-particle-dist
-  double startMaxDistance = 0.5;  // m, particle-start-max-dist
-  double weightThreshold = 0.02;  // particle-weight-threshold
-  double ballMinValidity = 0.3;   // ball-particle-min-validity: the ball is "reliable"
-  double frontDistance = 0.6;     // m, front-particle-distance (0: no front particle)
+  int count = GazeParameters{}.numberOfParticles;
+  double minDistance = GazeParameters{}.minParticleDist;            // m
+  double startMaxDistance = GazeParameters{}.particleStartMaxDist;  // m
+  double weightThreshold = GazeParameters{}.particleWeightThreshold;
+  // The ball is "reliable" (6.3.3) from this validity on.
+  double ballMinValidity = GazeParameters{}.ballParticleMinValidity;
+  double frontDistance = GazeParameters{}.frontParticleDistance;  // m, 0: no front particle
   // particle-block-size: the map is offered to the particles block by block — each block's cell
   // of highest entropy, with its weight — so that the bearing (6.27, 6.31) is computed once per
-  // block. At 0.2 m (4 × 4 cells at 5 cm) the weight changes by a few per cent across a block;
-  // a size up to one cell offers every cell (the thesis' "every single update").
-  double blockSize = 0.2;
+  // block. At the default (4 × 4 cells at 5 cm) the weight changes by a few per cent across a
+  // block; a size up to one cell offers every cell (the thesis' "every single update").
+  double blockSize = GazeParameters{}.particleBlockSize;  // m
+
+  static ParticleOptions from(const GazeParameters& parameters);
 };
 
 // Where an object's entropy came from (pictures, tests).
@@ -99,8 +106,10 @@ inline constexpr double kBallMinStdDev = 0.1;
 // (6.3.3), so the map is read once. Inherits GridMapBase through GridMap as 6.1.1 describes.
 class EntropyGridMap : public grid::EntropyCellMap {
  public:
-  // `seed` seeds the scatter of the particles around the ball (deterministic runs).
-  explicit EntropyGridMap(const grid::GridMapBase& geometry, std::uint32_t seed = 1);
+  // Seeds the scatter of the particles around the ball (deterministic runs).
+  static constexpr std::uint32_t kDefaultSeed = 1;
+
+  explicit EntropyGridMap(const grid::GridMapBase& geometry, std::uint32_t seed = kDefaultSeed);
 
   // 6.3.1 and 6.3.3: rebuilds every cell and tracks the particles within `space`.
   void build(const EntropySources& sources, const EntropyMapOptions& options,

@@ -15,8 +15,9 @@ namespace gaze {
 // - Clamped: 6.36 as printed, 1 − Δ, clamped at 0 (DESIGN.md errata); a cone that falls to 0 at
 //   the edge, so partially seen objects at the border count little (5.3).
 // - Gaussian: exp(−Δ²/2), the weighting the text names; 0.61 at the edge.
-// Clamped is the default: it is the equation, it needs no exp per cell, and it ranks a candidate
-// by what will be near the image centre.
+// Clamped is what fove-gaussian-weight's default (off, GazeParameters) selects: it is the
+// equation, it needs no exp per cell, and it ranks a candidate by what will be near the image
+// centre.
 enum class FoveWeight { Clamped, Gaussian };
 
 inline double foveWeight(FoveWeight kind, double delta) {
@@ -64,7 +65,7 @@ class FieldOfViewEntropy {
   // 6.36 over `ellipse` (world frame). Cells off the map count in n with zero entropy: there is
   // nothing to learn off the carpet, and a view half off the map should rank lower.
   FoveResult evaluate(const grid::EntropyCellMap& map, const grid::Ellipse& ellipse,
-                      FoveWeight weight = FoveWeight::Clamped) const;
+                      FoveWeight weight) const;
 
  private:
   grid::CameraModel camera_;

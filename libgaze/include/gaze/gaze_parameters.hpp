@@ -63,7 +63,8 @@ struct GazeParameters {
   double iorEntropy = 0.6;         // ior-entropy, bits at the mark when fresh
   double iorMaxAge = 4.0;          // ior-max-age, s: linear decay to 0 (like 6.2's aging)
   double iorRadius = 0.35;         // ior-radius, m: one σ of the mark
-  // Body exclusion (8.1): gaze directions showing mostly the robot's shoulders.
+  // Body exclusion (8.1): gaze directions showing mostly the robot's shoulders. The two angles
+  // put a shoulder 0.1 m beside the neck into the lower half of a 46° image.
   bool excludeBody = true;    // exclude-body
   double bodyMinPan = 1.2;    // body-min-pan, rad: |pan| from which a shoulder is seen
   double bodyMinTilt = 0.75;  // body-min-tilt, rad: tilt from which it fills the image

@@ -9,6 +9,7 @@
 #include <string_view>
 #include <vector>
 
+#include "gaze/gaze_parameters.hpp"
 #include "grid/camera_model.hpp"
 #include "grid/frames.hpp"
 #include "grid/percepts.hpp"
@@ -146,11 +147,21 @@ class HeadBehaviors {
 enum class FallbackReason : std::uint8_t { None, Fallen, LocalizationLost, BallLost };
 const char* toString(FallbackReason reason);
 
+// The fallback rule's hysteresis; a default-constructed one is from(GazeParameters{}).
 struct FallbackThresholds {
-  double localizationLost = 0.3;       // reliability below which look_around runs ...
-  double localizationRecovered = 0.5;  // ... until it is back above this
-  double ballLost = 0.1;               // ball validity below which look_for_ball runs ...
-  double ballRecovered = 0.8;          // ... until the ball is seen again
+  // Reliability below which look_around runs ...
+  double localizationLost = GazeParameters{}.localizationLostReliability;
+  // ... until it is back above this.
+  double localizationRecovered = GazeParameters{}.localizationRecoveredReliability;
+  // Ball validity below which look_for_ball runs ...
+  double ballLost = GazeParameters{}.ballLostValidity;
+  // ... until the ball is seen again.
+  double ballRecovered = GazeParameters{}.ballRecoveredValidity;
+
+  static FallbackThresholds from(const GazeParameters& parameters) {
+    return {parameters.localizationLostReliability, parameters.localizationRecoveredReliability,
+            parameters.ballLostValidity, parameters.ballRecoveredValidity};
+  }
 };
 
 // 6.3.1: "a backup system for generating head motion commands has to be used until

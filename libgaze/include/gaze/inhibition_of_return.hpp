@@ -6,12 +6,19 @@
 #include <cstddef>
 #include <vector>
 
+#include "gaze/gaze_parameters.hpp"
+
 namespace gaze {
 
+// ior-entropy, ior-max-age, ior-radius; a default-constructed one is from(GazeParameters{}).
 struct InhibitionParameters {
-  double entropy = 0.6;  // bits removed at a fresh mark's centre
-  double maxAge = 4.0;   // s until a mark has decayed to nothing
-  double radius = 0.35;  // m, one σ of the mark's Gaussian
+  double entropy = GazeParameters{}.iorEntropy;  // bits removed at a fresh mark's centre
+  double maxAge = GazeParameters{}.iorMaxAge;    // s until a mark has decayed to nothing
+  double radius = GazeParameters{}.iorRadius;    // m, one σ of the mark's Gaussian
+
+  static InhibitionParameters from(const GazeParameters& parameters) {
+    return {parameters.iorEntropy, parameters.iorMaxAge, parameters.iorRadius};
+  }
 };
 
 // The marks, oldest first, in a fixed-capacity buffer (no allocation once constructed); when it

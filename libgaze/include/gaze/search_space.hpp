@@ -8,6 +8,7 @@
 #include <numbers>
 
 #include "gaze/body_exclusion.hpp"
+#include "gaze/gaze_parameters.hpp"
 #include "grid/frames.hpp"
 
 namespace gaze {
@@ -36,11 +37,17 @@ inline float fastAtan2(float y, float x) {
   return y < 0.0F ? -r : r;
 }
 
+// The x_max of 6.26, 6.27, 6.30 and 6.31; a default-constructed one is from(GazeParameters{}).
 struct SearchLimits {
-  double maxDistance = 4.0;      // d_space (m), search-max-viewpoint-dist
-  double openingAngle = 2.6;     // β_space (rad), search-opening-angle
-  double costMaxDistance = 3.5;  // d_cost (m), cost-max-tilt-dist
-  double costMaxAngle = 2.5;     // β_cost (rad), cost-max-pan-angle
+  double maxDistance = GazeParameters{}.searchMaxViewpointDist;  // d_space (m)
+  double openingAngle = GazeParameters{}.searchOpeningAngle;     // β_space (rad)
+  double costMaxDistance = GazeParameters{}.costMaxTiltDist;     // d_cost (m)
+  double costMaxAngle = GazeParameters{}.costMaxPanAngle;        // β_cost (rad)
+
+  static SearchLimits from(const GazeParameters& parameters) {
+    return {parameters.searchMaxViewpointDist, parameters.searchOpeningAngle,
+            parameters.costMaxTiltDist, parameters.costMaxPanAngle};
+  }
 };
 
 // The factors of 6.26-6.33 for one point, for tests and pictures.
