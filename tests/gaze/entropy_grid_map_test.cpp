@@ -182,6 +182,8 @@ TEST(EntropyGridMap, BallEntropyRisesAsBallValidityFalls) {
   options.priorityBall = 0.25;
   map.build(sources, options);
   EXPECT_NEAR(map.entropyAt(ball.position), 0.25F, 1e-5F);
+  // Even a certain ball model spreads its entropy over at least the ball itself.
+  EXPECT_GE(kBallMinStdDev, 0.5 * grid::kBallDiameter);
 }
 
 TEST(EntropyGridMap, TeammatesUseTheirPriorityAndTheListBallIsNotCountedTwice) {

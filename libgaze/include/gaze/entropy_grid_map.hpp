@@ -93,8 +93,8 @@ inline double ballConfidence(double validity, bool simulatorMode) {
   return simulatorMode ? 1.0 - v : v;
 }
 // A ball model that is certain still has the ball's extent on the map: its covariance is widened
-// by (0.1 m)² (the ball's 4 cm radius, a 5 cm cell and the percept's noise), so that its
-// entropy covers a few cells instead of falling between cell centres.
+// by (0.1 m)² (the ball's radius, half of grid::kBallDiameter, plus a 5 cm cell and the percept's
+// noise), so that its entropy covers a few cells instead of falling between cell centres.
 inline constexpr double kBallMinStdDev = 0.1;
 
 // Every cell holds max(0, H(p) + Σ objects): the entropy 2.20 of the ObstacleGridMap cell's
