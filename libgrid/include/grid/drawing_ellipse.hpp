@@ -76,6 +76,22 @@ void forEachCellInBox(const GridMapBase& map, const Eigen::Vector2d& centre,
   }
 }
 
+// The cells a drawing over the box centre ± halfExtents may still write: visit(cell, offset) for
+// every cell of `map` whose centre lies in the box (clipped at the border), except those that the
+// UpdateIndex of `options` shows as updated earlier in this frame (6.1.6: once per frame).
+template <GridCell Cell, class Visit>
+void forEachDrawableCell(GridMap<Cell>& map, const Eigen::Vector2d& centre,
+                         const Eigen::Vector2d& halfExtents, const DrawOptions& options,
+                         Visit&& visit) {
+  forEachCellInBox(map, centre, halfExtents,
+                   [&](const CellIndex& c, const Eigen::Vector2d& offset) {
+                     Cell& cell = map.cell(c);
+                     if (!options.alreadyUpdated(cell.getUpdateIndex())) {
+                       visit(cell, offset);
+                     }
+                   });
+}
+
 // Algorithm 3: every cell whose centre lies inside the ellipse is merged with `value`
 // (scaled by ValueScaling). Returns the number of cells merged.
 template <GridCell Cell, class Merge>
@@ -89,17 +105,13 @@ int drawEllipse(GridMap<Cell>& map, const Ellipse& ellipse, float value, const M
   const float scaled = merge.scale(value, options.valueScaling);
   const MergeOptions mergeOptions = options.mergeOptions();
   int merged = 0;
-  forEachCellInBox(map, ellipse.centre, ellipseHalfExtents(ellipse),
-                   [&](const CellIndex& c, const Eigen::Vector2d& offset) {
-                     if (distance(offset) > 1.0) {
-                       return;
-                     }
-                     Cell& cell = map.cell(c);
-                     if (options.alreadyUpdated(cell.getUpdateIndex())) {
-                       return;
-                     }
-                     merged += mergeCell(cell, scaled, merge, mergeOptions) ? 1 : 0;
-                   });
+  forEachDrawableCell(map, ellipse.centre, ellipseHalfExtents(ellipse), options,
+                      [&](Cell& cell, const Eigen::Vector2d& offset) {
+                        if (distance(offset) > 1.0) {
+                          return;
+                        }
+                        merged += mergeCell(cell, scaled, merge, mergeOptions) ? 1 : 0;
+                      });
   return merged;
 }
 

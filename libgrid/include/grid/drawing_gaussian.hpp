@@ -70,20 +70,16 @@ int drawGaussian(GridMap<Cell>& map, const GaussianParameters& gaussian, float v
   const Ellipse ellipse = gaussianEllipse(gaussian.mean, sigma, gaussian.quantile);
   const MergeOptions mergeOptions = options.mergeOptions();
   int merged = 0;
-  forEachCellInBox(map, gaussian.mean, ellipseHalfExtents(ellipse),
-                   [&](const CellIndex& c, const Eigen::Vector2d& offset) {
-                     const double mahalanobis2 = offset.dot(inverse * offset);  // Δ² of 2.25
-                     if (mahalanobis2 > bound) {
-                       return;
-                     }
-                     Cell& cell = map.cell(c);
-                     if (options.alreadyUpdated(cell.getUpdateIndex())) {
-                       return;
-                     }
-                     const float weight =
-                         options.valueScaling * static_cast<float>(std::exp(-0.5 * mahalanobis2));
-                     merged += mergeCell(cell, merge.scale(value, weight), merge, mergeOptions);
-                   });
+  forEachDrawableCell(map, gaussian.mean, ellipseHalfExtents(ellipse), options,
+                      [&](Cell& cell, const Eigen::Vector2d& offset) {
+                        const double mahalanobis2 = offset.dot(inverse * offset);  // Δ² of 2.25
+                        if (mahalanobis2 > bound) {
+                          return;
+                        }
+                        const float weight = options.valueScaling *
+                                             static_cast<float>(std::exp(-0.5 * mahalanobis2));
+                        merged += mergeCell(cell, merge.scale(value, weight), merge, mergeOptions);
+                      });
   return merged;
 }
 

@@ -32,19 +32,15 @@ int drawRectangle(GridMap<Cell>& map, const Rectangle& rectangle, float value, c
   const float scaled = merge.scale(value, options.valueScaling);
   const MergeOptions mergeOptions = options.mergeOptions();
   int merged = 0;
-  forEachCellInBox(map, rectangle.centre, box,
-                   [&](const CellIndex& cellIndex, const Eigen::Vector2d& offset) {
-                     const double u = c * offset.x() + s * offset.y();
-                     const double v = -s * offset.x() + c * offset.y();
-                     if (std::abs(u) > half.x() || std::abs(v) > half.y()) {
-                       return;
-                     }
-                     Cell& cell = map.cell(cellIndex);
-                     if (options.alreadyUpdated(cell.getUpdateIndex())) {
-                       return;
-                     }
-                     merged += mergeCell(cell, scaled, merge, mergeOptions) ? 1 : 0;
-                   });
+  forEachDrawableCell(map, rectangle.centre, box, options,
+                      [&](Cell& cell, const Eigen::Vector2d& offset) {
+                        const double u = c * offset.x() + s * offset.y();
+                        const double v = -s * offset.x() + c * offset.y();
+                        if (std::abs(u) > half.x() || std::abs(v) > half.y()) {
+                          return;
+                        }
+                        merged += mergeCell(cell, scaled, merge, mergeOptions) ? 1 : 0;
+                      });
   return merged;
 }
 
