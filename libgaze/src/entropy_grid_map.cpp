@@ -45,29 +45,25 @@ bool isLandmark(grid::MapObjectKind kind) {
 }  // namespace
 
 EntropyMapOptions EntropyMapOptions::from(const GazeParameters& p) {
-  EntropyMapOptions o;
-  o.addObstaclesMap = p.addObstaclesMap;
-  o.addStaticModel = p.addStaticModel;
-  o.addDynamicModel = p.addDynamicModel;
-  o.useLookupTable = p.entropyLookupTable;
-  o.simulatorMode = p.simulatorMode;
-  o.priorityBall = p.priorityBall;
-  o.priorityLandmarks = p.priorityLandmarks;
-  o.priorityTeammodel = p.priorityTeammodel;
-  o.priorityOpponents = p.priorityOpponents;
-  return o;
+  return {.addObstaclesMap = p.addObstaclesMap,
+          .addStaticModel = p.addStaticModel,
+          .addDynamicModel = p.addDynamicModel,
+          .useLookupTable = p.entropyLookupTable,
+          .simulatorMode = p.simulatorMode,
+          .priorityBall = p.priorityBall,
+          .priorityLandmarks = p.priorityLandmarks,
+          .priorityTeammodel = p.priorityTeammodel,
+          .priorityOpponents = p.priorityOpponents};
 }
 
 ParticleOptions ParticleOptions::from(const GazeParameters& p) {
-  ParticleOptions o;
-  o.count = p.numberOfParticles;
-  o.minDistance = p.minParticleDist;
-  o.startMaxDistance = p.particleStartMaxDist;
-  o.weightThreshold = p.particleWeightThreshold;
-  o.ballMinValidity = p.ballParticleMinValidity;
-  o.frontDistance = p.frontParticleDistance;
-  o.blockSize = p.particleBlockSize;
-  return o;
+  return {.count = p.numberOfParticles,
+          .minDistance = p.minParticleDist,
+          .startMaxDistance = p.particleStartMaxDist,
+          .weightThreshold = p.particleWeightThreshold,
+          .ballMinValidity = p.ballParticleMinValidity,
+          .frontDistance = p.frontParticleDistance,
+          .blockSize = p.particleBlockSize};
 }
 
 EntropyGridMap::EntropyGridMap(const grid::GridMapBase& geometry, std::uint32_t seed)

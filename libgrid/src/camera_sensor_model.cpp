@@ -40,18 +40,16 @@ bool finite(const Eigen::Vector2d& v) {
 }  // namespace
 
 CameraSensorModelParameters CameraSensorModelParameters::from(const MappingParameters& p) {
-  CameraSensorModelParameters s;
-  s.filterMaxObstacleWithinDistance = p.filterMaxObstacleWithinDistance;
-  s.maxBeamLength = p.maxBeamLength;
-  s.maxObstacleDistance = p.maxObstacleDistance;
-  s.maxTrustedDistance = p.maxTrustedDistance;
-  s.freeCount = static_cast<float>(p.freeCount);
-  s.occupiedCount = static_cast<float>(p.occupiedCount);
-  s.gaussianQuantile = p.gaussianQuantile;
-  s.minStdDev = p.minStdDev;
-  s.referenceStdDev = p.referenceStdDev;
-  s.minOccupiedCount = static_cast<float>(p.minOccupiedCount);
-  return s;
+  return {.filterMaxObstacleWithinDistance = p.filterMaxObstacleWithinDistance,
+          .maxBeamLength = p.maxBeamLength,
+          .maxObstacleDistance = p.maxObstacleDistance,
+          .maxTrustedDistance = p.maxTrustedDistance,
+          .freeCount = static_cast<float>(p.freeCount),
+          .occupiedCount = static_cast<float>(p.occupiedCount),
+          .gaussianQuantile = p.gaussianQuantile,
+          .minStdDev = p.minStdDev,
+          .referenceStdDev = p.referenceStdDev,
+          .minOccupiedCount = static_cast<float>(p.minOccupiedCount)};
 }
 
 const char* toString(PerceptUse use) {

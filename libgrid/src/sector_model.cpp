@@ -8,11 +8,8 @@
 
 namespace grid {
 
-SectorModelParameters SectorModelParameters::from(const MappingParameters& parameters) {
-  SectorModelParameters s;
-  s.maxAge = parameters.maxAge;
-  s.maxDistance = parameters.maxObstacleDistance;
-  return s;
+SectorModelParameters SectorModelParameters::from(const MappingParameters& p) {
+  return {.maxAge = p.maxAge, .maxDistance = p.maxObstacleDistance};
 }
 
 bool insideFieldOfView(const FieldOfView& fov, const Eigen::Vector2d& point) {

@@ -158,9 +158,11 @@ struct FallbackThresholds {
   // ... until the ball is seen again.
   double ballRecovered = GazeParameters{}.ballRecoveredValidity;
 
-  static FallbackThresholds from(const GazeParameters& parameters) {
-    return {parameters.localizationLostReliability, parameters.localizationRecoveredReliability,
-            parameters.ballLostValidity, parameters.ballRecoveredValidity};
+  static FallbackThresholds from(const GazeParameters& p) {
+    return {.localizationLost = p.localizationLostReliability,
+            .localizationRecovered = p.localizationRecoveredReliability,
+            .ballLost = p.ballLostValidity,
+            .ballRecovered = p.ballRecoveredValidity};
   }
 };
 

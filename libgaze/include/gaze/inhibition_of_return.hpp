@@ -16,8 +16,8 @@ struct InhibitionParameters {
   double maxAge = GazeParameters{}.iorMaxAge;    // s until a mark has decayed to nothing
   double radius = GazeParameters{}.iorRadius;    // m, one σ of the mark's Gaussian
 
-  static InhibitionParameters from(const GazeParameters& parameters) {
-    return {parameters.iorEntropy, parameters.iorMaxAge, parameters.iorRadius};
+  static InhibitionParameters from(const GazeParameters& p) {
+    return {.entropy = p.iorEntropy, .maxAge = p.iorMaxAge, .radius = p.iorRadius};
   }
 };
 

@@ -44,9 +44,11 @@ struct SearchLimits {
   double costMaxDistance = GazeParameters{}.costMaxTiltDist;     // d_cost (m)
   double costMaxAngle = GazeParameters{}.costMaxPanAngle;        // β_cost (rad)
 
-  static SearchLimits from(const GazeParameters& parameters) {
-    return {parameters.searchMaxViewpointDist, parameters.searchOpeningAngle,
-            parameters.costMaxTiltDist, parameters.costMaxPanAngle};
+  static SearchLimits from(const GazeParameters& p) {
+    return {.maxDistance = p.searchMaxViewpointDist,
+            .openingAngle = p.searchOpeningAngle,
+            .costMaxDistance = p.costMaxTiltDist,
+            .costMaxAngle = p.costMaxPanAngle};
   }
 };
 

@@ -31,12 +31,10 @@ struct BeamParameters {
   float freeValue = -static_cast<float>(MappingParameters{}.freeCount);
   float occupiedValue = static_cast<float>(MappingParameters{}.occupiedCount);
 
-  static BeamParameters from(const MappingParameters& parameters) {
-    BeamParameters beam;
-    beam.maxTrustedDistance = parameters.maxTrustedDistance;
-    beam.freeValue = -static_cast<float>(parameters.freeCount);
-    beam.occupiedValue = static_cast<float>(parameters.occupiedCount);
-    return beam;
+  static BeamParameters from(const MappingParameters& p) {
+    return {.maxTrustedDistance = p.maxTrustedDistance,
+            .freeValue = -static_cast<float>(p.freeCount),
+            .occupiedValue = static_cast<float>(p.occupiedCount)};
   }
 };
 
