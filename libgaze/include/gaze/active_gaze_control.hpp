@@ -110,7 +110,7 @@ class ActiveGazeControl {
  private:
   void syncParameters();
   // The steps of update(), in its order.
-  // A decision that holds the head, when time, pose or head angles are not finite (true then).
+  // When time, pose or head angles are not finite: a decision that holds the head, and true.
   bool refuseNonFinite(const GazeInput& input);
   // The behaviour to run: the requested one, or the fallback (6.3.1) when its rule says so.
   HeadBehavior chooseBehavior(const GazeInput& input);

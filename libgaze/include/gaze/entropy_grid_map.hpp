@@ -136,6 +136,7 @@ class EntropyGridMap : public grid::EntropyCellMap {
   // What both builds do; without `particles` (and `space`) no particles are tracked.
   void rebuild(const EntropySources& sources, const EntropyMapOptions& options,
                const SearchSpace* space, const ParticleOptions* particles);
+  // The value of a cell, for the pass and for the particles placed before it (in the .cpp).
   template <bool kLookup, bool kObstacles>
   struct CellValue;
   template <bool kLookup, bool kObstacles>
