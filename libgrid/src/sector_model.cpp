@@ -8,6 +8,10 @@
 
 namespace grid {
 
+SectorModelParameters SectorModelParameters::from(const MappingParameters& p) {
+  return {.maxAge = p.maxAge, .maxDistance = p.maxObstacleDistance};
+}
+
 bool insideFieldOfView(const FieldOfView& fov, const Eigen::Vector2d& point) {
   // The corners go round the image (lower-left, lower-right, upper-right, upper-left), which on
   // the ground is one orientation or the other depending on the camera; inside means on the

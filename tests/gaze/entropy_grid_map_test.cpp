@@ -182,6 +182,8 @@ TEST(EntropyGridMap, BallEntropyRisesAsBallValidityFalls) {
   options.priorityBall = 0.25;
   map.build(sources, options);
   EXPECT_NEAR(map.entropyAt(ball.position), 0.25F, 1e-5F);
+  // Even a certain ball model spreads its entropy over at least the ball itself.
+  EXPECT_GE(kBallMinStdDev, 0.5 * grid::kBallDiameter);
 }
 
 TEST(EntropyGridMap, TeammatesUseTheirPriorityAndTheListBallIsNotCountedTwice) {
@@ -267,7 +269,7 @@ struct Scene {
                  const Eigen::Vector2d& focus = Eigen::Vector2d(1.0, 0.2)) {
     ball.position = Eigen::Vector2d(1.0, -0.6);
     ball.validity = 0.0;
-    space = SearchSpace(SearchLimits{}, pose, focus);
+    space = SearchSpace({4.0, 2.6, 3.5, 2.5}, pose, focus);
     particles.frontDistance = 0.0;
     sources.obstacles = &obstacles;
     sources.ball = &ball;

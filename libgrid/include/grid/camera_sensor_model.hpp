@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -17,20 +18,21 @@
 
 namespace grid {
 
-// The part of MappingParameters the sensor model uses (SI units; see mapping_parameters.hpp for
-// the defaults and their reasons).
+// The part of MappingParameters the sensor model uses (SI units). A default-constructed one is
+// from(MappingParameters{}): the defaults and their reasons are those of mapping_parameters.hpp.
 struct CameraSensorModelParameters {
   // 0 switches the outlier filter off (every obstacle percept is drawn).
-  double filterMaxObstacleWithinDistance = 0.2;  // m
-  double maxBeamLength = 3.0;                    // m
-  double maxObstacleDistance = 3.5;              // m
-  double maxTrustedDistance = 5.0;               // m, d_max of 6.9
-  float freeCount = 1.0F;
-  float occupiedCount = 1.0F;
-  double gaussianQuantile = 0.95;
-  double minStdDev = 0.025;       // m
-  double referenceStdDev = 0.05;  // m
-  float minOccupiedCount = 0.2F;
+  double filterMaxObstacleWithinDistance =
+      MappingParameters{}.filterMaxObstacleWithinDistance;               // m
+  double maxBeamLength = MappingParameters{}.maxBeamLength;              // m
+  double maxObstacleDistance = MappingParameters{}.maxObstacleDistance;  // m
+  double maxTrustedDistance = MappingParameters{}.maxTrustedDistance;    // m, d_max of 6.9
+  float freeCount = static_cast<float>(MappingParameters{}.freeCount);
+  float occupiedCount = static_cast<float>(MappingParameters{}.occupiedCount);
+  double gaussianQuantile = MappingParameters{}.gaussianQuantile;
+  double minStdDev = MappingParameters{}.minStdDev;              // m
+  double referenceStdDev = MappingParameters{}.referenceStdDev;  // m
+  float minOccupiedCount = static_cast<float>(MappingParameters{}.minOccupiedCount);
 
   static CameraSensorModelParameters from(const MappingParameters& parameters);
 };
@@ -149,6 +151,31 @@ class CameraSensorModel {
   // Max-weight evidence of this frame's Gaussians (step 2), reused across frames.
   using EvidenceMap = GridMap<WrapperCell<float>>;
   void prepareScratch(const GridMapBase& geometry);
+
+  // The steps of update(), in its order.
+  // 1. A decision per scanline: the outlier filter and the percept's class.
+  void classifyPercepts(std::span<const ScanlinePercept> scanlines, const Pose2& worldTrobot,
+                        SensorUpdateStats& stats);
+  // 2. The Gaussians of the trusted obstacle percepts, nearest first, into the evidence scratch,
+  //    then once per cell into the map.
+  void drawObstacleGaussians(ObstacleGridMap& map, const CameraFrame& frame,
+                             const Pose2& worldTrobot, float valueScaling,
+                             SensorUpdateStats& stats);
+  void sortObstaclesNearestFirst(std::span<const ScanlinePercept> scanlines);
+  // Whether a cell on the line from the robot to the percept, nearer to the robot than
+  // `clearUpTo` cells, holds this frame's evidence or is occupied in the map.
+  bool lineOfSightBlocked(const ObstacleGridMap& map, const Pose2& worldTrobot,
+                          const Eigen::Vector2d& pointWorld, double clearUpTo) const;
+  void applyEvidence(ObstacleGridMap& map, SensorUpdateStats& stats);
+  // 3. A free beam per scanline.
+  void drawBeams(ObstacleGridMap& map, const CameraFrame& frame, const Pose2& worldTrobot,
+                 float valueScaling, SensorUpdateStats& stats);
+  // Where a scanline's free beam ends (robot frame, before max-beam-length), or nothing when it
+  // has none.
+  std::optional<Eigen::Vector2d> freeBeamEnd(const ScanlinePercept& percept, PerceptUse use,
+                                             const HeadState& head) const;
+  // sqrt(χ²₂(gaussian-quantile)): a Gaussian's extent in σ.
+  double quantileBound() const;
 
   CameraModel camera_;
   CameraSensorModelParameters params_;
