@@ -133,7 +133,7 @@ Validation validate(const gridgaze_Percepts& s) {
     }
   }
   const auto scanlines = elements(s.scanlines);
-  if (scanlines.size() > kMaxScanlines) {
+  if (scanlines.size() > grid::kMaxScanlines) {
     return reject(reason::kTooLarge, std::to_string(scanlines.size()) + " scanlines");
   }
   for (std::size_t i = 0; i < scanlines.size(); ++i) {

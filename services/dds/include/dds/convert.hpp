@@ -47,11 +47,11 @@ struct Rejection {
 };
 using Validation = std::optional<Rejection>;  // nullopt: the sample is fine
 
-// Limits: a 7.4 m x 5.4 m carpet at 1 cm is 740 x 540 cells; these leave room and still bound
+// Limits (scanlines: grid::kMaxScanlines, the camera sensor model's): a 7.4 m x 5.4 m carpet at
+// 1 cm is 740 x 540 cells; these leave room and still bound
 // the memory a single sample can make a service allocate.
 inline constexpr std::uint32_t kMaxGridSide = 4096;
 inline constexpr std::uint64_t kMaxGridCells = 4u << 20;
-inline constexpr std::uint32_t kMaxScanlines = 4096;
 
 Validation validate(const gridgaze_Percepts& sample);
 Validation validate(const gridgaze_RobotState& sample);
