@@ -168,7 +168,7 @@ struct ChildGroup {
 struct RobotView {
   std::map<std::string, std::uint64_t> cycles;  // by service
   std::map<std::string, std::uint64_t> lastCycles;
-  std::map<std::string, std::uint64_t> extras;  // "service/stat" → value
+  std::map<std::string, std::uint64_t> stats;  // "service/stat" → value
   std::uint64_t rejected = 0;
 };
 
@@ -310,11 +310,8 @@ int run(int argc, char** argv) {
       const std::string service(gdds::stringOf(s.service));
       view.cycles[service] = s.cycles;
       view.rejected = s.samples_rejected;
-      for (const auto& r : gdds::elements(s.rejections)) {
-        const std::string_view reason = gdds::stringOf(r.reason);
-        if (reason.rfind("stat:", 0) == 0) {
-          view.extras[service + "/" + std::string(reason.substr(5))] = r.count;
-        }
+      for (const auto& stat : gdds::elements(s.stats)) {
+        view.stats[service + "/" + std::string(gdds::stringOf(stat.name))] = stat.value;
       }
     }
     for (auto& received : maps.take(16)) {
@@ -330,15 +327,15 @@ int run(int argc, char** argv) {
       for (auto& [robot, view] : views) {
         if (robot == 0) {
           line << " | world " << (view.cycles["world"] - view.lastCycles["world"]) << " Hz";
-          if (view.extras.count("world/latency_us_median") > 0) {
-            line << " latency " << view.extras["world/latency_us_median"] << " us";
+          if (view.stats.count("world/latency_us_median") > 0) {
+            line << " latency " << view.stats["world/latency_us_median"] << " us";
           }
         } else {
           line << " | robot" << robot << " map "
                << (view.cycles["mapper"] - view.lastCycles["mapper"]) << " Hz gaze "
                << (view.cycles["gaze"] - view.lastCycles["gaze"]) << " Hz";
-          if (view.extras.count("mapper/occupied_cells") > 0) {
-            line << " occ " << view.extras["mapper/occupied_cells"];
+          if (view.stats.count("mapper/occupied_cells") > 0) {
+            line << " occ " << view.stats["mapper/occupied_cells"];
           }
         }
         view.lastCycles = view.cycles;

@@ -1,7 +1,7 @@
 # DDS tests: the C++ layer over Cyclone, the IDL types, QoS presets, isolation, liveliness
-# across processes, waitsets, validation and gridgaze-inspect. Every test that creates a
-# participant uses config/cyclonedds-loopback.xml and its own domain id (support.hpp), so that
-# ctest -j runs them side by side.
+# across processes, waitsets, validation, gridgaze-inspect and the services' status reports.
+# Every test that creates a participant uses config/cyclonedds-loopback.xml and its own domain
+# id (support.hpp), so that ctest -j runs them side by side.
 
 # Child processes of the tests: a writer to kill, a loop to stop with SIGTERM.
 add_executable(gridgaze_dds_test_helper dds_test_helper.cpp)
@@ -19,8 +19,9 @@ gridgaze_test(dds_tests
   validation_test.cpp
   inspect_test.cpp
   json_print_test.cpp
+  status_reporter_test.cpp
 )
-target_link_libraries(dds_tests PRIVATE gridgaze::dds gridgaze_dds_json)
+target_link_libraries(dds_tests PRIVATE gridgaze::dds gridgaze_dds_json gridgaze::service)
 target_compile_definitions(dds_tests PRIVATE
   GRIDGAZE_LOOPBACK_XML="${PROJECT_SOURCE_DIR}/config/cyclonedds-loopback.xml"
   GRIDGAZE_DDS_TEST_HELPER="$<TARGET_FILE:gridgaze_dds_test_helper>"

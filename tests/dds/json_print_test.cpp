@@ -192,9 +192,16 @@ TEST(JsonPrint, EveryTypePrintsAsOneJsonObjectWithItsFields) {
   const auto r = resizeSequence(status->rejections, 1);
   assignString(r[0].reason, "non_finite");
   r[0].count = 3;
-  expectJson(json(*status),
-             {R"("service":"gaze")", R"("rejections":[{"reason":"non_finite","count":3}])",
-              R"("parameter_changes":[])"});
+  const auto v = resizeSequence(status->stats, 2);
+  assignString(v[0].name, "targets_chosen");
+  v[0].value = 5;
+  assignString(v[1].name, "teammates_alive");
+  v[1].value = 2;
+  expectJson(
+      json(*status),
+      {R"("service":"gaze")", R"("rejections":[{"reason":"non_finite","count":3}])",
+       R"("stats":[{"name":"targets_chosen","value":5},{"name":"teammates_alive","value":2}])",
+       R"("parameter_changes":[])"});
 
   const std::vector<float> p(geometry.cellCount(), 0.2F);
   expectJson(json(*toRosMap(geometry, p, 3.0)),

@@ -256,7 +256,7 @@ TEST(RoundTrip, ParamReplyCarriesEveryField) {
   EXPECT_EQ(stringOf(got->message), "must be at least 1");
 }
 
-TEST(RoundTrip, ServiceStatusCarriesCycleTimesCountsRejectionsAndChanges) {
+TEST(RoundTrip, ServiceStatusCarriesCycleTimesCountsRejectionsStatsAndChanges) {
   Sample<gridgaze_ServiceStatus> s;
   s->team = kRobot.team;
   s->robot = kRobot.robot;
@@ -273,6 +273,11 @@ TEST(RoundTrip, ServiceStatusCarriesCycleTimesCountsRejectionsAndChanges) {
   rejections[0].count = 2;
   assignString(rejections[1].reason, reason::kDataSizeMismatch);
   rejections[1].count = 1;
+  const auto stats = resizeSequence(s->stats, 2);
+  assignString(stats[0].name, "shares_sent");
+  stats[0].value = 40;
+  assignString(stats[1].name, "share_bytes_per_second");
+  stats[1].value = std::uint64_t{1} << 40;  // a value beyond 32 bits comes through whole
   const auto changes = resizeSequence(s->parameter_changes, 1);
   changes[0].source_time = 12.0;
   assignString(changes[0].name, "max-age");
@@ -293,6 +298,12 @@ TEST(RoundTrip, ServiceStatusCarriesCycleTimesCountsRejectionsAndChanges) {
   EXPECT_EQ(r[0].count, 2U);
   EXPECT_EQ(stringOf(r[1].reason), reason::kDataSizeMismatch);
   EXPECT_EQ(r[1].count, 1U);
+  const auto v = elements(got->stats);
+  ASSERT_EQ(v.size(), 2U);
+  EXPECT_EQ(stringOf(v[0].name), "shares_sent");
+  EXPECT_EQ(v[0].value, 40U);
+  EXPECT_EQ(stringOf(v[1].name), "share_bytes_per_second");
+  EXPECT_EQ(v[1].value, std::uint64_t{1} << 40);
   const auto c = elements(got->parameter_changes);
   ASSERT_EQ(c.size(), 1U);
   EXPECT_EQ(c[0].source_time, 12.0);

@@ -47,6 +47,9 @@ enum Domain : dds_domainid_t {
   // 224 and up belong to tests/security; ports run out above 232 (7400 + 250 · domain).
   kStatusRearm = 190,
   kWriterPartitions,
+  kStatusReporterStats,
+  kStatusReporterBound,
+  kStatusReporterEmptyKey,
 };
 
 using namespace std::chrono_literals;

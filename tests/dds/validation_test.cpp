@@ -5,8 +5,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <set>
+#include <string>
 
 #include "dds/convert.hpp"
 
@@ -288,6 +290,27 @@ TEST(Validation, StatusCycleTimesMustBeOrdered) {
   expectRejected(validate(*s), reason::kInconsistent);
   s->cycle_time_median = kNaN;
   expectRejected(validate(*s), reason::kNonFinite, "cycle_time_median");
+}
+
+TEST(Validation, StatusStatsAreBoundedAndNamed) {
+  Sample<gridgaze_ServiceStatus> s;
+  s->robot = 1;
+  assignString(s->service, "mapper");
+  auto stats = resizeSequence(s->stats, gridgaze_SERVICE_STATUS_MAX_STATS);
+  for (std::size_t i = 0; i < stats.size(); ++i) {
+    assignString(stats[i].name, "stat_" + std::to_string(i));
+  }
+  EXPECT_FALSE(validate(*s));
+  stats[3].name[0] = '\0';
+  expectRejected(validate(*s), reason::kBadString, "stats.name is empty");
+  std::memset(stats[3].name, 'x', sizeof stats[3].name);  // no terminator anywhere
+  expectRejected(validate(*s), reason::kBadString, "stats.name is not terminated");
+  // One more than the IDL's bound: Cyclone refuses it on the wire, validation in the process.
+  stats = resizeSequence(s->stats, gridgaze_SERVICE_STATUS_MAX_STATS + 1);
+  for (auto& stat : stats) {
+    assignString(stat.name, "shares_sent");
+  }
+  expectRejected(validate(*s), reason::kTooLarge, "65 stats");
 }
 
 TEST(Validation, RosMapsNeedOccupanciesFromMinusOneToHundred) {

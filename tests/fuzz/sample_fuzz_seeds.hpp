@@ -112,6 +112,11 @@ inline std::vector<std::pair<std::string, std::vector<std::uint8_t>>> sampleSeed
     auto rejections = resizeSequence(s->rejections, 1);
     assignString(rejections[0].reason, "non_finite");
     rejections[0].count = 1;
+    auto stats = resizeSequence(s->stats, 2);
+    assignString(stats[0].name, "shares_sent");
+    stats[0].value = 4;
+    assignString(stats[1].name, "latency_us_median");
+    stats[1].value = 900;
     seeds.emplace_back("status", seedOf(8, *s));
   }
   return seeds;

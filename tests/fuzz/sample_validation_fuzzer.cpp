@@ -2,11 +2,13 @@
 // behind Cyclone's own deserialiser, the path a received sample takes: CDR bytes → Cyclone's
 // normaliser (dds_stream_normalize_data, which refuses malformed CDR) → the C struct
 // (dds_stream_read) → validate() → the conversion a service applies to an accepted sample
-// (fromDds, gridGeometry, gridValues, a parameter request applied to a table). DESIGN.md: a
-// malformed sample is rejected with a reason and never crashes a service. It aborts when:
+// (fromDds, gridGeometry, gridValues, a parameter request applied to a table, the names of a
+// status' rejections and stats). DESIGN.md: a malformed sample is rejected with a reason and
+// never crashes a service. It aborts when:
 // - a rejection has no reason key or no detail naming the field;
 // - an accepted sample makes a conversion throw, or gives values that break what validation
-//   promises (a Grid's cell count is width × height, cells are finite);
+//   promises (a Grid's cell count is width × height, cells are finite, a status' stats are
+//   within their bound and every name in it is non-empty and terminated);
 // - an accepted parameter request that the table refuses still changed the table.
 // Input: byte 0 picks the type, bit 0 of byte 1 the byte order (1: big-endian, as a peer on
 // another CPU may send); the rest is the XCDR1 payload without the encapsulation header.
@@ -109,8 +111,20 @@ void use(const gridgaze_ParamRequest& s) {
     check(table.valueText(name) == before);
   }
 }
+// As gridgaze-team and the test harness read a status: every rejection reason and stat by name.
+void use(const gridgaze_ServiceStatus& s) {
+  const auto stats = gdds::elements(s.stats);
+  check(stats.size() <= gridgaze_SERVICE_STATUS_MAX_STATS);
+  for (const auto& stat : stats) {
+    check(!gdds::stringOf(stat.name).empty() &&
+          gdds::stringOf(stat.name).size() < sizeof stat.name);
+  }
+  for (const auto& r : gdds::elements(s.rejections)) {
+    check(!gdds::stringOf(r.reason).empty() && gdds::stringOf(r.reason).size() < sizeof r.reason);
+  }
+}
 template <class T>
-void use(const T&) {}  // status, replies, gaze commands, the ROS map: validation is all
+void use(const T&) {}  // replies, gaze commands, the ROS map: validation is all
 
 template <class T>
 void fuzz(const std::uint8_t* data, std::size_t size, bool bigEndian) {

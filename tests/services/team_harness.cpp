@@ -18,9 +18,9 @@ using Clock = std::chrono::steady_clock;
 using namespace std::chrono_literals;
 
 std::uint64_t statusExtra(const gridgaze_ServiceStatus& status, const std::string& key) {
-  for (const auto& r : gdds::elements(status.rejections)) {
-    if (gdds::stringOf(r.reason) == "stat:" + key) {
-      return r.count;
+  for (const auto& s : gdds::elements(status.stats)) {
+    if (gdds::stringOf(s.name) == key) {
+      return s.value;
     }
   }
   return 0;

@@ -28,7 +28,8 @@ inline const std::filesystem::path kConfig = GRIDGAZE_CONFIG_DIR;
 // Latest status per (robot, service).
 using Statuses = std::map<std::pair<int, std::string>, dds::Sample<gridgaze_ServiceStatus>>;
 
-// A status extra ("stat:<key>" entry), 0 when absent.
+// The value of the status' stat `key` (ServiceStatus.stats, StatusReporter::setStat), 0 when
+// absent.
 std::uint64_t statusExtra(const gridgaze_ServiceStatus& status, const std::string& key);
 // Highest cell value of a raw grid sample within 0.2 m (4 cells at 5 cm) of `centre`.
 float maxNear(const gridgaze_Grid& sample, const Eigen::Vector2d& centre);

@@ -2,10 +2,32 @@
 
 #include <algorithm>
 #include <iostream>
+#include <stdexcept>
 
 #include "dds/sample.hpp"
 
 namespace gridgaze::service {
+
+namespace {
+
+// The bound of ServiceStatus.rejections (idl/status.idl).
+constexpr std::size_t kMaxRejections = 64;
+
+// Fills `to` with the first `bound` entries of `from`. The map keeps its keys in order, so a
+// service with more keys than the sequence holds sends the same ones in every report.
+template <class Sequence, class Assign>
+void copyFirst(const std::map<std::string, std::uint64_t>& from, std::size_t bound, Sequence& to,
+               Assign assign) {
+  const auto out =
+      dds::resizeSequence(to, static_cast<std::uint32_t>(std::min(from.size(), bound)));
+  auto entry = from.begin();
+  for (auto& element : out) {
+    assign(element, entry->first, entry->second);
+    ++entry;
+  }
+}
+
+}  // namespace
 
 CycleStatistics cycleStatistics(std::vector<double> seconds) {
   CycleStatistics s;
@@ -39,6 +61,14 @@ void StatusReporter::rejected(const std::string& reason, const std::string& deta
               << reason << (detail.empty() ? "" : ": " + detail)
               << "); further ones are counted in the status\n";
   }
+}
+
+void StatusReporter::setStat(const std::string& key, std::uint64_t value) {
+  // An empty name would make every reader refuse the whole report (validate(ServiceStatus)).
+  if (key.empty()) {
+    throw std::invalid_argument("StatusReporter::setStat: empty key");
+  }
+  stats_[key] = value;
 }
 
 void StatusReporter::parameterChanged(double sourceTime, const std::string& name,
@@ -80,20 +110,16 @@ void StatusReporter::publish() {
   status->cycle_time_max = last_.max;
   status->samples_received = received_;
   status->samples_rejected = rejectedCount();
-  std::vector<std::pair<std::string, std::uint64_t>> counts(rejections_.begin(), rejections_.end());
-  // Extra counters (e.g. bytes sent per second) travel as reasons prefixed "stat:".
-  for (const auto& [key, value] : extra_) {
-    counts.emplace_back("stat:" + key, value);
-  }
-  if (counts.size() > 64) {
-    counts.resize(64);
-  }
-  auto rejections =
-      dds::resizeSequence(status->rejections, static_cast<std::uint32_t>(counts.size()));
-  for (std::size_t i = 0; i < counts.size(); ++i) {
-    dds::assignString(rejections[i].reason, counts[i].first);
-    rejections[i].count = counts[i].second;
-  }
+  copyFirst(rejections_, kMaxRejections, status->rejections,
+            [](gridgaze_RejectionCount& r, const std::string& reason, std::uint64_t count) {
+              dds::assignString(r.reason, reason);
+              r.count = count;
+            });
+  copyFirst(stats_, gridgaze_SERVICE_STATUS_MAX_STATS, status->stats,
+            [](gridgaze_StatValue& v, const std::string& name, std::uint64_t value) {
+              dds::assignString(v.name, name);
+              v.value = value;
+            });
   auto changes =
       dds::resizeSequence(status->parameter_changes, static_cast<std::uint32_t>(changes_.size()));
   for (std::size_t i = 0; i < changes_.size(); ++i) {

@@ -443,6 +443,18 @@ Validation validate(const gridgaze_ServiceStatus& s) {
       return bad;
     }
   }
+  // Cyclone's serialiser and deserialiser enforce the IDL bound; a sample built in this process
+  // has been through neither.
+  const auto stats = elements(s.stats);
+  if (stats.size() > gridgaze_SERVICE_STATUS_MAX_STATS) {
+    return reject(reason::kTooLarge, std::to_string(stats.size()) + " stats, at most " +
+                                         std::to_string(gridgaze_SERVICE_STATUS_MAX_STATS));
+  }
+  for (const auto& v : stats) {
+    if (auto bad = checkName(v.name, "stats.name")) {
+      return bad;
+    }
+  }
   for (const auto& c : elements(s.parameter_changes)) {
     if (auto bad = checkName(c.name, "parameter_changes.name")) {
       return bad;

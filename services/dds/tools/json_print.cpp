@@ -331,6 +331,11 @@ void print(Json& j, const gridgaze_ServiceStatus& s) {
     j.endObject();
   }
   j.endArray();
+  j.key("stats").beginArray();
+  for (const auto& v : elements(s.stats)) {
+    j.beginObject().key("name").value(stringOf(v.name)).key("value").value(v.value).endObject();
+  }
+  j.endArray();
   j.key("parameter_changes").beginArray();
   for (const auto& c : elements(s.parameter_changes)) {
     j.beginObject().key("source_time").value(c.source_time);

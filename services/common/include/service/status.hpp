@@ -1,6 +1,6 @@
 // What a service reports about itself once a second on gridgaze/status (issue "DDS
 // services"): cycle time min/median/max of the last period, samples received and rejected by
-// reason, and the parameter changes it applied.
+// reason, its own named counters (stats), and the parameter changes it applied.
 #pragma once
 
 #include <chrono>
@@ -34,7 +34,12 @@ class StatusReporter {
   void rejected(const std::string& reason, const std::string& detail = "");
   void parameterChanged(double sourceTime, const std::string& name, const std::string& value);
   void setSourceTime(double t) { sourceTime_ = t; }
-  void setExtra(const std::string& key, std::uint64_t value) { extra_[key] = value; }
+  // Sets one of the service's own counters or gauges (ServiceStatus.stats); the latest value of
+  // each key travels in every report, the first SERVICE_STATUS_MAX_STATS keys in name order.
+  // Throws std::invalid_argument for an empty key.
+  void setStat(const std::string& key, std::uint64_t value);
+  // kept until the mapper, gaze and world mains use setStat
+  void setExtra(const std::string& key, std::uint64_t value) { setStat(key, value); }
 
   bool due(std::chrono::steady_clock::time_point now) const {
     return now - lastPublish_ >= period_;
@@ -47,6 +52,7 @@ class StatusReporter {
   std::uint64_t receivedCount() const { return received_; }
   std::uint64_t rejectedCount() const;
   const std::map<std::string, std::uint64_t>& rejections() const { return rejections_; }
+  const std::map<std::string, std::uint64_t>& stats() const { return stats_; }
   const CycleStatistics& lastPeriod() const { return last_; }
   const std::string& service() const { return service_; }
 
@@ -61,7 +67,7 @@ class StatusReporter {
   std::uint64_t cycles_ = 0;
   std::uint64_t received_ = 0;
   std::map<std::string, std::uint64_t> rejections_;
-  std::map<std::string, std::uint64_t> extra_;
+  std::map<std::string, std::uint64_t> stats_;
   struct Change {
     double time;
     std::string name;
