@@ -165,11 +165,157 @@ struct ChildGroup {
   ~ChildGroup() { stopAll(list, std::chrono::seconds(5)); }
 };
 
-struct RobotView {
-  std::map<std::string, std::uint64_t> cycles;  // by service
-  std::map<std::string, std::uint64_t> lastCycles;
-  std::map<std::string, std::uint64_t> stats;  // "service/stat" → value
-  std::uint64_t rejected = 0;
+// What the launcher was asked to run, its paths resolved.
+struct TeamPlan {
+  gridgaze::service::ServiceOptions options;  // --team and --domain among them
+  double seconds = -1.0;                      // wall-clock; negative: until Ctrl-C
+  int robots = 3;
+  fs::path out;
+  fs::path bin;  // where gridgaze-world, -mapper and -gaze are
+  std::string scenario;
+  std::string mapping;
+  std::string gaze;
+};
+
+// Parses the command line; creates --out and its logs folder.
+TeamPlan parsePlan(int argc, char** argv) {
+  TeamPlan plan;
+  plan.options = gridgaze::service::parseServiceOptions(
+      argc, argv, "gridgaze-team",
+      {{"seconds", true, "run this long (wall-clock seconds), default until Ctrl-C"},
+       {"out", true, "directory for logs and final maps (default out/team)"},
+       {"robots", true, "robots in the team (default 3)"},
+       {"scenario", true, "scenario for gridgaze-world (default config/scenarios/team.yaml)"},
+       {"mapping", true, "mapping parameters (default config/mapping.yaml)"},
+       {"gaze", true, "gaze parameters (default config/gaze.yaml)"},
+       {"secure", true,
+        "DDS Security: the folder services/security/make-team-certs made for this team"}});
+  const gridgaze::service::ServiceOptions& options = plan.options;
+  plan.seconds = options.number("seconds", -1.0);
+  plan.robots = static_cast<int>(options.number("robots", 3.0));
+  if (plan.robots < 1 || plan.robots > 11) {
+    throw gridgaze::service::UsageError("--robots must be within [1, 11]");
+  }
+  plan.out = options.value("out").value_or("out/team");
+  fs::create_directories(plan.out / "logs");
+  plan.bin = binaryDirectory();
+  plan.scenario =
+      gridgaze::service::configPath(options.value("scenario").value_or("scenarios/team.yaml"));
+  plan.mapping = gridgaze::service::configPath(options.value("mapping").value_or("mapping.yaml"));
+  plan.gaze = gridgaze::service::configPath(options.value("gaze").value_or("gaze.yaml"));
+  return plan;
+}
+
+// The DDS identity of each process. CYCLONEDDS_URI names the transport (the loopback XML unless
+// the caller set one); with --secure each process also gets its own identity from the folder
+// make-team-certs made, "<transport XML>,file://<DIR>/<identity>.xml": robot<R> for a robot's
+// mapper and gaze, world for the simulator, tools for this launcher.
+class Identities {
+ public:
+  // Sets this process's CYCLONEDDS_URI. Throws UsageError when --secure lacks an identity.
+  explicit Identities(const TeamPlan& plan) {
+    if (std::getenv("CYCLONEDDS_URI") == nullptr) {
+      const std::string xml = gridgaze::service::configPath("cyclonedds-loopback.xml");
+      setenv("CYCLONEDDS_URI", ("file://" + fs::absolute(xml).string()).c_str(), 1);
+    }
+    transport_ = std::getenv("CYCLONEDDS_URI");
+    const auto dir = plan.options.value("secure");
+    if (!dir) {
+      return;
+    }
+    secure_ = fs::absolute(*dir);
+    requireIdentities(plan);
+    // This launcher reads the team's status and maps as a team tool.
+    setenv("CYCLONEDDS_URI", uriOf("tools").c_str(), 1);
+  }
+
+  // The environment of a child running as `identity`; empty (the launcher's own) unsecured.
+  std::vector<std::string> environmentOf(const std::string& identity) const {
+    return secure_ ? environmentWith(uriOf(identity)) : std::vector<std::string>{};
+  }
+  const std::optional<fs::path>& secureFolder() const { return secure_; }
+
+ private:
+  std::string uriOf(const std::string& identity) const {
+    return transport_ + ",file://" + (*secure_ / (identity + ".xml")).string();
+  }
+
+  void requireIdentities(const TeamPlan& plan) const {
+    std::vector<std::string> identities{"tools", "world"};
+    for (int r = 1; r <= plan.robots; ++r) {
+      identities.push_back("robot" + std::to_string(r));
+    }
+    for (const std::string& identity : identities) {
+      if (!fs::exists(*secure_ / (identity + ".xml"))) {
+        throw gridgaze::service::UsageError(
+            "--secure " + secure_->string() + ": no " + identity +
+            ".xml there; make the team's certificates with services/security/make-team-certs "
+            "--team " +
+            std::to_string(plan.options.team) + " --robots " + std::to_string(plan.robots) +
+            " --out " + secure_->string());
+      }
+    }
+  }
+
+  std::string transport_;
+  std::optional<fs::path> secure_;
+};
+
+// Starts gridgaze-world and each robot's gridgaze-mapper and gridgaze-gaze, their logs in
+// out/logs, and says so on stdout.
+void startTeam(const TeamPlan& plan, const Identities& identities, std::vector<Child>& children) {
+  const std::string team = std::to_string(plan.options.team);
+  const std::string domain = std::to_string(plan.options.domain);
+  const fs::path logs = plan.out / "logs";
+  auto common = [&](std::vector<std::string> a) {
+    a.insert(a.end(), {"--team", team, "--domain", domain});
+    return a;
+  };
+  children.push_back(
+      spawn("world", common({(plan.bin / "gridgaze-world").string(), "--scenario", plan.scenario}),
+            logs / "world.log", identities.environmentOf("world")));
+  for (int r = 1; r <= plan.robots; ++r) {
+    const std::string robot = std::to_string(r);
+    children.push_back(spawn("mapper" + robot,
+                             common({(plan.bin / "gridgaze-mapper").string(), "--robot", robot,
+                                     "--config", plan.mapping}),
+                             logs / ("mapper" + robot + ".log"),
+                             identities.environmentOf("robot" + robot)));
+    children.push_back(spawn("gaze" + robot,
+                             common({(plan.bin / "gridgaze-gaze").string(), "--robot", robot,
+                                     "--config", plan.gaze, "--mapping-config", plan.mapping}),
+                             logs / ("gaze" + robot + ".log"),
+                             identities.environmentOf("robot" + robot)));
+  }
+  std::cout << "gridgaze-team: team " << team << ", " << plan.robots << " robots, domain " << domain
+            << ", logs in " << logs.string()
+            << (identities.secureFolder()
+                    ? ", DDS Security from " + identities.secureFolder()->string()
+                    : std::string())
+            << "\n";
+}
+
+// The launcher's own DDS side: a team tool (robot 0) reading every robot's status and map, and
+// woken by SIGINT/SIGTERM through a guard condition. Call gdds::blockStopSignals() first.
+struct LauncherDds {
+  explicit LauncherDds(const gridgaze::service::ServiceOptions& options)
+      : participant({.domain = options.domain,
+                     .id = {.team = options.team, .robot = 0},
+                     .service = "team"}),
+        statuses(gdds::makeTeamReader<gdds::TopicId::Status>(participant)),
+        maps(gdds::makeTeamReader<gdds::TopicId::OccupancyMap>(participant)),
+        stop(participant),
+        stopOnSignal(stop),
+        waitset(participant) {
+    waitset.attach(stop.handle(), 0);
+  }
+
+  gdds::Participant participant;
+  gdds::Reader<gridgaze_ServiceStatus> statuses;
+  gdds::Reader<gridgaze_Grid> maps;
+  gdds::GuardCondition stop;
+  gdds::StopOnSignal stopOnSignal;
+  gdds::WaitSet waitset;
 };
 
 bool writeMapPng(const gridgaze_Grid& sample, const fs::path& path) {
@@ -193,178 +339,139 @@ bool writeMapPng(const gridgaze_Grid& sample, const fs::path& path) {
   return cv::imwrite(path.string(), scaled);
 }
 
-int run(int argc, char** argv) {
-  const gridgaze::service::ServiceOptions options = gridgaze::service::parseServiceOptions(
-      argc, argv, "gridgaze-team",
-      {{"seconds", true, "run this long (wall-clock seconds), default until Ctrl-C"},
-       {"out", true, "directory for logs and final maps (default out/team)"},
-       {"robots", true, "robots in the team (default 3)"},
-       {"scenario", true, "scenario for gridgaze-world (default config/scenarios/team.yaml)"},
-       {"mapping", true, "mapping parameters (default config/mapping.yaml)"},
-       {"gaze", true, "gaze parameters (default config/gaze.yaml)"},
-       {"secure", true,
-        "DDS Security: the folder services/security/make-team-certs made for this team"}});
-  const double seconds = options.number("seconds", -1.0);
-  const int robotCount = static_cast<int>(options.number("robots", 3.0));
-  if (robotCount < 1 || robotCount > 11) {
-    throw gridgaze::service::UsageError("--robots must be within [1, 11]");
-  }
-  const fs::path out = options.value("out").value_or("out/team");
-  fs::create_directories(out / "logs");
-  const fs::path bin = binaryDirectory();
-  const std::string scenario =
-      gridgaze::service::configPath(options.value("scenario").value_or("scenarios/team.yaml"));
-  const std::string mapping =
-      gridgaze::service::configPath(options.value("mapping").value_or("mapping.yaml"));
-  const std::string gaze =
-      gridgaze::service::configPath(options.value("gaze").value_or("gaze.yaml"));
-  if (std::getenv("CYCLONEDDS_URI") == nullptr) {
-    const std::string xml = gridgaze::service::configPath("cyclonedds-loopback.xml");
-    setenv("CYCLONEDDS_URI", ("file://" + fs::absolute(xml).string()).c_str(), 1);
-  }
-  const std::string team = std::to_string(options.team);
-  const std::string domain = std::to_string(options.domain);
-  // --secure: each process's identity, "<transport XML>,file://<DIR>/<identity>.xml".
-  const std::string transport = std::getenv("CYCLONEDDS_URI");
-  std::optional<fs::path> secure;
-  if (const auto dir = options.value("secure")) {
-    secure = fs::absolute(*dir);
-    std::vector<std::string> identities{"tools", "world"};
-    for (int r = 1; r <= robotCount; ++r) {
-      identities.push_back("robot" + std::to_string(r));
-    }
-    for (const std::string& identity : identities) {
-      if (!fs::exists(*secure / (identity + ".xml"))) {
-        throw gridgaze::service::UsageError(
-            "--secure " + secure->string() + ": no " + identity +
-            ".xml there; make the team's certificates with services/security/make-team-certs "
-            "--team " +
-            team + " --robots " + std::to_string(robotCount) + " --out " + secure->string());
+// What the launcher knows of the team: per robot (0: the world) the cycle counts and stats of
+// its services' latest status, and each robot's latest occupancy map.
+class TeamView {
+ public:
+  void takeStatuses(gdds::Reader<gridgaze_ServiceStatus>& reader) {
+    for (auto& received : reader.take(64)) {
+      if (!received.valid() || gdds::validate(*received.sample)) {
+        continue;
+      }
+      const gridgaze_ServiceStatus& s = *received.sample;
+      RobotView& view = robots_[s.robot];
+      const std::string service(gdds::stringOf(s.service));
+      view.cycles[service] = s.cycles;
+      for (const auto& stat : gdds::elements(s.stats)) {
+        view.stats[service + "/" + std::string(gdds::stringOf(stat.name))] = stat.value;
       }
     }
-    // This launcher reads the team's status and maps as a team tool.
-    setenv("CYCLONEDDS_URI", (transport + ",file://" + (*secure / "tools.xml").string()).c_str(),
-           1);
   }
-  const auto environmentOf = [&](const std::string& identity) {
-    return secure
-               ? environmentWith(transport + ",file://" + (*secure / (identity + ".xml")).string())
-               : std::vector<std::string>{};
+
+  void takeMaps(gdds::Reader<gridgaze_Grid>& reader) {
+    for (auto& received : reader.take(16)) {
+      if (received.valid()) {
+        const int robot = received.sample->robot;
+        lastMaps_.insert_or_assign(robot, std::move(received.sample));
+      }
+    }
+  }
+
+  // One line of progress, "t=12s | world 30 Hz latency 900 us | robot1 map 30 Hz gaze 30 Hz occ
+  // 85 | ...": the rates are the cycles since the previous line, which is meant to be a second
+  // ago.
+  std::string progressLine(double elapsedSeconds) {
+    std::ostringstream line;
+    line << "t=" << std::fixed << std::setprecision(0) << elapsedSeconds << "s";
+    for (auto& [robot, view] : robots_) {
+      if (robot == 0) {
+        line << " | world " << view.cyclesSinceLastLine("world") << " Hz";
+        view.appendStat(line, "world/latency_us_median", " latency ", " us");
+      } else {
+        line << " | robot" << robot << " map " << view.cyclesSinceLastLine("mapper") << " Hz gaze "
+             << view.cyclesSinceLastLine("gaze") << " Hz";
+        view.appendStat(line, "mapper/occupied_cells", " occ ", "");
+      }
+      view.lastCycles = view.cycles;
+    }
+    return line.str();
+  }
+
+  // Writes each robot's last map into `out` as robot<R>-occupancy.png.
+  void writeMaps(const fs::path& out) const {
+    for (const auto& [robot, sample] : lastMaps_) {
+      const fs::path png = out / ("robot" + std::to_string(robot) + "-occupancy.png");
+      if (writeMapPng(*sample, png)) {
+        std::cout << "gridgaze-team: wrote " << png.string() << "\n";
+      }
+    }
+  }
+
+ private:
+  struct RobotView {
+    std::map<std::string, std::uint64_t> cycles;  // by service
+    std::map<std::string, std::uint64_t> lastCycles;
+    std::map<std::string, std::uint64_t> stats;  // "service/stat" → value
+
+    std::uint64_t cyclesSinceLastLine(const std::string& service) {
+      return cycles[service] - lastCycles[service];
+    }
+    void appendStat(std::ostream& line, const std::string& key, const char* label,
+                    const char* unit) const {
+      if (const auto it = stats.find(key); it != stats.end()) {
+        line << label << it->second << unit;
+      }
+    }
   };
 
-  gdds::blockStopSignals();
-  gdds::Participant participant(
-      {.domain = options.domain, .id = {.team = options.team, .robot = 0}, .service = "team"});
-  auto statuses = gdds::makeTeamReader<gdds::TopicId::Status>(participant);
-  auto maps = gdds::makeTeamReader<gdds::TopicId::OccupancyMap>(participant);
-  gdds::GuardCondition stop(participant);
-  gdds::StopOnSignal stopOnSignal(stop);
-  gdds::WaitSet waitset(participant);
-  waitset.attach(stop.handle(), 0);
+  std::map<int, RobotView> robots_;
+  std::map<int, gdds::Sample<gridgaze_Grid>> lastMaps_;
+};
 
-  ChildGroup group;
-  std::vector<Child>& children = group.list;
-  auto common = [&](std::vector<std::string> a) {
-    a.insert(a.end(), {"--team", team, "--domain", domain});
-    return a;
-  };
-  children.push_back(spawn("world",
-                           common({(bin / "gridgaze-world").string(), "--scenario", scenario}),
-                           out / "logs" / "world.log", environmentOf("world")));
-  for (int r = 1; r <= robotCount; ++r) {
-    const std::string robot = std::to_string(r);
-    children.push_back(
-        spawn("mapper" + robot,
-              common({(bin / "gridgaze-mapper").string(), "--robot", robot, "--config", mapping}),
-              out / "logs" / ("mapper" + robot + ".log"), environmentOf("robot" + robot)));
-    children.push_back(spawn("gaze" + robot,
-                             common({(bin / "gridgaze-gaze").string(), "--robot", robot, "--config",
-                                     gaze, "--mapping-config", mapping}),
-                             out / "logs" / ("gaze" + robot + ".log"),
-                             environmentOf("robot" + robot)));
-  }
-  std::cout << "gridgaze-team: team " << team << ", " << robotCount << " robots, domain " << domain
-            << ", logs in " << (out / "logs").string()
-            << (secure ? ", DDS Security from " + secure->string() : std::string()) << "\n";
-
-  std::map<int, RobotView> views;
-  std::map<int, gdds::Sample<gridgaze_Grid>> lastMaps;
+// Watches the team until --seconds passed or a stop signal came, printing a progress line a
+// second; returns how many children ended on their own meanwhile.
+int superviseTeam(const TeamPlan& plan, LauncherDds& dds, std::vector<Child>& children,
+                  TeamView& view) {
   const auto started = Clock::now();
   auto nextReport = started + std::chrono::seconds(1);
   int failures = 0;
-  while (!stop.triggered()) {
+  while (!dds.stop.triggered()) {
     const auto now = Clock::now();
-    if (seconds >= 0.0 && now - started >= std::chrono::duration<double>(seconds)) {
+    if (plan.seconds >= 0.0 && now - started >= std::chrono::duration<double>(plan.seconds)) {
       break;
     }
     for (const std::string& ended : reap(children)) {
       std::cerr << "gridgaze-team: " << ended << " ended unexpectedly (see its log)\n";
       ++failures;
     }
-    for (auto& received : statuses.take(64)) {
-      if (!received.valid() || gdds::validate(*received.sample)) {
-        continue;
-      }
-      const gridgaze_ServiceStatus& s = *received.sample;
-      RobotView& view = views[s.robot];
-      const std::string service(gdds::stringOf(s.service));
-      view.cycles[service] = s.cycles;
-      view.rejected = s.samples_rejected;
-      for (const auto& stat : gdds::elements(s.stats)) {
-        view.stats[service + "/" + std::string(gdds::stringOf(stat.name))] = stat.value;
-      }
-    }
-    for (auto& received : maps.take(16)) {
-      if (received.valid()) {
-        const int robot = received.sample->robot;
-        lastMaps.insert_or_assign(robot, std::move(received.sample));
-      }
-    }
+    view.takeStatuses(dds.statuses);
+    view.takeMaps(dds.maps);
     if (now >= nextReport) {
-      std::ostringstream line;
-      line << "t=" << std::fixed << std::setprecision(0)
-           << std::chrono::duration<double>(now - started).count() << "s";
-      for (auto& [robot, view] : views) {
-        if (robot == 0) {
-          line << " | world " << (view.cycles["world"] - view.lastCycles["world"]) << " Hz";
-          if (view.stats.count("world/latency_us_median") > 0) {
-            line << " latency " << view.stats["world/latency_us_median"] << " us";
-          }
-        } else {
-          line << " | robot" << robot << " map "
-               << (view.cycles["mapper"] - view.lastCycles["mapper"]) << " Hz gaze "
-               << (view.cycles["gaze"] - view.lastCycles["gaze"]) << " Hz";
-          if (view.stats.count("mapper/occupied_cells") > 0) {
-            line << " occ " << view.stats["mapper/occupied_cells"];
-          }
-        }
-        view.lastCycles = view.cycles;
-      }
-      std::cout << line.str() << std::endl;
+      std::cout << view.progressLine(std::chrono::duration<double>(now - started).count())
+                << std::endl;
       nextReport += std::chrono::seconds(1);
     }
-    waitset.wait(std::chrono::milliseconds(100));
+    dds.waitset.wait(std::chrono::milliseconds(100));
   }
-  std::cout << "gridgaze-team: stopping" << std::endl;
-  for (auto& received : maps.take(16)) {
-    if (received.valid()) {
-      const int robot = received.sample->robot;
-      lastMaps.insert_or_assign(robot, std::move(received.sample));
-    }
-  }
-  stopAll(children, std::chrono::seconds(5));
-  for (const auto& [robot, sample] : lastMaps) {
-    const fs::path png = out / ("robot" + std::to_string(robot) + "-occupancy.png");
-    if (writeMapPng(*sample, png)) {
-      std::cout << "gridgaze-team: wrote " << png.string() << "\n";
-    }
-  }
+  return failures;
+}
+
+// Names every child that exited with a failure; returns how many did.
+int reportFailedExits(const std::vector<Child>& children) {
+  int failures = 0;
   for (const Child& c : children) {
     if (c.exitStatus != 0) {
       std::cerr << "gridgaze-team: " << c.name << " exited with " << c.exitStatus << "\n";
       ++failures;
     }
   }
+  return failures;
+}
+
+int run(int argc, char** argv) {
+  const TeamPlan plan = parsePlan(argc, argv);
+  const Identities identities(plan);
+  gdds::blockStopSignals();
+  LauncherDds dds(plan.options);
+  ChildGroup group;  // declared after the DDS side: the children are stopped first
+  startTeam(plan, identities, group.list);
+  TeamView view;
+  int failures = superviseTeam(plan, dds, group.list, view);
+  std::cout << "gridgaze-team: stopping" << std::endl;
+  view.takeMaps(dds.maps);
+  stopAll(group.list, std::chrono::seconds(5));
+  view.writeMaps(plan.out);
+  failures += reportFailedExits(group.list);
   return failures == 0 ? 0 : 1;
 }
 
