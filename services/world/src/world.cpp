@@ -14,6 +14,146 @@ constexpr double kWalkingSpeed = 0.02;  // m/s
 constexpr double kWalkingTurn = 0.1;    // rad/s
 constexpr int kPlacementAttempts = 200;
 
+// Draws random places for place(): a candidate is taken when its footprint keeps
+// placement-clearance to every footprint taken before it.
+class Placer {
+ public:
+  Placer(Random rng, double clearance, const std::string& scenario)
+      : rng_(rng), clearance_(clearance), scenario_(scenario) {}
+
+  void take(const Footprint& footprint) { placed_.push_back(footprint); }
+
+  // A free centre in `region` for the footprint `footprintAt(centre)`; throws ScenarioError
+  // naming `what` when kPlacementAttempts draws found none. Does not take the footprint.
+  template <class FootprintAt>
+  Eigen::Vector2d draw(const Region& region, const std::string& what,
+                       const FootprintAt& footprintAt) {
+    for (int attempt = 0; attempt < kPlacementAttempts; ++attempt) {
+      const Eigen::Vector2d c(rng_.uniform(region.min.x(), region.max.x()),
+                              rng_.uniform(region.min.y(), region.max.y()));
+      if (isFree(footprintAt(c))) {
+        return c;
+      }
+    }
+    throw ScenarioError(scenario_, what + ".random-region",
+                        "no free place found in " + std::to_string(kPlacementAttempts) +
+                            " draws (region too small or too crowded)");
+  }
+
+ private:
+  bool isFree(const Footprint& f) const {
+    return std::all_of(placed_.begin(), placed_.end(),
+                       [&](const Footprint& other) { return separation(f, other) >= clearance_; });
+  }
+
+  Random rng_;
+  double clearance_;
+  std::string scenario_;
+  std::vector<Footprint> placed_;
+};
+
+// Where the scenario's test objects, robots and ball start.
+struct Layout {
+  std::vector<Footprint> objects;   // one per scenario object
+  std::vector<grid::Pose2> robots;  // one per scenario robot
+  Eigen::Vector2d ball = Eigen::Vector2d::Zero();
+};
+
+Footprint objectFootprint(const ObjectSpec& o, const Eigen::Vector2d& c, double heading) {
+  return o.kind == ObjectKind::Box ? Footprint::rectangle(c, o.size, heading)
+                                   : Footprint::circle(c, o.radius);
+}
+
+// A fixed position in the world frame: one given relative to a robot moves and turns with the
+// robot's pose as placed so far (a randomly placed robot is drawn later, so it is still at the
+// origin here).
+Eigen::Vector2d resolve(const Scenario& s, const Layout& layout, const Placement& placement,
+                        const Eigen::Vector2d& position, double& heading) {
+  if (placement.relativeTo.empty()) {
+    return position;
+  }
+  for (std::size_t i = 0; i < s.robots.size(); ++i) {
+    if (s.robots[i].name == placement.relativeTo) {
+      heading += layout.robots[i].theta;
+      return Eigen::Vector2d(layout.robots[i].transform() * position);
+    }
+  }
+  return position;
+}
+
+// Fixed robots first (objects may be placed relative to them), then fixed objects and the
+// ball when it is fixed. Returns which objects it placed.
+std::vector<bool> placeFixed(const Scenario& s, Placer& placer, Layout& layout) {
+  for (std::size_t i = 0; i < s.robots.size(); ++i) {
+    const RobotSpec& r = s.robots[i];
+    if (r.placement.position) {
+      layout.robots[i] = {r.placement.position->x(), r.placement.position->y(),
+                          r.placement.heading};
+      placer.take(Footprint::circle(r.placement.position.value(), r.radius));
+    }
+  }
+  std::vector<bool> placed(s.objects.size(), false);
+  for (std::size_t i = 0; i < s.objects.size(); ++i) {
+    const ObjectSpec& o = s.objects[i];
+    if (o.placement.position) {
+      double heading = o.placement.heading;
+      const Eigen::Vector2d c = resolve(s, layout, o.placement, *o.placement.position, heading);
+      layout.objects[i] = objectFootprint(o, c, heading);
+      placer.take(layout.objects[i]);
+      placed[i] = true;
+    }
+  }
+  if (s.ball.placement.position) {
+    double unused = 0.0;
+    layout.ball = resolve(s, layout, s.ball.placement, *s.ball.placement.position, unused);
+  }
+  if (!s.ball.placement.randomRegion) {
+    placer.take(Footprint::circle(layout.ball, s.parameters.ball.radius));
+  }
+  return placed;
+}
+
+// Then the random ones, in file order: objects, robots, ball (the order of the draws, so that
+// a seed gives the same world).
+void placeRandom(const Scenario& s, const std::vector<bool>& placedObjects, Placer& placer,
+                 Layout& layout) {
+  for (std::size_t i = 0; i < s.objects.size(); ++i) {
+    const ObjectSpec& o = s.objects[i];
+    if (!placedObjects[i]) {
+      const double heading = o.placement.heading;
+      const Eigen::Vector2d c =
+          placer.draw(*o.placement.randomRegion, "objects[" + std::to_string(i) + "]",
+                      [&](const Eigen::Vector2d& at) { return objectFootprint(o, at, heading); });
+      layout.objects[i] = objectFootprint(o, c, heading);
+      placer.take(layout.objects[i]);
+    }
+  }
+  for (std::size_t i = 0; i < s.robots.size(); ++i) {
+    const RobotSpec& r = s.robots[i];
+    if (!r.placement.position) {
+      const Eigen::Vector2d c =
+          placer.draw(*r.placement.randomRegion, "robots[" + std::to_string(i) + "]",
+                      [&](const Eigen::Vector2d& at) { return Footprint::circle(at, r.radius); });
+      layout.robots[i] = {c.x(), c.y(), r.placement.heading};
+      placer.take(Footprint::circle(c, r.radius));
+    }
+  }
+  if (s.ball.placement.randomRegion) {
+    layout.ball = placer.draw(
+        *s.ball.placement.randomRegion, "ball",
+        [&](const Eigen::Vector2d& at) { return Footprint::circle(at, s.parameters.ball.radius); });
+  }
+}
+
+Layout layOut(const Scenario& s, Placer& placer) {
+  Layout layout;
+  layout.objects.resize(s.objects.size());
+  layout.robots.resize(s.robots.size());
+  const std::vector<bool> placed = placeFixed(s, placer, layout);
+  placeRandom(s, placed, placer, layout);
+  return layout;
+}
+
 }  // namespace
 
 struct World::SimRobot {
@@ -63,107 +203,29 @@ World& World::operator=(World&&) noexcept = default;
 
 void World::place() {
   const WorldParameters& p = scenario_.parameters;
-  Random rng = Random::forStream(seed_, Stream::Placement);
   objects_ = fieldObjects(field_, p.fieldObjects);
-  std::vector<Footprint> placed;
+  Placer placer(Random::forStream(seed_, Stream::Placement), p.placementClearance, scenario_.name);
   for (const WorldObject& o : objects_) {
-    placed.push_back(o.footprint);
+    placer.take(o.footprint);
   }
-  const auto draw = [&](const Region& region, const std::string& what,
-                        const auto& footprintAt) -> Eigen::Vector2d {
-    for (int attempt = 0; attempt < kPlacementAttempts; ++attempt) {
-      const Eigen::Vector2d c(rng.uniform(region.min.x(), region.max.x()),
-                              rng.uniform(region.min.y(), region.max.y()));
-      const Footprint f = footprintAt(c);
-      const bool free = std::all_of(placed.begin(), placed.end(), [&](const Footprint& other) {
-        return separation(f, other) >= p.placementClearance;
-      });
-      if (free) {
-        return c;
-      }
-    }
-    throw ScenarioError(scenario_.name, what + ".random-region",
-                        "no free place found in " + std::to_string(kPlacementAttempts) +
-                            " draws (region too small or too crowded)");
-  };
-
-  // Fixed robots first: objects may be placed relative to them.
-  std::vector<grid::Pose2> robotPoses(scenario_.robots.size());
+  const Layout layout = layOut(scenario_, placer);
+  ball_.place({layout.ball, scenario_.ball.velocity});
+  addScenarioObjects(layout.objects, layout.robots);
+  const int firstRobotObject = static_cast<int>(objects_.size() - scenario_.robots.size());
+  robots_.clear();
+  robots_.reserve(scenario_.robots.size());
   for (std::size_t i = 0; i < scenario_.robots.size(); ++i) {
-    const RobotSpec& r = scenario_.robots[i];
-    if (r.placement.position) {
-      robotPoses[i] = {r.placement.position->x(), r.placement.position->y(), r.placement.heading};
-      placed.push_back(Footprint::circle(r.placement.position.value(), r.radius));
-    }
+    robots_.push_back(
+        makeRobot(i, layout.robots[i], layout.ball, firstRobotObject + static_cast<int>(i)));
   }
-  const auto resolve = [&](const Placement& placement, Eigen::Vector2d position, double& heading) {
-    if (placement.relativeTo.empty()) {
-      return position;
-    }
-    for (std::size_t i = 0; i < scenario_.robots.size(); ++i) {
-      if (scenario_.robots[i].name == placement.relativeTo) {
-        heading += robotPoses[i].theta;
-        return Eigen::Vector2d(robotPoses[i].transform() * position);
-      }
-    }
-    return position;
-  };
-  const auto objectFootprint = [](const ObjectSpec& o, const Eigen::Vector2d& c, double heading) {
-    return o.kind == ObjectKind::Box ? Footprint::rectangle(c, o.size, heading)
-                                     : Footprint::circle(c, o.radius);
-  };
-  std::vector<WorldObject> testObjects(scenario_.objects.size());
-  std::vector<bool> done(scenario_.objects.size(), false);
-  for (std::size_t i = 0; i < scenario_.objects.size(); ++i) {
-    const ObjectSpec& o = scenario_.objects[i];
-    if (o.placement.position) {
-      double heading = o.placement.heading;
-      const Eigen::Vector2d c = resolve(o.placement, *o.placement.position, heading);
-      testObjects[i].footprint = objectFootprint(o, c, heading);
-      placed.push_back(testObjects[i].footprint);
-      done[i] = true;
-    }
-  }
-  Eigen::Vector2d ballPosition = Eigen::Vector2d::Zero();
-  if (scenario_.ball.placement.position) {
-    double unused = 0.0;
-    ballPosition = resolve(scenario_.ball.placement, *scenario_.ball.placement.position, unused);
-  }
-  if (!scenario_.ball.placement.randomRegion) {
-    placed.push_back(Footprint::circle(ballPosition, p.ball.radius));
-  }
-  // Then the random ones, in file order: objects, robots, ball.
-  for (std::size_t i = 0; i < scenario_.objects.size(); ++i) {
-    const ObjectSpec& o = scenario_.objects[i];
-    if (!done[i]) {
-      const double heading = o.placement.heading;
-      const Eigen::Vector2d c =
-          draw(*o.placement.randomRegion, "objects[" + std::to_string(i) + "]",
-               [&](const Eigen::Vector2d& at) { return objectFootprint(o, at, heading); });
-      testObjects[i].footprint = objectFootprint(o, c, heading);
-      placed.push_back(testObjects[i].footprint);
-    }
-  }
-  for (std::size_t i = 0; i < scenario_.robots.size(); ++i) {
-    const RobotSpec& r = scenario_.robots[i];
-    if (!r.placement.position) {
-      const Eigen::Vector2d c =
-          draw(*r.placement.randomRegion, "robots[" + std::to_string(i) + "]",
-               [&](const Eigen::Vector2d& at) { return Footprint::circle(at, r.radius); });
-      robotPoses[i] = {c.x(), c.y(), r.placement.heading};
-      placed.push_back(Footprint::circle(c, r.radius));
-    }
-  }
-  if (scenario_.ball.placement.randomRegion) {
-    ballPosition =
-        draw(*scenario_.ball.placement.randomRegion, "ball",
-             [&](const Eigen::Vector2d& at) { return Footprint::circle(at, p.ball.radius); });
-  }
-  ball_.place({ballPosition, scenario_.ball.velocity});
+}
 
+void World::addScenarioObjects(std::span<const Footprint> objects,
+                               std::span<const grid::Pose2> robotPoses) {
   for (std::size_t i = 0; i < scenario_.objects.size(); ++i) {
     const ObjectSpec& o = scenario_.objects[i];
-    WorldObject& w = testObjects[i];
+    WorldObject w;
+    w.footprint = objects[i];
     w.name = o.name;
     w.kind = o.kind;
     w.height = o.height;
@@ -183,42 +245,40 @@ void World::place() {
   for (std::size_t i = 0; i < objects_.size(); ++i) {
     objects_[i].id = static_cast<int>(i);
   }
+}
 
-  const int firstRobotObject = static_cast<int>(objects_.size() - scenario_.robots.size());
-  robots_.clear();
-  robots_.reserve(scenario_.robots.size());
-  for (std::size_t i = 0; i < scenario_.robots.size(); ++i) {
-    const RobotSpec& r = scenario_.robots[i];
-    const std::uint64_t index = i + 1;
-    Random localizationRng = Random::forStream(seed_, Stream::Localization, index);
-    SelfLocalization localization(p.localization, r.failures, localizationRng);
-    SimRobot sim{
-        .info = {r.name, r.team, r.id, r.perceive, firstRobotObject + static_cast<int>(i), r.radius,
-                 r.height},
-        .spec = r,
-        .pose = robotPoses[i],
-        .velocity = Eigen::Vector3d::Zero(),
-        .motion = makeMotion(r.motion, field_, ballPosition),
-        .head = HeadJoints(camera_, p.head, r.head),
-        .localization = localization,
-        .failures = FailureSchedule(r.failures),
-        .events = {},
-        .ballModel = BallModelFilter(p.ballModel),
-        .motionRng = Random::forStream(seed_, Stream::Motion, index),
-        .headRng = Random::forStream(seed_, Stream::Head, index),
-        .perceptionRng = Random::forStream(seed_, Stream::Perception, index),
-        .localizationRng = localizationRng,
-        .failureRng = Random::forStream(seed_, Stream::Failures, index),
-        .fallen = false,
-        .frame = {},
-    };
-    sim.frame.state.pose = sim.pose;
-    for (Eigen::Vector2d& corner : sim.frame.camera.fieldOfView.corners) {
-      corner.setZero();
-    }
-    sim.frame.truth.pose = sim.pose;
-    robots_.push_back(std::move(sim));
+World::SimRobot World::makeRobot(std::size_t i, const grid::Pose2& pose,
+                                 const Eigen::Vector2d& ball, int object) const {
+  const WorldParameters& p = scenario_.parameters;
+  const RobotSpec& r = scenario_.robots[i];
+  const std::uint64_t index = i + 1;
+  Random localizationRng = Random::forStream(seed_, Stream::Localization, index);
+  SelfLocalization localization(p.localization, r.failures, localizationRng);
+  SimRobot sim{
+      .info = {r.name, r.team, r.id, r.perceive, object, r.radius, r.height},
+      .spec = r,
+      .pose = pose,
+      .velocity = Eigen::Vector3d::Zero(),
+      .motion = makeMotion(r.motion, field_, ball),
+      .head = HeadJoints(camera_, p.head, r.head),
+      .localization = localization,
+      .failures = FailureSchedule(r.failures),
+      .events = {},
+      .ballModel = BallModelFilter(p.ballModel),
+      .motionRng = Random::forStream(seed_, Stream::Motion, index),
+      .headRng = Random::forStream(seed_, Stream::Head, index),
+      .perceptionRng = Random::forStream(seed_, Stream::Perception, index),
+      .localizationRng = localizationRng,
+      .failureRng = Random::forStream(seed_, Stream::Failures, index),
+      .fallen = false,
+      .frame = {},
+  };
+  sim.frame.state.pose = sim.pose;
+  for (Eigen::Vector2d& corner : sim.frame.camera.fieldOfView.corners) {
+    corner.setZero();
   }
+  sim.frame.truth.pose = sim.pose;
+  return sim;
 }
 
 std::size_t World::robotCount() const {

@@ -121,7 +121,16 @@ class World {
  private:
   struct SimRobot;
 
+  // Places everything the scenario names: field objects, the test objects, robots and ball
+  // (fixed ones first, then the random draws), and makes each robot's simulation state.
   void place();
+  // The test objects and robots as WorldObjects after the field's, ids by position.
+  void addScenarioObjects(std::span<const Footprint> objects,
+                          std::span<const grid::Pose2> robotPoses);
+  // Scenario robot `index` at `pose`, its motion aiming at the initial `ball`, as WorldObject
+  // `object`; each random stream of its own.
+  SimRobot makeRobot(std::size_t index, const grid::Pose2& pose, const Eigen::Vector2d& ball,
+                     int object) const;
   void perceive(SimRobot& robot, double dt);
   void resolveCollisions();
   void refereeBall(double now);
