@@ -11,6 +11,12 @@
 namespace world {
 namespace {
 
+const double kBallRadius = BallParameters{}.radius;
+
+TEST(Ball, DefaultSizeIsTheOneBallDiameterOfTheField) {
+  EXPECT_EQ(2.0 * kBallRadius, grid::kBallDiameter);
+}
+
 TEST(Ball, RollsWithFrictionAndStopsAfterVSquaredOverTwoA) {
   Ball ball(BallParameters{}, {{0.0, 0.0}, {0.0, 0.0}}, {3.7, 2.7});
   ball.kick({1.2, 0.0});
@@ -38,14 +44,15 @@ TEST(Ball, BouncesOffAPoleAndStaysOnTheCarpet) {
   Ball ball(BallParameters{}, {{0.0, 0.0}, {2.0, 0.0}}, {3.7, 2.7});
   for (int i = 0; i < 30; ++i) {
     ball.step(1.0 / 30.0, objects);
-    EXPECT_GE((ball.state().position - Eigen::Vector2d(1.0, 0.0)).norm(), 0.09 - 1e-9);
+    EXPECT_GE((ball.state().position - Eigen::Vector2d(1.0, 0.0)).norm(),
+              0.05 + kBallRadius - 1e-9);
   }
   EXPECT_LT(ball.state().velocity.x(), 0.0);  // head-on: thrown back
   Ball wall(BallParameters{}, {{3.0, 2.0}, {3.0, 3.0}}, {3.7, 2.7});
   for (int i = 0; i < 90; ++i) {
     wall.step(1.0 / 30.0, {});
-    EXPECT_LE(std::abs(wall.state().position.x()), 3.7 - 0.04 + 1e-12);
-    EXPECT_LE(std::abs(wall.state().position.y()), 2.7 - 0.04 + 1e-12);
+    EXPECT_LE(std::abs(wall.state().position.x()), 3.7 - kBallRadius + 1e-12);
+    EXPECT_LE(std::abs(wall.state().position.y()), 2.7 - kBallRadius + 1e-12);
   }
 }
 
@@ -70,7 +77,7 @@ TEST(Ball, RefereePutsABallThatIsOutBackOntoTheField) {
   double outAt = -1.0;
   for (int i = 0; i < 30 * 6; ++i) {
     w.step();
-    if (outAt < 0.0 && w.ball().position.y() > 2.0 + 0.04) {
+    if (outAt < 0.0 && w.ball().position.y() > 2.0 + kBallRadius) {
       outAt = w.time();
     }
     if (outAt > 0.0 && w.time() < outAt + 2.0 - 1e-9) {

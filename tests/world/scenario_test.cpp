@@ -166,7 +166,8 @@ TEST(Scenario, RandomPlacementsFollowTheSeedAndKeepClear) {
   for (std::uint64_t seed = 0; seed < 50; ++seed) {
     const World w(s, seed);
     const WorldObject* obstacle = test::objectNamed(w, "obstacle");
-    const Footprint ball = Footprint::circle(w.ball().position, 0.04);
+    const Footprint ball =
+        Footprint::circle(w.ball().position, w.scenario().parameters.ball.radius);
     EXPECT_TRUE(w.field().insideField(obstacle->footprint.centre));
     for (const WorldObject& o : w.objects()) {
       EXPECT_GE(separation(ball, o.footprint), 0.3 - 1e-9);

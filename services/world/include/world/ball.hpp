@@ -5,18 +5,20 @@
 #include <Eigen/Core>
 #include <span>
 
+#include "grid/field_geometry.hpp"
 #include "world/objects.hpp"
 
 namespace world {
 
-// KidSize 2010 played an orange tennis-sized ball; table 2.1 gives no size. A ball on carpet
-// slows by about 0.6 m/s², so a 2.5 m/s kick rolls some 5 m.
+// Table 2.1 gives no ball size: the default is grid::kBallDiameter, the one statement of it that
+// the mapping and the gaze use too. A ball on carpet slows by about 0.6 m/s², so a 2.5 m/s kick
+// rolls some 5 m.
 struct BallParameters {
-  double radius = 0.04;              // m
-  double rollingDeceleration = 0.6;  // m/s²
-  double restitution = 0.5;          // bounce off objects (normal speed kept)
-  double borderRestitution = 0.3;    // bounce off the carpet's edge
-  int substeps = 4;                  // per step, so a fast ball does not pass through a post
+  double radius = 0.5 * grid::kBallDiameter;  // m
+  double rollingDeceleration = 0.6;           // m/s²
+  double restitution = 0.5;                   // bounce off objects (normal speed kept)
+  double borderRestitution = 0.3;             // bounce off the carpet's edge
+  int substeps = 4;  // per step, so a fast ball does not pass through a post
 };
 
 struct BallState {
