@@ -6,6 +6,7 @@ add_library(team
   src/quantisation.cpp
   src/grid_sampling.cpp
   src/share_codec.cpp
+  src/zstd_frame.cpp
   src/team_fusion.cpp
   src/team_coverage.cpp
   src/kalman_filter.cpp

@@ -12,9 +12,9 @@ add_library(gridgaze_dds
   src/waitset.cpp
 )
 target_include_directories(gridgaze_dds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-# zstd: only its header, for the frame magic number and the compress bound in validation.
+# team: its zstd frame checks (team/zstd_frame.hpp), which validation shares with the decoder.
 target_link_libraries(gridgaze_dds PUBLIC gridgaze::idl gridgaze::grid CycloneDDS::ddsc Threads::Threads
-                                   PRIVATE zstd::libzstd_shared)
+                                   PRIVATE gridgaze::team)
 gridgaze_warnings(gridgaze_dds)
 add_library(gridgaze::dds ALIAS gridgaze_dds)
 

@@ -1,12 +1,13 @@
 #include "team/share_codec.hpp"
 
 #include <zstd.h>
-#include <zstd_errors.h>
 
 #include <cmath>
-#include <cstring>
 #include <numeric>
 #include <stdexcept>
+#include <utility>
+
+#include "team/zstd_frame.hpp"
 
 namespace team {
 namespace {
@@ -37,36 +38,24 @@ bool finitePose(const grid::Pose2& p) {
   return p.isFinite();
 }
 
-// What the frame header (RFC 8878, 3.1.1.1) says about itself. Parsed here, before zstd sees the
-// frame, for two things zstd's stable API does not tell apart: a frame cut inside its header
-// (truncated) and a frame without a content checksum (which we refuse: without it a flipped bit
-// in a literal decodes into a wrong but valid-looking cell).
-struct FrameHeader {
-  std::size_t size = 0;  // octets including the magic number
-  bool checksum = false;
-  bool reservedBitSet = false;
-  bool dictionary = false;
-};
-
-FrameHeader parseFrameHeader(const std::uint8_t* frame) {
-  const std::uint8_t descriptor = frame[4];
-  const unsigned contentSizeFlag = descriptor >> 6U;
-  const bool singleSegment = ((descriptor >> 5U) & 1U) != 0;
-  const unsigned dictionaryFlag = descriptor & 3U;
-  static constexpr std::size_t kDictionarySize[4] = {0, 1, 2, 4};
-  static constexpr std::size_t kContentSize[4] = {0, 2, 4, 8};
-  FrameHeader header;
-  header.size = 4 + 1 + (singleSegment ? 0 : 1) + kDictionarySize[dictionaryFlag] +
-                (contentSizeFlag == 0 && singleSegment ? 1 : kContentSize[contentSizeFlag]);
-  header.checksum = ((descriptor >> 2U) & 1U) != 0;
-  header.reservedBitSet = ((descriptor >> 3U) & 1U) != 0;
-  header.dictionary = dictionaryFlag != 0;
-  return header;
-}
-
-RejectReason zstdReason(std::size_t code) {
-  return ZSTD_getErrorCode(code) == ZSTD_error_srcSize_wrong ? RejectReason::TruncatedFrame
-                                                             : RejectReason::CorruptFrame;
+RejectReason reasonOf(FrameFault fault) {
+  switch (fault) {
+    case FrameFault::None:
+      return RejectReason::None;
+    case FrameFault::Oversized:
+      return RejectReason::OversizedFrame;
+    case FrameFault::Truncated:
+      return RejectReason::TruncatedFrame;
+    case FrameFault::Corrupt:
+      return RejectReason::CorruptFrame;
+    case FrameFault::UndeclaredSize:
+      return RejectReason::UndeclaredSize;
+    case FrameFault::ContentTooLarge:
+      return RejectReason::DecompressionBomb;
+    case FrameFault::ContentTooSmall:
+      return RejectReason::SizeMismatch;
+  }
+  return RejectReason::CorruptFrame;
 }
 
 }  // namespace
@@ -273,52 +262,9 @@ DecodeResult ShareDecoder::check(const TeamShare& s, const DecodeContext& c) con
                                           ") m is off this robot's carpet");
     }
   }
-  const std::size_t length = s.payload.size();
-  if (length > ZSTD_compressBound(static_cast<std::size_t>(cells))) {
-    return result(R::OversizedFrame,
-                  std::to_string(length) + " octets for " + std::to_string(cells) + " cells");
-  }
-  if (length < 5) {
-    return result(R::TruncatedFrame, std::to_string(length) + " octets");
-  }
-  std::uint32_t magic = 0;
-  std::memcpy(&magic, s.payload.data(), sizeof magic);
-  if (magic != ZSTD_MAGICNUMBER) {
-    return result(R::CorruptFrame, "no zstd magic number");
-  }
-  const FrameHeader header = parseFrameHeader(s.payload.data());
-  if (length < header.size) {
-    return result(R::TruncatedFrame, "frame header of " + std::to_string(header.size) +
-                                         " octets in " + std::to_string(length));
-  }
-  if (header.reservedBitSet || header.dictionary) {
-    return result(R::CorruptFrame, "reserved bit or dictionary in the frame header");
-  }
-  if (!header.checksum) {
-    return result(R::CorruptFrame, "frame without content checksum");
-  }
-  const unsigned long long declared = ZSTD_getFrameContentSize(s.payload.data(), length);
-  if (declared == ZSTD_CONTENTSIZE_ERROR) {
-    return result(R::CorruptFrame, "unreadable frame header");
-  }
-  if (declared == ZSTD_CONTENTSIZE_UNKNOWN) {
-    return result(R::UndeclaredSize, "the frame does not declare its content size");
-  }
-  if (declared > cells) {
-    return result(R::DecompressionBomb, "frame declares " + std::to_string(declared) +
-                                            " octets for " + std::to_string(cells) + " cells");
-  }
-  if (declared < cells) {
-    return result(R::SizeMismatch, "frame declares " + std::to_string(declared) + " octets for " +
-                                       std::to_string(cells) + " cells");
-  }
-  const std::size_t frameSize = ZSTD_findFrameCompressedSize(s.payload.data(), length);
-  if (ZSTD_isError(frameSize) != 0U) {
-    return result(zstdReason(frameSize), ZSTD_getErrorName(frameSize));
-  }
-  if (frameSize != length) {
-    return result(R::CorruptFrame,
-                  std::to_string(length - frameSize) + " octets after the zstd frame");
+  // One octet per cell: the frame's content is the cells' codes.
+  if (FrameCheck frame = checkFrame(s.payload, static_cast<std::size_t>(cells)); !frame.ok()) {
+    return result(reasonOf(frame.fault), std::move(frame.detail));
   }
   return {};
 }
@@ -333,7 +279,8 @@ DecodeResult ShareDecoder::decode(const TeamShare& s, const DecodeContext& c) {
   const std::size_t written =
       ZSTD_decompressDCtx(context_, scratch_.data(), cells, s.payload.data(), s.payload.size());
   if (ZSTD_isError(written) != 0U) {
-    return refuse(zstdReason(written), ZSTD_getErrorName(written));
+    FrameCheck error = zstdErrorFault(written);
+    return refuse(reasonOf(error.fault), std::move(error.detail));
   }
   if (written != cells) {
     return refuse(RejectReason::CorruptFrame, std::to_string(written) + " octets decoded for " +

@@ -1,14 +1,18 @@
 // The team share's encoder and decoder (8.1): round trips within the quantisation error that
-// keep every obstacle, and every malformed, foreign or stale share refused with its reason.
+// keep every obstacle, and every malformed, foreign or stale share refused with its reason; the
+// zstd frame checks the decoder shares with the DDS validation.
 #include "team/share_codec.hpp"
 
 #include <gtest/gtest.h>
 #include <zstd.h>
 
 #include <functional>
+#include <string>
+#include <vector>
 
 #include "synthetic_world.hpp"
 #include "team/team_fusion.hpp"
+#include "team/zstd_frame.hpp"
 
 namespace team {
 namespace {
@@ -248,6 +252,42 @@ TEST_F(ShareCodecTest, RefusedSharesChangeNothingInAnyMap) {
   EXPECT_EQ(fusion.counters().rejected(), spoiledShares().size());
   EXPECT_TRUE(fusion.receive(share_, 10.2, list).ok());
   EXPECT_EQ(list.size(), 2U);  // the share and the teammate's pose
+}
+
+// The frame checks on their own (team/zstd_frame.hpp), as the DDS validation uses the envelope:
+// the length bound comes first, so an oversized frame is refused on its length alone.
+TEST(ZstdFrame, EnvelopeChecksBoundThenLengthThenMagicNumber) {
+  const std::vector<std::uint8_t> good = frame(std::vector<std::uint8_t>(100, 5));
+  EXPECT_TRUE(checkFrameEnvelope(good, 100).ok());
+  EXPECT_TRUE(checkFrame(good, 100).ok());
+
+  const std::vector<std::uint8_t> junk(ZSTD_compressBound(100) + 1, 0);
+  const FrameCheck oversized = checkFrameEnvelope(junk, 100);
+  EXPECT_EQ(oversized.fault, FrameFault::Oversized);
+  EXPECT_NE(oversized.detail.find("bound"), std::string::npos) << oversized.detail;
+
+  const std::vector<std::uint8_t> magicOnly(good.begin(), good.begin() + 4);
+  const FrameCheck short4 = checkFrameEnvelope(magicOnly, 100);
+  EXPECT_EQ(short4.fault, FrameFault::Truncated);
+  EXPECT_NE(short4.detail.find("too short"), std::string::npos) << short4.detail;
+
+  std::vector<std::uint8_t> noMagic = good;
+  noMagic[1] ^= 0xFFU;
+  const FrameCheck corrupt = checkFrameEnvelope(noMagic, 100);
+  EXPECT_EQ(corrupt.fault, FrameFault::Corrupt);
+  EXPECT_NE(corrupt.detail.find("magic"), std::string::npos) << corrupt.detail;
+}
+
+// The envelope takes a bound on the content; the full check wants the content size exactly.
+TEST(ZstdFrame, FullCheckWantsTheDeclaredContentSizeExactly) {
+  const std::vector<std::uint8_t> hundred = frame(std::vector<std::uint8_t>(100, 5));
+  EXPECT_TRUE(checkFrameEnvelope(hundred, 400).ok());
+  EXPECT_EQ(checkFrame(hundred, 101).fault, FrameFault::ContentTooSmall);
+  EXPECT_EQ(checkFrame(hundred, 99).fault, FrameFault::ContentTooLarge);
+  EXPECT_EQ(checkFrame(frame(std::vector<std::uint8_t>(100, 5), true, false), 100).fault,
+            FrameFault::UndeclaredSize);
+  EXPECT_EQ(zstdErrorFault(ZSTD_decompress(nullptr, 0, hundred.data(), 6)).fault,
+            FrameFault::Truncated);
 }
 
 TEST(RejectReason, NamesAreStableKeys) {

@@ -1,13 +1,13 @@
 #include "dds/convert.hpp"
 
-#include <zstd.h>  // ZSTD_MAGICNUMBER and ZSTD_COMPRESSBOUND only (macros)
-
 #include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstring>
 #include <initializer_list>
 #include <stdexcept>
+
+#include "team/zstd_frame.hpp"
 
 namespace gridgaze::dds {
 
@@ -140,21 +140,14 @@ Validation checkGridPayload(std::uint32_t width, std::uint32_t height, double re
     }
     return std::nullopt;
   }
-  // A zstd frame: its magic number, and no larger than zstd makes the largest raw payload
-  // (an "oversized frame" is refused before anybody allocates for it).
+  // A zstd frame, no larger than zstd makes for the raw cells (an "oversized frame" is refused
+  // before anybody allocates for it). The rest of the frame is the decoder's to check.
   const std::size_t raw =
       cells * (enumValue(encoding) == gridgaze_GRID_ENCODING_FLOAT32_ZSTD ? sizeof(float) : 1U);
-  std::uint32_t magic = 0;
-  if (length < sizeof magic) {
-    return reject(reason::kBadZstdFrame, std::string(dataName) + " is too short for zstd");
-  }
-  std::memcpy(&magic, data._buffer, sizeof magic);
-  if (magic != ZSTD_MAGICNUMBER) {
-    return reject(reason::kBadZstdFrame, std::string(dataName) + " has no zstd magic number");
-  }
-  if (length > ZSTD_COMPRESSBOUND(raw)) {
-    return reject(reason::kBadZstdFrame, std::string(dataName) + " of " + std::to_string(length) +
-                                             " octets exceeds zstd's bound for the grid");
+  const team::FrameCheck frame =
+      team::checkFrameEnvelope(std::span<const std::uint8_t>(data._buffer, length), raw);
+  if (!frame.ok()) {
+    return reject(reason::kBadZstdFrame, std::string(dataName) + ": " + frame.detail);
   }
   return std::nullopt;
 }
