@@ -47,6 +47,14 @@ Validation checkTime(double time) {
   return std::nullopt;
 }
 
+// The first checks of every robot's sample: who sent it, and when its data is from.
+Validation checkSender(std::uint16_t robot, double time, std::string_view what) {
+  if (auto bad = checkKey(robot, what)) {
+    return bad;
+  }
+  return checkTime(time);
+}
+
 Validation checkUnitInterval(double value, std::string_view name) {
   if (!std::isfinite(value)) {
     return reject(reason::kNonFinite, std::string(name) + " is " + std::to_string(value));
@@ -199,10 +207,7 @@ bool isKnownEncoding(const gridgaze_GridEncoding& encoding) {
 // ---- validation --------------------------------------------------------------------------
 
 Validation validate(const gridgaze_Percepts& s) {
-  if (auto bad = checkKey(s.robot, "percepts")) {
-    return bad;
-  }
-  if (auto bad = checkTime(s.source_time)) {
+  if (auto bad = checkSender(s.robot, s.source_time, "percepts")) {
     return bad;
   }
   const auto& h = s.head;
@@ -250,10 +255,7 @@ Validation validate(const gridgaze_Percepts& s) {
 }
 
 Validation validate(const gridgaze_RobotState& s) {
-  if (auto bad = checkKey(s.robot, "robot_state")) {
-    return bad;
-  }
-  if (auto bad = checkTime(s.source_time)) {
+  if (auto bad = checkSender(s.robot, s.source_time, "robot_state")) {
     return bad;
   }
   if (auto bad = checkPose(s.pose, "pose")) {
@@ -266,10 +268,7 @@ Validation validate(const gridgaze_RobotState& s) {
 }
 
 Validation validate(const gridgaze_BallModel& s) {
-  if (auto bad = checkKey(s.robot, "ball")) {
-    return bad;
-  }
-  if (auto bad = checkTime(s.source_time)) {
+  if (auto bad = checkSender(s.robot, s.source_time, "ball")) {
     return bad;
   }
   if (auto bad = checkVector(s.position, "position")) {
@@ -285,10 +284,7 @@ Validation validate(const gridgaze_BallModel& s) {
 }
 
 Validation validate(const gridgaze_Grid& s) {
-  if (auto bad = checkKey(s.robot, "grid")) {
-    return bad;
-  }
-  if (auto bad = checkTime(s.source_time)) {
+  if (auto bad = checkSender(s.robot, s.source_time, "grid")) {
     return bad;
   }
   switch (enumValue(s.kind)) {
@@ -319,10 +315,7 @@ Validation validate(const gridgaze_TeamShare& s) {
                                                    ", this build reads " +
                                                    std::to_string(gridgaze_TEAM_SHARE_VERSION));
   }
-  if (auto bad = checkKey(s.robot, "team_share")) {
-    return bad;
-  }
-  if (auto bad = checkTime(s.source_time)) {
+  if (auto bad = checkSender(s.robot, s.source_time, "team_share")) {
     return bad;
   }
   if (auto bad = checkPose(s.pose, "pose")) {
@@ -342,10 +335,7 @@ Validation validate(const gridgaze_TeamShare& s) {
 }
 
 Validation validate(const gridgaze_GazeCommand& s) {
-  if (auto bad = checkKey(s.robot, "gaze_command")) {
-    return bad;
-  }
-  if (auto bad = checkTime(s.source_time)) {
+  if (auto bad = checkSender(s.robot, s.source_time, "gaze_command")) {
     return bad;
   }
   switch (enumValue(s.behavior)) {

@@ -1,10 +1,30 @@
 #include "dds/participant.hpp"
 
 #include <cstring>
+#include <map>
+#include <string>
 
 #include "dds/qos.hpp"
 
 namespace gridgaze::dds {
+
+namespace {
+
+using CreateInPartition = dds_entity_t (*)(dds_entity_t, const dds_qos_t*, const dds_listener_t*);
+
+// The publisher or subscriber of `partition` in `cache`, made with `create` on first use.
+dds_entity_t inPartition(std::map<std::string, Entity>& cache, dds_entity_t participant,
+                         const std::string& partition, CreateInPartition create, const char* what) {
+  auto& entity = cache[partition];
+  if (!entity) {
+    const Qos qos = partitionQos(partition);
+    entity =
+        Entity(check(create(participant, qos.get(), nullptr), std::string(what) + " " + partition));
+  }
+  return entity.get();
+}
+
+}  // namespace
 
 Participant::Participant(const ParticipantOptions& options)
     : domain_(options.domain),
@@ -49,24 +69,14 @@ dds_entity_t Participant::topic(const std::string& name, const dds_topic_descrip
 
 dds_entity_t Participant::publisher(const std::string& partition) {
   const std::scoped_lock lock(mutex_);
-  auto& entity = publishers_[partition];
-  if (!entity) {
-    const Qos qos = partitionQos(partition);
-    entity = Entity(check(dds_create_publisher(participant_.get(), qos.get(), nullptr),
-                          "dds_create_publisher " + partition));
-  }
-  return entity.get();
+  return inPartition(publishers_, participant_.get(), partition, dds_create_publisher,
+                     "dds_create_publisher");
 }
 
 dds_entity_t Participant::subscriber(const std::string& partition) {
   const std::scoped_lock lock(mutex_);
-  auto& entity = subscribers_[partition];
-  if (!entity) {
-    const Qos qos = partitionQos(partition);
-    entity = Entity(check(dds_create_subscriber(participant_.get(), qos.get(), nullptr),
-                          "dds_create_subscriber " + partition));
-  }
-  return entity.get();
+  return inPartition(subscribers_, participant_.get(), partition, dds_create_subscriber,
+                     "dds_create_subscriber");
 }
 
 }  // namespace gridgaze::dds

@@ -11,6 +11,18 @@ bool FailureSchedule::due(const std::vector<double>& times, double before, doubl
                      [&](double t) { return t > before && t <= after; });
 }
 
+void FailureSchedule::advanceEpisode(double& endsAt, bool triggered, double after, double duration,
+                                     bool& starts, bool& ends) {
+  const bool lasting = endsAt >= 0.0;
+  if (lasting && after >= endsAt) {
+    ends = true;
+    endsAt = -1.0;
+  } else if (!lasting && triggered) {
+    starts = true;
+    endsAt = after + duration;
+  }
+}
+
 FailureEvents FailureSchedule::step(double before, double after, Random& rng) {
   FailureEvents e;
   const double dt = after - before;
@@ -20,22 +32,10 @@ FailureEvents FailureSchedule::step(double before, double after, Random& rng) {
   const bool randomFall =
       params_.fallMeanInterval > 0.0 && rng.uniform() < dt / params_.fallMeanInterval;
 
-  const bool jumping = jumpEndsAt_ >= 0.0;
-  if (jumping && after >= jumpEndsAt_) {
-    e.jumpEnds = true;
-    jumpEndsAt_ = -1.0;
-  } else if (!jumping && (randomJump || due(params_.jumpTimes, before, after))) {
-    e.jumpStarts = true;
-    jumpEndsAt_ = after + params_.jumpDuration;
-  }
-  const bool lying = standsUpAt_ >= 0.0;
-  if (lying && after >= standsUpAt_) {
-    e.standsUp = true;
-    standsUpAt_ = -1.0;
-  } else if (!lying && (randomFall || due(params_.fallTimes, before, after))) {
-    e.fallStarts = true;
-    standsUpAt_ = after + params_.fallDuration;
-  }
+  advanceEpisode(jumpEndsAt_, randomJump || due(params_.jumpTimes, before, after), after,
+                 params_.jumpDuration, e.jumpStarts, e.jumpEnds);
+  advanceEpisode(standsUpAt_, randomFall || due(params_.fallTimes, before, after), after,
+                 params_.fallDuration, e.fallStarts, e.standsUp);
   e.fallen = standsUpAt_ >= 0.0;
   e.jumpActive = jumpEndsAt_ >= 0.0;
   return e;

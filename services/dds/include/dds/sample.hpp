@@ -54,6 +54,18 @@ class Sample {
   T value_;
 };
 
+// Frees what a generated sequence owns (the buffer when _release says so) and leaves it empty.
+template <class Seq>
+void releaseSequence(Seq& seq) {
+  if (seq._release && seq._buffer != nullptr) {
+    dds_free(seq._buffer);
+  }
+  seq._buffer = nullptr;
+  seq._maximum = 0;
+  seq._length = 0;
+  seq._release = false;
+}
+
 // Replaces the contents of a generated sequence (any dds_sequence_* of trivially copyable
 // elements) with a copy of `values`, in memory from dds_alloc so that dds_sample_free and
 // Cyclone's deserialiser may free or grow it.
@@ -62,13 +74,7 @@ void assignSequence(Seq& seq, std::span<const E> values) {
   using Element = std::remove_pointer_t<decltype(seq._buffer)>;
   static_assert(std::is_trivially_copyable_v<Element>);
   static_assert(sizeof(Element) == sizeof(E) && std::is_convertible_v<E, Element>);
-  if (seq._release && seq._buffer != nullptr) {
-    dds_free(seq._buffer);
-  }
-  seq._buffer = nullptr;
-  seq._maximum = 0;
-  seq._length = 0;
-  seq._release = false;
+  releaseSequence(seq);
   if (values.empty()) {
     return;
   }
@@ -87,13 +93,7 @@ void assignSequence(Seq& seq, std::span<const E> values) {
 template <class Seq>
 auto resizeSequence(Seq& seq, std::uint32_t length) {
   using Element = std::remove_pointer_t<decltype(seq._buffer)>;
-  if (seq._release && seq._buffer != nullptr) {
-    dds_free(seq._buffer);
-  }
-  seq._buffer = nullptr;
-  seq._maximum = 0;
-  seq._length = 0;
-  seq._release = false;
+  releaseSequence(seq);
   if (length > 0) {
     void* memory = dds_alloc(sizeof(Element) * length);
     if (memory == nullptr) {

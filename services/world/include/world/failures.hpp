@@ -39,6 +39,12 @@ class FailureSchedule {
 
  private:
   static bool due(const std::vector<double>& times, double before, double after);
+  // One episode (a jump, a fall) at the end `after` of a step: one that lasts ends when its time
+  // is up (`endsAt`, -1 while none lasts); otherwise `triggered` starts one for `duration`. A
+  // trigger during an episode is dropped, and an episode that ends does not restart in the
+  // same step.
+  static void advanceEpisode(double& endsAt, bool triggered, double after, double duration,
+                             bool& starts, bool& ends);
 
   FailureParameters params_;
   double jumpEndsAt_ = -1.0;
