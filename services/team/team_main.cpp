@@ -398,6 +398,7 @@ class TeamView {
   }
 
  private:
+  // One robot's services as their latest status reports tell them.
   struct RobotView {
     std::map<std::string, std::uint64_t> cycles;  // by service
     std::map<std::string, std::uint64_t> lastCycles;

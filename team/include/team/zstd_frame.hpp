@@ -27,6 +27,7 @@ enum class FrameFault : std::uint8_t {
   ContentTooSmall,  // declares less content than expected
 };
 
+// The outcome of a check: the first fault found, or None.
 struct FrameCheck {
   FrameFault fault = FrameFault::None;
   std::string detail;  // the sizes or the field at fault, for logs; empty when fine
