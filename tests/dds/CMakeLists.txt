@@ -19,11 +19,21 @@ gridgaze_test(dds_tests
   validation_test.cpp
   inspect_test.cpp
   json_print_test.cpp
-  status_reporter_test.cpp
 )
-target_link_libraries(dds_tests PRIVATE gridgaze::dds gridgaze_dds_json gridgaze::service)
+target_link_libraries(dds_tests PRIVATE gridgaze::dds gridgaze_dds_json)
 target_compile_definitions(dds_tests PRIVATE
   GRIDGAZE_LOOPBACK_XML="${PROJECT_SOURCE_DIR}/config/cyclonedds-loopback.xml"
   GRIDGAZE_DDS_TEST_HELPER="$<TARGET_FILE:gridgaze_dds_test_helper>"
   GRIDGAZE_INSPECT="$<TARGET_FILE:gridgaze_inspect>")
 add_dependencies(dds_tests gridgaze_dds_test_helper gridgaze_inspect)
+
+# The services' status reports as a reader gets them. Apart from dds_tests: the fuzz build
+# configures tests/dds without services/common (tests/fuzz/fuzz-build.sh).
+if(TARGET gridgaze_service)
+  gridgaze_test(status_reporter_tests support.cpp status_reporter_test.cpp)
+  target_link_libraries(status_reporter_tests PRIVATE gridgaze::service)
+  target_compile_definitions(status_reporter_tests PRIVATE
+    GRIDGAZE_LOOPBACK_XML="${PROJECT_SOURCE_DIR}/config/cyclonedds-loopback.xml"
+    GRIDGAZE_DDS_TEST_HELPER="$<TARGET_FILE:gridgaze_dds_test_helper>"
+    GRIDGAZE_INSPECT="$<TARGET_FILE:gridgaze_inspect>")
+endif()
