@@ -14,9 +14,10 @@ add_library(gridgaze_dds
   src/waitset.cpp
 )
 target_include_directories(gridgaze_dds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-# zstd: only its header, for the frame magic number and the compress bound in validation.
-target_link_libraries(gridgaze_dds PUBLIC gridgaze::idl gridgaze::grid gridgaze::pipeline CycloneDDS::ddsc Threads::Threads
-                                   PRIVATE zstd::libzstd_shared)
+# pipeline: the GazeFeed it converts (and through it team/, whose zstd frame checks validation
+# shares with the share decoder, team/zstd_frame.hpp).
+target_link_libraries(gridgaze_dds PUBLIC gridgaze::idl gridgaze::grid gridgaze::pipeline CycloneDDS::ddsc
+                                          Threads::Threads)
 gridgaze_warnings(gridgaze_dds)
 add_library(gridgaze::dds ALIAS gridgaze_dds)
 

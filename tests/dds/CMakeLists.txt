@@ -1,7 +1,7 @@
 # DDS tests: the C++ layer over Cyclone, the IDL types, QoS presets, isolation, liveliness
-# across processes, waitsets, validation and gridgaze-inspect. Every test that creates a
-# participant uses config/cyclonedds-loopback.xml and its own domain id (support.hpp), so that
-# ctest -j runs them side by side.
+# across processes, waitsets, validation, gridgaze-inspect and the services' status reports.
+# Every test that creates a participant uses config/cyclonedds-loopback.xml and its own domain
+# id (support.hpp), so that ctest -j runs them side by side.
 
 # Child processes of the tests: a writer to kill, a loop to stop with SIGTERM.
 add_executable(gridgaze_dds_test_helper dds_test_helper.cpp)
@@ -27,3 +27,14 @@ target_compile_definitions(dds_tests PRIVATE
   GRIDGAZE_DDS_TEST_HELPER="$<TARGET_FILE:gridgaze_dds_test_helper>"
   GRIDGAZE_INSPECT="$<TARGET_FILE:gridgaze_inspect>")
 add_dependencies(dds_tests gridgaze_dds_test_helper gridgaze_inspect)
+
+# The services' status reports as a reader gets them. Apart from dds_tests: the fuzz build
+# configures tests/dds without services/common (tests/fuzz/fuzz-build.sh).
+if(TARGET gridgaze_service)
+  gridgaze_test(status_reporter_tests support.cpp status_reporter_test.cpp)
+  target_link_libraries(status_reporter_tests PRIVATE gridgaze::service)
+  target_compile_definitions(status_reporter_tests PRIVATE
+    GRIDGAZE_LOOPBACK_XML="${PROJECT_SOURCE_DIR}/config/cyclonedds-loopback.xml"
+    GRIDGAZE_DDS_TEST_HELPER="$<TARGET_FILE:gridgaze_dds_test_helper>"
+    GRIDGAZE_INSPECT="$<TARGET_FILE:gridgaze_inspect>")
+endif()

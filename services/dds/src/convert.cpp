@@ -1,7 +1,5 @@
 #include "dds/convert.hpp"
 
-#include <zstd.h>  // ZSTD_MAGICNUMBER and ZSTD_COMPRESSBOUND only (macros)
-
 #include <algorithm>
 #include <bit>
 #include <cmath>
@@ -10,6 +8,7 @@
 #include <stdexcept>
 
 #include "convert_detail.hpp"
+#include "team/zstd_frame.hpp"
 
 namespace gridgaze::dds {
 
@@ -58,21 +57,14 @@ Validation checkGridPayload(std::uint32_t width, std::uint32_t height, double re
     }
     return std::nullopt;
   }
-  // A zstd frame: its magic number, and no larger than zstd makes the largest raw payload
-  // (an "oversized frame" is refused before anybody allocates for it).
+  // A zstd frame, no larger than zstd makes for the raw cells (an "oversized frame" is refused
+  // before anybody allocates for it). The rest of the frame is the decoder's to check.
   const std::size_t raw =
       cells * (enumValue(encoding) == gridgaze_GRID_ENCODING_FLOAT32_ZSTD ? sizeof(float) : 1U);
-  std::uint32_t magic = 0;
-  if (length < sizeof magic) {
-    return reject(reason::kBadZstdFrame, std::string(dataName) + " is too short for zstd");
-  }
-  std::memcpy(&magic, data._buffer, sizeof magic);
-  if (magic != ZSTD_MAGICNUMBER) {
-    return reject(reason::kBadZstdFrame, std::string(dataName) + " has no zstd magic number");
-  }
-  if (length > ZSTD_COMPRESSBOUND(raw)) {
-    return reject(reason::kBadZstdFrame, std::string(dataName) + " of " + std::to_string(length) +
-                                             " octets exceeds zstd's bound for the grid");
+  const team::FrameCheck frame =
+      team::checkFrameEnvelope(std::span<const std::uint8_t>(data._buffer, length), raw);
+  if (!frame.ok()) {
+    return reject(reason::kBadZstdFrame, std::string(dataName) + ": " + frame.detail);
   }
   return std::nullopt;
 }
@@ -117,10 +109,7 @@ bool isKnownEncoding(const gridgaze_GridEncoding& encoding) {
 // ---- validation --------------------------------------------------------------------------
 
 Validation validate(const gridgaze_Percepts& s) {
-  if (auto bad = checkKey(s.robot, "percepts")) {
-    return bad;
-  }
-  if (auto bad = checkTime(s.source_time)) {
+  if (auto bad = checkSender(s.robot, s.source_time, "percepts")) {
     return bad;
   }
   if (auto bad = checkHead(s.head)) {
@@ -159,10 +148,7 @@ Validation validate(const gridgaze_Percepts& s) {
 }
 
 Validation validate(const gridgaze_RobotState& s) {
-  if (auto bad = checkKey(s.robot, "robot_state")) {
-    return bad;
-  }
-  if (auto bad = checkTime(s.source_time)) {
+  if (auto bad = checkSender(s.robot, s.source_time, "robot_state")) {
     return bad;
   }
   if (auto bad = checkPose(s.pose, "pose")) {
@@ -175,10 +161,7 @@ Validation validate(const gridgaze_RobotState& s) {
 }
 
 Validation validate(const gridgaze_BallModel& s) {
-  if (auto bad = checkKey(s.robot, "ball")) {
-    return bad;
-  }
-  if (auto bad = checkTime(s.source_time)) {
+  if (auto bad = checkSender(s.robot, s.source_time, "ball")) {
     return bad;
   }
   if (auto bad = checkVector(s.position, "position")) {
@@ -194,10 +177,7 @@ Validation validate(const gridgaze_BallModel& s) {
 }
 
 Validation validate(const gridgaze_Grid& s) {
-  if (auto bad = checkKey(s.robot, "grid")) {
-    return bad;
-  }
-  if (auto bad = checkTime(s.source_time)) {
+  if (auto bad = checkSender(s.robot, s.source_time, "grid")) {
     return bad;
   }
   switch (enumValue(s.kind)) {
@@ -228,10 +208,7 @@ Validation validate(const gridgaze_TeamShare& s) {
                                                    ", this build reads " +
                                                    std::to_string(gridgaze_TEAM_SHARE_VERSION));
   }
-  if (auto bad = checkKey(s.robot, "team_share")) {
-    return bad;
-  }
-  if (auto bad = checkTime(s.source_time)) {
+  if (auto bad = checkSender(s.robot, s.source_time, "team_share")) {
     return bad;
   }
   if (auto bad = checkPose(s.pose, "pose")) {
@@ -251,10 +228,7 @@ Validation validate(const gridgaze_TeamShare& s) {
 }
 
 Validation validate(const gridgaze_GazeCommand& s) {
-  if (auto bad = checkKey(s.robot, "gaze_command")) {
-    return bad;
-  }
-  if (auto bad = checkTime(s.source_time)) {
+  if (auto bad = checkSender(s.robot, s.source_time, "gaze_command")) {
     return bad;
   }
   switch (enumValue(s.behavior)) {
@@ -342,6 +316,18 @@ Validation validate(const gridgaze_ServiceStatus& s) {
   }
   for (const auto& r : elements(s.rejections)) {
     if (auto bad = checkName(r.reason, "rejections.reason")) {
+      return bad;
+    }
+  }
+  // Cyclone's serialiser and deserialiser enforce the IDL bound; a sample built in this process
+  // has been through neither.
+  const auto stats = elements(s.stats);
+  if (stats.size() > gridgaze_SERVICE_STATUS_MAX_STATS) {
+    return reject(reason::kTooLarge, std::to_string(stats.size()) + " stats, at most " +
+                                         std::to_string(gridgaze_SERVICE_STATUS_MAX_STATS));
+  }
+  for (const auto& v : stats) {
+    if (auto bad = checkName(v.name, "stats.name")) {
       return bad;
     }
   }

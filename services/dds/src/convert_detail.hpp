@@ -46,6 +46,14 @@ inline Validation checkTime(double time) {
   return std::nullopt;
 }
 
+// The first checks of every robot's sample: who sent it, and when its data is from.
+inline Validation checkSender(std::uint16_t robot, double time, std::string_view what) {
+  if (auto bad = checkKey(robot, what)) {
+    return bad;
+  }
+  return checkTime(time);
+}
+
 inline Validation checkUnitInterval(double value, std::string_view name) {
   if (!std::isfinite(value)) {
     return reject(reason::kNonFinite, std::string(name) + " is " + std::to_string(value));

@@ -139,10 +139,7 @@ Sample<gridgaze_GazeFeed> toDds(const pipeline::GazeFeed& feed, RobotId who,
 }
 
 Validation validate(const gridgaze_GazeFeed& s) {
-  if (auto bad = checkKey(s.robot, "gaze_feed")) {
-    return bad;
-  }
-  if (auto bad = checkTime(s.source_time)) {
+  if (auto bad = checkSender(s.robot, s.source_time, "gaze_feed")) {
     return bad;
   }
   if (s.robot_state.team != s.team || s.robot_state.robot != s.robot || s.ball.team != s.team ||
