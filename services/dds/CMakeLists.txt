@@ -4,6 +4,7 @@ add_library(gridgaze_dds
   src/convert.cpp
   src/gaze_command.cpp
   src/gaze_feed.cpp
+  src/grid_codec.cpp
   src/error.cpp
   src/matched.cpp
   src/participant.cpp

@@ -39,22 +39,22 @@ class GazeEdge {
         host_.status().rejected("bad_kind", "gridgaze/obstacle_map carries another kind of map");
         return;
       }
-      const grid::GridMapBase geometry = gdds::gridGeometry(*sample);
-      if (!map_ || !map_->sameGeometry(geometry)) {
-        map_.emplace(geometry);
+      if (const gdds::Validation bad = gdds::gridValues(*sample, values_)) {
+        host_.status().rejected(std::string(bad->reason), "obstacle_map: " + bad->detail);
+        return;
       }
-      const std::vector<float> values = gdds::gridValues(*sample);
-      auto cells = map_->cells();
-      for (std::size_t i = 0; i < cells.size(); ++i) {
-        cells[i].setValue(values[i]);
-      }
+      geometry_ = gdds::gridGeometry(*sample);
       mapTime_ = sample->source_time;
     });
     decideWhenPaired();
   }
   void takeFeeds() {
     service::takeValidated(feeds_, host_.status(), [this](const auto& sample) {
-      gdds::fromDds(*sample, feed_);
+      if (const gdds::Validation bad = gdds::fromDds(*sample, feed_)) {
+        host_.status().rejected(std::string(bad->reason), "gaze_feed: " + bad->detail);
+        feedTime_.reset();
+        return;
+      }
       feedTime_ = feed_.time;
     });
     decideWhenPaired();
@@ -65,7 +65,7 @@ class GazeEdge {
       return;
     }
     const auto started = std::chrono::steady_clock::now();
-    const pipeline::GazeOutputs out = stage_.step({&*map_, &feed_});
+    const pipeline::GazeOutputs out = stage_.step({*geometry_, values_, &feed_});
     mapTime_.reset();
     feedTime_.reset();
     host_.report(out.rejections);
@@ -90,7 +90,8 @@ class GazeEdge {
       gdds::makeReader<gdds::TopicId::GazeFeed>(host_.participant());
   gdds::Writer<gridgaze_GazeCommand> commands_ =
       gdds::makeWriter<gdds::TopicId::GazeCommand>(host_.participant());
-  std::optional<grid::ObstacleGridMap> map_;
+  std::optional<grid::GridMapBase> geometry_;
+  std::vector<float> values_;
   pipeline::GazeFeed feed_;
   std::optional<double> mapTime_;
   std::optional<double> feedTime_;

@@ -11,10 +11,13 @@
 //                                      occupancy-rate
 //               gridgaze/status        once a second (service "mapper")
 // Flags: --occupancy-rate HZ, --team-config PATH (default config/team.yaml), --no-team (a robot
-// on its own), --map-encoding uint8|float32 (obstacle map and team coverage to the gaze: uint8,
-// a quarter of the octets, or float32, exactly the stage's values).
+// on its own), --map-encoding uint8-zstd|uint8|float32-zstd|float32 (obstacle map and team
+// coverage to the gaze: uint8 is a quarter of the octets with an error <= 1/510, float32 the
+// stage's values exactly; zstd-compressed, a frame's two samples cross a lossy link in a few
+// fragments instead of two dozen).
 #include <chrono>
 #include <iostream>
+#include <map>
 
 #include "dds/convert.hpp"
 #include "dds/gaze_feed.hpp"
@@ -85,25 +88,20 @@ class MapperEdge {
       shareWriter_.write(*service::toDds(*out.share));
     }
     feedWriter_.write(*gdds::toDds(*out.gaze, host_.id(), encoding_));
-    write(obstacleMapWriter_, gridgaze_GRID_OBSTACLE, *out.obstacleMap, robot.time, encoding_);
+    obstacleMapWriter_.write(*gdds::toDds(gridgaze_GRID_OBSTACLE, *out.obstacleMap,
+                                          out.obstacleValues, robot.time, host_.id(), encoding_));
     if (out.occupancyMap != nullptr) {
-      write(occupancyMapWriter_, gridgaze_GRID_OCCUPANCY, *out.occupancyMap, robot.time,
-            gridgaze_GRID_ENCODING_FLOAT32);
+      const auto cells = out.occupancyMap->cells();
+      values_.resize(cells.size());
+      for (std::size_t i = 0; i < cells.size(); ++i) {
+        values_[i] = cells[i].getValue();
+      }
+      occupancyMapWriter_.write(*gdds::toDds(gridgaze_GRID_OCCUPANCY, *out.occupancyMap, values_,
+                                             robot.time, host_.id()));
       rosMapWriter_.write(*gdds::toRosMap(*out.occupancyMap, values_, robot.time));
     }
     host_.status().cycle(
         std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
-  }
-
-  template <class Map>
-  void write(gdds::Writer<gridgaze_Grid>& writer, gridgaze_GridKind kind, const Map& map,
-             double time, gridgaze_GridEncoding encoding) {
-    values_.resize(map.cellCount());
-    const auto cells = map.cells();
-    for (std::size_t i = 0; i < values_.size(); ++i) {
-      values_[i] = cells[i].getValue();
-    }
-    writer.write(*gdds::toDds(kind, map, values_, time, host_.id(), encoding));
   }
 
   service::ServiceHost& host_;
@@ -142,7 +140,8 @@ int run(int argc, char** argv) {
        {"team-config", true, "team sharing parameters (default config/team.yaml)"},
        {"no-team", false, "do not share maps with teammates nor fuse theirs"},
        {"map-encoding", true,
-        "obstacle map and team coverage to the gaze: uint8 (default) or float32"}});
+        "obstacle map and team coverage to the gaze: uint8-zstd (default), uint8, float32-zstd, "
+        "float32"}});
   const bool team = !options.has("no-team");
   pipeline::MappingStageParameters parameters = pipeline::loadMappingStageParameters(
       options.config.empty() ? "" : service::configPath(options.config),
@@ -152,17 +151,20 @@ int run(int argc, char** argv) {
   if (!(parameters.occupancyRate > 0.0) || parameters.occupancyRate > 30.0) {
     throw service::UsageError("--occupancy-rate must be in (0, 30] Hz");
   }
-  const std::string encoding = options.value("map-encoding").value_or("uint8");
-  if (encoding != "uint8" && encoding != "float32") {
-    throw service::UsageError("--map-encoding must be uint8 or float32");
+  const std::map<std::string, gridgaze_GridEncoding> encodings{
+      {"uint8-zstd", gridgaze_GRID_ENCODING_UINT8_ZSTD},
+      {"uint8", gridgaze_GRID_ENCODING_UINT8},
+      {"float32-zstd", gridgaze_GRID_ENCODING_FLOAT32_ZSTD},
+      {"float32", gridgaze_GRID_ENCODING_FLOAT32}};
+  const auto encoding = encodings.find(options.value("map-encoding").value_or("uint8-zstd"));
+  if (encoding == encodings.end()) {
+    throw service::UsageError("--map-encoding must be uint8-zstd, uint8, float32-zstd or float32");
   }
   pipeline::MappingStage stage(parameters, {options.team, options.robot});
   service::ServiceHost host(options, "mapper", {options.team, options.robot});
   host.serveParameters(stage.parameterTables());
   host.beforeStatus([&] { host.report(stage.statistics()); });
-  MapperEdge edge(
-      host, stage,
-      encoding == "uint8" ? gridgaze_GRID_ENCODING_UINT8 : gridgaze_GRID_ENCODING_FLOAT32);
+  MapperEdge edge(host, stage, encoding->second);
   std::cerr << "gridgaze-mapper: robot " << options.robot << " of team " << options.team
             << " running\n";
   host.run();

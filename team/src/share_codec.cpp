@@ -1,7 +1,5 @@
 #include "team/share_codec.hpp"
 
-#include <zstd.h>
-
 #include <cmath>
 #include <numeric>
 #include <stdexcept>
@@ -113,28 +111,7 @@ std::uint64_t RejectCounters::rejected() const {
 // --- Encoder --------------------------------------------------------------------------------
 
 ShareEncoder::ShareEncoder(ShareEncoding encoding, int zstdLevel)
-    : quantiser_(encoding), level_(zstdLevel), context_(ZSTD_createCCtx()) {
-  if (context_ == nullptr) {
-    throw std::runtime_error("ShareEncoder: cannot create a zstd context");
-  }
-  // ZSTD_compressCCtx would ignore these (it mirrors ZSTD_compress), hence ZSTD_compress2 with
-  // sticky parameters: the checksum lets the receiver refuse corrupt frames, the content size
-  // lets it refuse oversized ones before decompressing, no dictionary id saves octets.
-  const std::size_t errors[] = {ZSTD_CCtx_setParameter(context_, ZSTD_c_compressionLevel, level_),
-                                ZSTD_CCtx_setParameter(context_, ZSTD_c_checksumFlag, 1),
-                                ZSTD_CCtx_setParameter(context_, ZSTD_c_contentSizeFlag, 1),
-                                ZSTD_CCtx_setParameter(context_, ZSTD_c_dictIDFlag, 0)};
-  for (const std::size_t e : errors) {
-    if (ZSTD_isError(e) != 0U) {
-      ZSTD_freeCCtx(context_);
-      throw std::invalid_argument(std::string("ShareEncoder: zstd: ") + ZSTD_getErrorName(e));
-    }
-  }
-}
-
-ShareEncoder::~ShareEncoder() {
-  ZSTD_freeCCtx(context_);
-}
+    : quantiser_(encoding), zstd_(zstdLevel) {}
 
 TeamShare ShareEncoder::encodeGrid(const ValueGrid& grid, const ShareSender& sender) {
   const auto cells = grid.cells();
@@ -155,13 +132,7 @@ TeamShare ShareEncoder::encodeGrid(const ValueGrid& grid, const ShareSender& sen
   share.resolution = grid.resolution();
   share.origin = grid::Pose2::fromTransform(grid.worldTmap());
   share.encoding = static_cast<std::uint32_t>(quantiser_.encoding());
-  share.payload.resize(ZSTD_compressBound(codes_.size()));
-  const std::size_t written = ZSTD_compress2(context_, share.payload.data(), share.payload.size(),
-                                             codes_.data(), codes_.size());
-  if (ZSTD_isError(written) != 0U) {
-    throw std::runtime_error(std::string("ShareEncoder: zstd: ") + ZSTD_getErrorName(written));
-  }
-  share.payload.resize(written);
+  zstd_.compress(codes_, share.payload);
   return share;
 }
 
@@ -169,18 +140,7 @@ TeamShare ShareEncoder::encodeGrid(const ValueGrid& grid, const ShareSender& sen
 
 ShareDecoder::ShareDecoder() : ShareDecoder(Limits{}) {}
 
-ShareDecoder::ShareDecoder(const Limits& limits) : limits_(limits), context_(ZSTD_createDCtx()) {
-  if (context_ == nullptr) {
-    throw std::runtime_error("ShareDecoder: cannot create a zstd context");
-  }
-  // Single-shot decompression writes into our buffer and needs no window of its own; the limit
-  // also stops any streaming use from allocating for a frame that claims a huge window.
-  ZSTD_DCtx_setParameter(context_, ZSTD_d_windowLogMax, 20);
-}
-
-ShareDecoder::~ShareDecoder() {
-  ZSTD_freeDCtx(context_);
-}
+ShareDecoder::ShareDecoder(const Limits& limits) : limits_(limits) {}
 
 DecodeResult ShareDecoder::refuse(RejectReason reason, std::string detail) {
   counters_.count(reason);
@@ -275,16 +235,8 @@ DecodeResult ShareDecoder::decode(const TeamShare& s, const DecodeContext& c) {
     return checked;
   }
   const std::size_t cells = std::size_t{s.width} * s.height;
-  scratch_.resize(cells);
-  const std::size_t written =
-      ZSTD_decompressDCtx(context_, scratch_.data(), cells, s.payload.data(), s.payload.size());
-  if (ZSTD_isError(written) != 0U) {
-    FrameCheck error = zstdErrorFault(written);
-    return refuse(reasonOf(error.fault), std::move(error.detail));
-  }
-  if (written != cells) {
-    return refuse(RejectReason::CorruptFrame, std::to_string(written) + " octets decoded for " +
-                                                  std::to_string(cells) + " cells");
+  if (FrameCheck frame = zstd_.decompress(s.payload, cells, scratch_); !frame.ok()) {
+    return refuse(reasonOf(frame.fault), std::move(frame.detail));
   }
   const Quantiser quantiser(static_cast<ShareEncoding>(s.encoding));
   for (std::size_t i = 0; i < cells; ++i) {

@@ -4,6 +4,7 @@
 #include <zstd_errors.h>
 
 #include <cstring>
+#include <stdexcept>
 
 namespace team {
 namespace {
@@ -120,6 +121,70 @@ FrameCheck zstdErrorFault(std::size_t code) {
   return fault(ZSTD_getErrorCode(code) == ZSTD_error_srcSize_wrong ? FrameFault::Truncated
                                                                    : FrameFault::Corrupt,
                ZSTD_getErrorName(code));
+}
+
+ZstdCompressor::ZstdCompressor(int level) : level_(level), context_(ZSTD_createCCtx()) {
+  if (context_ == nullptr) {
+    throw std::runtime_error("zstd: cannot create a compression context");
+  }
+  // ZSTD_compressCCtx would ignore these (it mirrors ZSTD_compress), hence ZSTD_compress2 with
+  // sticky parameters.
+  const std::size_t errors[] = {ZSTD_CCtx_setParameter(context_, ZSTD_c_compressionLevel, level_),
+                                ZSTD_CCtx_setParameter(context_, ZSTD_c_checksumFlag, 1),
+                                ZSTD_CCtx_setParameter(context_, ZSTD_c_contentSizeFlag, 1),
+                                ZSTD_CCtx_setParameter(context_, ZSTD_c_dictIDFlag, 0)};
+  for (const std::size_t e : errors) {
+    if (ZSTD_isError(e) != 0U) {
+      ZSTD_freeCCtx(context_);
+      throw std::invalid_argument(std::string("zstd: ") + ZSTD_getErrorName(e));
+    }
+  }
+}
+
+ZstdCompressor::~ZstdCompressor() {
+  ZSTD_freeCCtx(context_);
+}
+
+void ZstdCompressor::compress(std::span<const std::uint8_t> content,
+                              std::vector<std::uint8_t>& frame) {
+  frame.resize(ZSTD_compressBound(content.size()));
+  const std::size_t written =
+      ZSTD_compress2(context_, frame.data(), frame.size(), content.data(), content.size());
+  if (ZSTD_isError(written) != 0U) {
+    throw std::runtime_error(std::string("zstd: ") + ZSTD_getErrorName(written));
+  }
+  frame.resize(written);
+}
+
+ZstdDecompressor::ZstdDecompressor() : context_(ZSTD_createDCtx()) {
+  if (context_ == nullptr) {
+    throw std::runtime_error("zstd: cannot create a decompression context");
+  }
+  // Single-shot decompression writes into our buffer and needs no window of its own; the limit
+  // also stops any streaming use from allocating for a frame that claims a huge window.
+  ZSTD_DCtx_setParameter(context_, ZSTD_d_windowLogMax, 20);
+}
+
+ZstdDecompressor::~ZstdDecompressor() {
+  ZSTD_freeDCtx(context_);
+}
+
+FrameCheck ZstdDecompressor::decompress(std::span<const std::uint8_t> frame, std::size_t size,
+                                        std::vector<std::uint8_t>& content) {
+  if (FrameCheck checked = checkFrame(frame, size); !checked.ok()) {
+    return checked;
+  }
+  content.resize(size);
+  const std::size_t written =
+      ZSTD_decompressDCtx(context_, content.data(), size, frame.data(), frame.size());
+  if (ZSTD_isError(written) != 0U) {
+    return zstdErrorFault(written);
+  }
+  if (written != size) {
+    return fault(FrameFault::Corrupt, std::to_string(written) + " octets decoded, " +
+                                          std::to_string(size) + " declared");
+  }
+  return {};
 }
 
 }  // namespace team

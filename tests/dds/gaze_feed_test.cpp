@@ -5,7 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 namespace gridgaze::dds {
@@ -53,7 +55,7 @@ TEST(GazeFeedSample, RoundTripsExactlyWithFloatCoverage) {
   const auto sample = toDds(in, kWho, gridgaze_GRID_ENCODING_FLOAT32);
   ASSERT_FALSE(validate(*sample));
   pipeline::GazeFeed out;
-  fromDds(*sample, out);
+  ASSERT_FALSE(fromDds(*sample, out));
   EXPECT_EQ(out.time, in.time);
   EXPECT_EQ(out.robot.pose.theta, in.robot.pose.theta);
   EXPECT_EQ(out.robot.localizationReliability, in.robot.localizationReliability);
@@ -73,13 +75,32 @@ TEST(GazeFeedSample, Uint8CoverageIsWithinHalfAStep) {
   const pipeline::GazeFeed in = feed();
   const auto sample = toDds(in, kWho, gridgaze_GRID_ENCODING_UINT8);
   EXPECT_EQ(sample->team_coverage._length, 4U);
+  EXPECT_EQ(sample->coverage_cells, 4U);
   pipeline::GazeFeed out;
-  fromDds(*sample, out);
+  ASSERT_FALSE(fromDds(*sample, out));
   ASSERT_EQ(out.teamCoverage.size(), 4U);
   for (std::size_t i = 0; i < 4; ++i) {
     EXPECT_NEAR(out.teamCoverage[i], in.teamCoverage[i], 0.5F / 255.0F + 1e-7F);
   }
   EXPECT_EQ(out.teamCoverage[0], 1.0F);  // 255 / 255: a cell nobody covers stays exactly 1
+}
+
+TEST(GazeFeedSample, CompressedCoverageIsExactAndSmallerAndACorruptFrameIsRefused) {
+  pipeline::GazeFeed in = feed();
+  in.teamCoverage.assign(148 * 108, 1.0F);  // a carpet nobody covers but a corner
+  std::fill_n(in.teamCoverage.begin(), 200, 0.5F);
+  auto sample = toDds(in, kWho, gridgaze_GRID_ENCODING_FLOAT32_ZSTD);
+  ASSERT_FALSE(validate(*sample));
+  EXPECT_LT(sample->team_coverage._length, 1000U);  // 63 936 octets raw
+  pipeline::GazeFeed out;
+  ASSERT_FALSE(fromDds(*sample, out));
+  EXPECT_EQ(out.teamCoverage, in.teamCoverage);
+  sample->team_coverage._buffer[sample->team_coverage._length - 1] ^= 0xFF;  // the checksum
+  ASSERT_FALSE(validate(*sample));  // the envelope is fine
+  const Validation bad = fromDds(*sample, out);
+  ASSERT_TRUE(bad.has_value());
+  EXPECT_EQ(bad->reason, reason::kBadZstdFrame);
+  EXPECT_TRUE(out.teamCoverage.empty());  // nothing of it is kept
 }
 
 TEST(GazeFeedSample, MalformedSamplesAreRefusedWithTheirReason) {
@@ -118,14 +139,20 @@ TEST(GazeFeedSample, MalformedSamplesAreRefusedWithTheirReason) {
   sample = toDds(feed(), kWho, gridgaze_GRID_ENCODING_FLOAT32);
   const float bad = 1.5F;
   std::memcpy(sample->team_coverage._buffer + 4, &bad, sizeof bad);
-  expectRejected(validate(*sample), reason::kOutOfRange, "team_coverage cell 1");
+  ASSERT_FALSE(validate(*sample));  // the values are checked as they are read
+  pipeline::GazeFeed out;
+  expectRejected(fromDds(*sample, out), reason::kOutOfRange, "cell 1");
 
   sample = toDds(feed(), kWho, gridgaze_GRID_ENCODING_FLOAT32);
-  sample->team_coverage._length = 7;  // not a whole number of floats
+  sample->team_coverage._length = 7;  // not the coverage's cells
   expectRejected(validate(*sample), reason::kDataSizeMismatch, "team_coverage");
 
   sample = toDds(feed(), kWho, gridgaze_GRID_ENCODING_FLOAT32);
-  sample->coverage_encoding = gridgaze_GRID_ENCODING_UINT8_ZSTD;
+  sample->coverage_cells = 0;  // octets without cells
+  expectRejected(validate(*sample), reason::kDataSizeMismatch, "0 cells");
+
+  sample = toDds(feed(), kWho, gridgaze_GRID_ENCODING_UINT8);
+  sample->coverage_encoding = gridgaze_GRID_ENCODING_LEVELS11_ZSTD;
   expectRejected(validate(*sample), reason::kUnsupportedEncoding, "team_coverage");
 
   sample = toDds(feed(), kWho, gridgaze_GRID_ENCODING_FLOAT32);

@@ -135,13 +135,31 @@ TEST(Conversion, Uint8GridsRoundTheValuesTo255Levels) {
   }
 }
 
-TEST(Validation, CompressedGridSamplesAreRefusedTeamSharesAccepted) {
-  // A Grid's reader decodes raw cells only (gridValues); a zstd Grid must stop at validation.
-  auto g = grid2x2();
-  g->encoding = gridgaze_GRID_ENCODING_FLOAT32_ZSTD;
-  const std::vector<std::uint8_t> frame{0x28, 0xB5, 0x2F, 0xFD, 0, 0, 0, 0};
-  assignSequence(g->data, std::span<const std::uint8_t>(frame));
-  expectRejected(validate(*g), reason::kUnsupportedEncoding, "compressed");
+TEST(Validation, CompressedGridSamplesAreReadTheShareLevelsAreNot) {
+  // A robot's grids travel zstd-compressed (grid_codec.hpp): validation checks the envelope, and
+  // reading the values checks the whole frame.
+  const grid::GridMapBase geometry = grid::GridMapBase::covering({0, 0}, {1, 1}, 0.5);
+  const std::vector<float> cells{0.1F, 0.2F, 0.3F, 0.4F};
+  auto g = toDds(gridgaze_GRID_OBSTACLE, geometry, cells, 1.0, kWho,
+                 gridgaze_GRID_ENCODING_FLOAT32_ZSTD);
+  EXPECT_FALSE(validate(*g));
+  std::vector<float> values;
+  EXPECT_FALSE(gridValues(*g, values));
+  EXPECT_EQ(values, cells);
+  // A frame cut short passes the envelope but not the reading.
+  g->data._length -= 3;
+  EXPECT_FALSE(validate(*g));
+  const Validation cut = gridValues(*g, values);
+  ASSERT_TRUE(cut.has_value());
+  EXPECT_EQ(cut->reason, reason::kBadZstdFrame);
+  // No zstd frame at all stops at validation.
+  const std::vector<std::uint8_t> notZstd{1, 2, 3, 4, 5, 6, 7, 8};
+  assignSequence(g->data, std::span<const std::uint8_t>(notZstd));
+  expectRejected(validate(*g), reason::kBadZstdFrame, "magic");
+  // The team share's eleven levels are no grid topic's.
+  g = toDds(gridgaze_GRID_OBSTACLE, geometry, cells, 1.0, kWho, gridgaze_GRID_ENCODING_UINT8_ZSTD);
+  g->encoding = gridgaze_GRID_ENCODING_LEVELS11_ZSTD;
+  expectRejected(validate(*g), reason::kUnsupportedEncoding, "team share");
   // The team share's default encoding (eleven levels) is known to the DDS layer.
   auto s = share();
   s->encoding = gridgaze_GRID_ENCODING_LEVELS11_ZSTD;

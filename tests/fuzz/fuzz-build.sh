@@ -37,10 +37,11 @@ mkdir -p "$build"
 # The normal and the sanitizer build may both run the short test at the same time.
 exec 9>"$build/.lock"
 flock 9
-# services/dds holds the sample validation under test (tests/dds comes along, unbuilt).
+# services/dds holds the sample validation under test, services/pipeline the GazeFeed it converts
+# (tests/dds and tests/pipeline come along, unbuilt).
 skip="$(for d in "$top"/services/*/ "$top"/tests/*/; do
           n="$(basename "$d")"
-          [ "$n" != fuzz ] && [ "$n" != dds ] && echo "$n"
+          [ "$n" != fuzz ] && [ "$n" != dds ] && [ "$n" != pipeline ] && echo "$n"
         done | sort -u | paste -sd';')"
 # -O1 with line tables: what libFuzzer's documentation recommends, and it compiles about twice
 # as fast as -O2 -g; assertions stay on.

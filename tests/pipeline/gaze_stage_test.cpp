@@ -36,13 +36,22 @@ MapObjectState opponentAt(const Eigen::Vector2d& p, double confidence) {
   return o;
 }
 
+// The stage's input for a map of `geometry` whose cells are all unknown, or `values`.
+struct MapInput {
+  explicit MapInput(const grid::GridMapBase& g) : geometry(g), values(g.cellCount(), 0.5F) {}
+  GazeInputs with(const GazeFeed& feed) const { return {geometry, values, &feed}; }
+  grid::GridMapBase geometry;
+  std::vector<float> values;
+};
+const grid::GridMapBase kCarpet = grid::FieldGeometry().carpetGrid(0.05);
+
 float entropyAt(const GazeStage& stage, const Eigen::Vector2d& p) {
   const gaze::EntropyGridMap& map = stage.control()->entropyMap();
   return map.cell(map.worldToCell(p)).getValue();
 }
 
 TEST(GazeStage, OpponentsOfTheFeedCarryTheirEntropyWithPriorityOpponents) {
-  const grid::ObstacleGridMap map(grid::FieldGeometry().carpetGrid(0.05));
+  const MapInput map(kCarpet);
   GazeFeed feed = feedAt(1.0);
   feed.objects.push_back(opponentAt(kOpponent, 0.0));
   GazeStageParameters ignoring;
@@ -51,8 +60,8 @@ TEST(GazeStage, OpponentsOfTheFeedCarryTheirEntropyWithPriorityOpponents) {
   watching.gaze.priorityOpponents = 1.0;
   GazeStage a(ignoring, {1, 1});
   GazeStage b(watching, {1, 1});
-  ASSERT_NE(a.step({&map, &feed}).decision, nullptr);
-  ASSERT_NE(b.step({&map, &feed}).decision, nullptr);
+  ASSERT_NE(a.step(map.with(feed)).decision, nullptr);
+  ASSERT_NE(b.step(map.with(feed)).decision, nullptr);
   ASSERT_EQ(b.dynamicObjects().size(), 1U);
   EXPECT_EQ(b.dynamicObjects().objects().begin()->second.kind, grid::MapObjectKind::Opponent);
   // An unknown cell holds 1 bit (2.20); an opponent of confidence 0 adds (1 − 0) bit at its mean
@@ -62,59 +71,70 @@ TEST(GazeStage, OpponentsOfTheFeedCarryTheirEntropyWithPriorityOpponents) {
 }
 
 TEST(GazeStage, ATeamCoverageOfAnotherSizeIsRefused) {
-  const grid::ObstacleGridMap map(grid::FieldGeometry().carpetGrid(0.05));
+  const MapInput map(kCarpet);
   GazeFeed feed = feedAt(1.0);
   feed.teamCoverage.assign(10, 1.0F);
   GazeStage stage(GazeStageParameters{}, {1, 1});
-  const GazeOutputs out = stage.step({&map, &feed});
+  const GazeOutputs out = stage.step(map.with(feed));
   EXPECT_EQ(out.decision, nullptr);
   ASSERT_EQ(out.rejections.size(), 1U);
   EXPECT_EQ(out.rejections[0].reason, "bad_team_coverage");
 }
 
 TEST(GazeStage, TheCoverageLowersTheEntropyOfTheCellsItCovers) {
-  const grid::ObstacleGridMap map(grid::FieldGeometry().carpetGrid(0.05));
+  const MapInput map(kCarpet);
   GazeFeed feed = feedAt(1.0);
-  feed.teamCoverage.assign(map.cellCount(), 1.0F);
-  const grid::CellIndex covered = map.worldToCell({0.525, -1.175});
-  feed.teamCoverage[map.linearIndex(covered.x(), covered.y())] = 0.25F;
+  feed.teamCoverage.assign(kCarpet.cellCount(), 1.0F);
+  const grid::CellIndex covered = kCarpet.worldToCell({0.525, -1.175});
+  feed.teamCoverage[kCarpet.linearIndex(covered.x(), covered.y())] = 0.25F;
   GazeStage stage(GazeStageParameters{}, {1, 1});
-  stage.step({&map, &feed});
+  stage.step(map.with(feed));
   EXPECT_NEAR(entropyAt(stage, {0.525, -1.175}), 0.25F, 1e-3F);  // 1 bit × 0.25
 }
 
 TEST(GazeStage, TheControlFollowsTheGeometryOfTheMapItIsGiven) {
   GazeStage stage(GazeStageParameters{}, {1, 1});
   stage.request(gaze::HeadBehavior::LookAround);
-  const grid::ObstacleGridMap fine(grid::FieldGeometry().carpetGrid(0.05));
-  const grid::ObstacleGridMap coarse(grid::FieldGeometry().carpetGrid(0.1));
+  const MapInput fine(kCarpet);
+  const MapInput coarse(grid::FieldGeometry().carpetGrid(0.1));
   GazeFeed feed = feedAt(1.0);
-  stage.step({&fine, &feed});
-  EXPECT_TRUE(stage.control()->entropyMap().sameGeometry(fine));
+  stage.step(fine.with(feed));
+  EXPECT_TRUE(stage.control()->entropyMap().sameGeometry(fine.geometry));
   feed = feedAt(1.0 + 1.0 / 30.0);
-  const GazeOutputs out = stage.step({&coarse, &feed});
-  EXPECT_TRUE(stage.control()->entropyMap().sameGeometry(coarse));
+  const GazeOutputs out = stage.step(coarse.with(feed));
+  EXPECT_TRUE(stage.control()->entropyMap().sameGeometry(coarse.geometry));
   EXPECT_EQ(out.decision->behavior, gaze::HeadBehavior::LookAround);  // the request survives
 }
 
 TEST(GazeStage, ATimeBaseThatWentBackRestartsTheControl) {
-  const grid::ObstacleGridMap map(grid::FieldGeometry().carpetGrid(0.05));
+  const MapInput map(kCarpet);
   GazeStage stage(GazeStageParameters{}, {1, 1});
   for (int i = 0; i < 10; ++i) {
     GazeFeed feed = feedAt(100.0 + i / 30.0);
-    EXPECT_FALSE(stage.step({&map, &feed}).clockRestarted);
+    EXPECT_FALSE(stage.step(map.with(feed)).clockRestarted);
   }
   GazeFeed feed = feedAt(0.5);
-  EXPECT_TRUE(stage.step({&map, &feed}).clockRestarted);
+  EXPECT_TRUE(stage.step(map.with(feed)).clockRestarted);
   EXPECT_EQ(stage.statistics()[1].name, "clock_restarts");
   EXPECT_EQ(stage.statistics()[1].value, 1U);
 }
 
+TEST(GazeStage, ObstacleValuesThatDoNotFitTheirGeometryAreRefused) {
+  MapInput map(kCarpet);
+  map.values.pop_back();
+  const GazeFeed feed = feedAt(1.0);
+  GazeStage stage(GazeStageParameters{}, {1, 1});
+  const GazeOutputs out = stage.step(map.with(feed));
+  EXPECT_EQ(out.decision, nullptr);
+  ASSERT_EQ(out.rejections.size(), 1U);
+  EXPECT_EQ(out.rejections[0].reason, "gaze_input_missing");
+}
+
 TEST(GazeStage, TheHeadAnglesAreTheDecisionsTarget) {
-  const grid::ObstacleGridMap map(grid::FieldGeometry().carpetGrid(0.05));
+  const MapInput map(kCarpet);
   GazeFeed feed = feedAt(1.0);
   GazeStage stage(GazeStageParameters{}, {1, 1});
-  const GazeOutputs out = stage.step({&map, &feed});
+  const GazeOutputs out = stage.step(map.with(feed));
   ASSERT_NE(out.decision, nullptr);
   EXPECT_EQ(out.head.pan, out.decision->target.angles.pan);
   EXPECT_EQ(out.head.tilt, out.decision->target.angles.tilt);

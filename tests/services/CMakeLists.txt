@@ -25,7 +25,13 @@ gridgaze_services_test(services_faults services_faults_tests faults_test.cpp)
 # The team on links that drop 10 % and 30 % of each process's packets.
 gridgaze_services_test(services_lossy_links services_lossy_tests lossy_links_test.cpp)
 
-# TeamShareReceiver in one process: shares count only from their robot's own partition.
+# One scenario through the stages in one process and through the services in lockstep.
+gridgaze_services_test(services_pipeline_equivalence services_equivalence_tests
+                       pipeline_equivalence_test.cpp)
+target_link_libraries(services_equivalence_tests PRIVATE gridgaze::eval)
+
+# TeamShareReader and a MappingStage in one process: shares count only from their robot's own
+# partition.
 gridgaze_test(team_link_tests team_link_test.cpp)
 target_link_libraries(team_link_tests PRIVATE gridgaze::service)
 target_compile_definitions(team_link_tests PRIVATE

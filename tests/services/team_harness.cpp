@@ -81,6 +81,10 @@ std::vector<std::string> LoopbackTeam::argv(const std::string& service, int robo
     a.insert(a.end(), {"--robot", std::to_string(robot), "--config",
                        (kConfig / (service == "mapper" ? "mapping.yaml" : "gaze.yaml")).string()});
   }
+  const std::vector<std::string>& flags = service == "world"    ? options_.worldFlags
+                                          : service == "mapper" ? options_.mapperFlags
+                                                                : options_.gazeFlags;
+  a.insert(a.end(), flags.begin(), flags.end());
   return a;
 }
 

@@ -45,6 +45,10 @@ class LoopbackTeam {
     std::string scenario = "services-test.yaml";  // in config/scenarios
     std::string xml = "cyclonedds-loopback.xml";  // in config/, for every process of the team
     std::string name = "team";                    // for the log folder
+    // Extra flags of each kind of service (e.g. the world's --lockstep).
+    std::vector<std::string> worldFlags;
+    std::vector<std::string> mapperFlags;
+    std::vector<std::string> gazeFlags;
   };
   explicit LoopbackTeam(const Options& options);
   // Kills whatever is still running (a failed test) and removes the logs.

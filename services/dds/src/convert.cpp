@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "convert_detail.hpp"
+#include "dds/grid_codec.hpp"
 #include "team/zstd_frame.hpp"
 
 namespace gridgaze::dds {
@@ -192,12 +193,11 @@ Validation validate(const gridgaze_Grid& s) {
           checkGridPayload(s.width, s.height, s.resolution, s.origin, s.encoding, s.data, "data")) {
     return bad;
   }
-  // Grid topics carry raw cells (services read them every frame, where a decompression would
-  // cost more than the bytes it saves on loopback); compression is the team share's.
-  if (bytesPerCell(s.encoding) == 0) {
-    return reject(reason::kUnsupportedEncoding, "a grid sample carries raw cells, encoding " +
-                                                    std::to_string(enumValue(s.encoding)) +
-                                                    " is compressed");
+  // The eleven levels are the team share's; a robot's own grids travel raw or zstd-compressed
+  // (GridCodec), the frame itself checked when its values are read.
+  if (!GridCodec::supports(s.encoding)) {
+    return reject(reason::kUnsupportedEncoding, "a grid sample in the team share's encoding " +
+                                                    std::to_string(enumValue(s.encoding)));
   }
   return std::nullopt;
 }
@@ -514,14 +514,18 @@ grid::BallModel fromDds(const gridgaze_BallModel& s) {
   return ball;
 }
 
+namespace {
+std::vector<std::uint8_t>& threadOctets() {
+  static thread_local std::vector<std::uint8_t> octets;
+  return octets;
+}
+}  // namespace
+
 Sample<gridgaze_Grid> toDds(gridgaze_GridKind kind, const grid::GridMapBase& geometry,
                             std::span<const float> values, double sourceTime, RobotId who,
                             gridgaze_GridEncoding encoding) {
   if (values.size() != geometry.cellCount()) {
     throw std::invalid_argument("grid values do not match the geometry");
-  }
-  if (encoding != gridgaze_GRID_ENCODING_FLOAT32 && encoding != gridgaze_GRID_ENCODING_UINT8) {
-    throw std::invalid_argument("toDds writes grids as FLOAT32 or UINT8 only");
   }
   Sample<gridgaze_Grid> sample;
   gridgaze_Grid& s = *sample;
@@ -534,17 +538,9 @@ Sample<gridgaze_Grid> toDds(gridgaze_GridKind kind, const grid::GridMapBase& geo
   s.resolution = geometry.resolution();
   s.origin = poseOf(geometry);
   s.encoding = encoding;
-  if (encoding == gridgaze_GRID_ENCODING_UINT8) {
-    const auto octets = resizeSequence(s.data, static_cast<std::uint32_t>(values.size()));
-    for (std::size_t i = 0; i < values.size(); ++i) {
-      const float v = std::isfinite(values[i]) ? std::clamp(values[i], 0.0F, 1.0F) : 0.5F;
-      octets[i] = static_cast<std::uint8_t>(std::lround(v * 255.0F));
-    }
-    return sample;
-  }
-  const auto bytes = std::as_bytes(values);
-  const auto octets = resizeSequence(s.data, static_cast<std::uint32_t>(bytes.size()));
-  std::memcpy(octets.data(), bytes.data(), bytes.size());
+  std::vector<std::uint8_t>& octets = threadOctets();
+  GridCodec::forThisThread().encode(values, encoding, octets);
+  assignSequence(s.data, std::span<const std::uint8_t>(octets));
   return sample;
 }
 
@@ -556,19 +552,15 @@ grid::GridMapBase gridGeometry(const gridgaze_TeamShare& s) {
   return geometryOf(s.width, s.height, s.resolution, s.origin);
 }
 
+Validation gridValues(const gridgaze_Grid& s, std::vector<float>& values) {
+  return GridCodec::forThisThread().decode(elements(s.data), s.encoding,
+                                           std::size_t{s.width} * s.height, values);
+}
+
 std::vector<float> gridValues(const gridgaze_Grid& s) {
-  const std::size_t cells = std::size_t{s.width} * s.height;
-  const auto data = elements(s.data);
-  if (data.size() != cells * bytesPerCell(s.encoding) || bytesPerCell(s.encoding) == 0) {
-    throw std::invalid_argument("grid data is compressed or does not match its dimensions");
-  }
-  std::vector<float> values(cells);
-  if (enumValue(s.encoding) == gridgaze_GRID_ENCODING_FLOAT32) {
-    std::memcpy(values.data(), data.data(), cells * sizeof(float));
-  } else {
-    for (std::size_t i = 0; i < cells; ++i) {
-      values[i] = static_cast<float>(data[i]) / 255.0F;
-    }
+  std::vector<float> values;
+  if (const Validation bad = gridValues(s, values)) {
+    throw std::invalid_argument("grid data: " + bad->detail);
   }
   return values;
 }

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "convert_detail.hpp"
+#include "dds/grid_codec.hpp"
 
 namespace gridgaze::dds {
 
@@ -79,28 +80,38 @@ Validation checkObject(const gridgaze_MapObjectState& s, std::size_t index) {
 
 Validation checkCoverage(const gridgaze_GazeFeed& s) {
   const std::size_t length = s.team_coverage._buffer == nullptr ? 0 : s.team_coverage._length;
-  if (length == 0) {
-    return std::nullopt;
+  if (s.coverage_cells == 0) {
+    if (length == 0) {
+      return std::nullopt;
+    }
+    return reject(reason::kDataSizeMismatch,
+                  "team_coverage of " + std::to_string(length) + " octets for 0 cells");
   }
-  const std::uint32_t encoding = enumValue(s.coverage_encoding);
-  if (encoding != gridgaze_GRID_ENCODING_UINT8 && encoding != gridgaze_GRID_ENCODING_FLOAT32) {
+  if (s.coverage_cells > kMaxGridCells) {
+    return reject(reason::kBadDimensions,
+                  "team_coverage of " + std::to_string(s.coverage_cells) + " cells");
+  }
+  if (!GridCodec::supports(s.coverage_encoding)) {
     return reject(isKnownEncoding(s.coverage_encoding) ? reason::kUnsupportedEncoding
                                                        : reason::kUnknownEncoding,
-                  "team_coverage in encoding " + std::to_string(encoding));
+                  "team_coverage in encoding " + std::to_string(enumValue(s.coverage_encoding)));
   }
-  if (encoding == gridgaze_GRID_ENCODING_FLOAT32) {
-    if (length % sizeof(float) != 0) {
-      return reject(reason::kDataSizeMismatch,
-                    "team_coverage of " + std::to_string(length) + " octets is no float array");
+  // Raw: the size; compressed: the envelope (the frame itself is checked as it is decoded).
+  if (const std::size_t perCell = bytesPerCell(s.coverage_encoding); perCell > 0) {
+    if (length != std::size_t{s.coverage_cells} * perCell) {
+      return reject(reason::kDataSizeMismatch, "team_coverage of " + std::to_string(length) +
+                                                   " octets for " +
+                                                   std::to_string(s.coverage_cells) + " cells");
     }
-    for (std::size_t i = 0; i < length / sizeof(float); ++i) {
-      float value = 0.0F;
-      std::memcpy(&value, s.team_coverage._buffer + i * sizeof value, sizeof value);
-      if (!(value >= 0.0F && value <= 1.0F)) {
-        return reject(reason::kOutOfRange,
-                      "team_coverage cell " + std::to_string(i) + " is not in [0, 1]");
-      }
-    }
+    return std::nullopt;
+  }
+  const std::size_t raw =
+      std::size_t{s.coverage_cells} *
+      (enumValue(s.coverage_encoding) == gridgaze_GRID_ENCODING_FLOAT32_ZSTD ? sizeof(float) : 1U);
+  const team::FrameCheck frame =
+      team::checkFrameEnvelope(std::span<const std::uint8_t>(s.team_coverage._buffer, length), raw);
+  if (!frame.ok()) {
+    return reject(reason::kBadZstdFrame, "team_coverage: " + frame.detail);
   }
   return std::nullopt;
 }
@@ -125,15 +136,11 @@ Sample<gridgaze_GazeFeed> toDds(const pipeline::GazeFeed& feed, RobotId who,
     objects[i] = toDds(feed.objects[i]);
   }
   s.coverage_encoding = coverageEncoding;
-  const std::size_t cells = feed.teamCoverage.size();
-  if (enumValue(coverageEncoding) == gridgaze_GRID_ENCODING_FLOAT32) {
-    auto octets = resizeSequence(s.team_coverage, static_cast<std::uint32_t>(cells * 4));
-    std::memcpy(octets.data(), feed.teamCoverage.data(), cells * sizeof(float));
-  } else {
-    auto octets = resizeSequence(s.team_coverage, static_cast<std::uint32_t>(cells));
-    for (std::size_t i = 0; i < cells; ++i) {
-      octets[i] = static_cast<std::uint8_t>(std::lround(255.0F * feed.teamCoverage[i]));
-    }
+  s.coverage_cells = static_cast<std::uint32_t>(feed.teamCoverage.size());
+  if (!feed.teamCoverage.empty()) {
+    std::vector<std::uint8_t> octets;
+    GridCodec::forThisThread().encode(feed.teamCoverage, coverageEncoding, octets);
+    assignSequence(s.team_coverage, std::span<const std::uint8_t>(octets));
   }
   return sample;
 }
@@ -167,7 +174,7 @@ Validation validate(const gridgaze_GazeFeed& s) {
   return checkCoverage(s);
 }
 
-void fromDds(const gridgaze_GazeFeed& s, pipeline::GazeFeed& feed) {
+Validation fromDds(const gridgaze_GazeFeed& s, pipeline::GazeFeed& feed) {
   feed.time = s.source_time;
   feed.robot = fromDds(s.robot_state);
   feed.head = fromDds(s.head);
@@ -176,16 +183,16 @@ void fromDds(const gridgaze_GazeFeed& s, pipeline::GazeFeed& feed) {
   for (const gridgaze_MapObjectState& object : elements(s.objects)) {
     feed.objects.push_back(fromDds(object));
   }
-  const auto octets = elements(s.team_coverage);
-  if (enumValue(s.coverage_encoding) == gridgaze_GRID_ENCODING_FLOAT32) {
-    feed.teamCoverage.resize(octets.size() / sizeof(float));
-    std::memcpy(feed.teamCoverage.data(), octets.data(), feed.teamCoverage.size() * sizeof(float));
-  } else {
-    feed.teamCoverage.resize(octets.size());
-    for (std::size_t i = 0; i < octets.size(); ++i) {
-      feed.teamCoverage[i] = static_cast<float>(octets[i]) / 255.0F;
-    }
+  feed.teamCoverage.clear();
+  if (s.coverage_cells == 0) {
+    return std::nullopt;
   }
+  if (Validation bad = GridCodec::forThisThread().decode(
+          elements(s.team_coverage), s.coverage_encoding, s.coverage_cells, feed.teamCoverage)) {
+    feed.teamCoverage.clear();
+    return Rejection{bad->reason, "team_coverage: " + bad->detail};
+  }
+  return std::nullopt;
 }
 
 }  // namespace gridgaze::dds

@@ -23,10 +23,11 @@ void GazeStage::request(gaze::HeadBehavior behavior, const std::optional<Eigen::
   }
 }
 
-void GazeStage::ensureControl(const grid::GridMapBase& geometry) {
-  if (control_ && control_->entropyMap().sameGeometry(geometry)) {
+void GazeStage::ensureMap(const grid::GridMapBase& geometry) {
+  if (obstacles_ && obstacles_->sameGeometry(geometry)) {
     return;
   }
+  obstacles_.emplace(geometry);
   // The robot's number seeds the particles, so that teammates do not scatter alike.
   control_ = std::make_unique<gaze::ActiveGazeControl>(geometry, grid::CameraModel(params_.camera),
                                                        gaze_, params_.behaviours, id_.robot);
@@ -49,21 +50,25 @@ void GazeStage::takeObjects(const GazeFeed& feed) {
 GazeOutputs GazeStage::step(const GazeInputs& in) {
   rejections_.clear();
   GazeOutputs out;
-  if (in.obstacles == nullptr || in.feed == nullptr) {
-    rejections_.add("gaze_input_missing", "no obstacle map or no feed");
+  if (in.feed == nullptr || in.obstacles.size() != in.geometry.cellCount()) {
+    rejections_.add("gaze_input_missing", "no feed, or obstacle values that do not fit the map");
     out.rejections = rejections_.list();
     return out;
   }
   const GazeFeed& feed = *in.feed;
-  if (!feed.teamCoverage.empty() && feed.teamCoverage.size() != in.obstacles->cellCount()) {
+  if (!feed.teamCoverage.empty() && feed.teamCoverage.size() != in.geometry.cellCount()) {
     rejections_.add("bad_team_coverage", "team coverage of " +
                                              std::to_string(feed.teamCoverage.size()) +
                                              " cells for an obstacle map of " +
-                                             std::to_string(in.obstacles->cellCount()));
+                                             std::to_string(in.geometry.cellCount()));
     out.rejections = rejections_.list();
     return out;
   }
-  ensureControl(*in.obstacles);
+  ensureMap(in.geometry);
+  auto cells = obstacles_->cells();
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    cells[i].setValue(in.obstacles[i]);
+  }
   if (started_ && std::isfinite(feed.time) &&
       feed.time + params_.clock.restartThreshold < lastTime_) {
     // A new time base (the perception process restarted): targets, inhibition marks and the
@@ -76,7 +81,7 @@ GazeOutputs GazeStage::step(const GazeInputs& in) {
   takeObjects(feed);
   gaze::GazeInput input;
   input.time = feed.time;
-  input.obstacles = in.obstacles;
+  input.obstacles = &*obstacles_;
   input.staticObjects = &static_;
   input.dynamicObjects = &dynamic_;
   input.robot = feed.robot;

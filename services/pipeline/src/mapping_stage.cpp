@@ -86,6 +86,12 @@ MappingOutputs MappingStage::step(const MappingInputs& in) {
     out.occupancyMap = &composeOccupancyMap();
   }
   fillGazeFeed(in, now);
+  const auto cells = modeling_.obstacleMap().cells();
+  obstacleValues_.resize(cells.size());
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    obstacleValues_[i] = cells[i].getValue();
+  }
+  out.obstacleValues = obstacleValues_;
   out.share = share_ ? &*share_ : nullptr;
   out.gaze = &feed_;
   out.rejections = rejections_.list();

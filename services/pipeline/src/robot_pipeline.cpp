@@ -6,7 +6,7 @@ std::optional<GazeInputs> gazeInputsOf(const MappingOutputs& mapping) {
   if (mapping.frame.status == grid::FrameStatus::Rejected || mapping.gaze == nullptr) {
     return std::nullopt;
   }
-  return GazeInputs{mapping.obstacleMap, mapping.gaze};
+  return GazeInputs{*mapping.obstacleMap, mapping.obstacleValues, mapping.gaze};
 }
 
 RobotPipeline::RobotPipeline(const MappingStageParameters& mapping, const GazeStageParameters& gaze,

@@ -14,9 +14,9 @@ namespace team {
 
 struct BandwidthSettings {
   // From team.yaml's keys (TeamParameters states the defaults).
-  double budget = TeamParameters{}.bandwidthBudget;  // B/s
-  double maxRate = TeamParameters{}.shareRate;       // Hz, the rate when the budget allows
-  int minFactor = TeamParameters{}.shareDownsamplingFactor;     // finest down-sampling factor
+  double budget = TeamParameters{}.bandwidthBudget;          // B/s
+  double maxRate = TeamParameters{}.shareRate;               // Hz, the rate when the budget allows
+  int minFactor = TeamParameters{}.shareDownsamplingFactor;  // finest down-sampling factor
   int maxFactor = TeamParameters{}.shareMaxDownsamplingFactor;  // coarsest
   // Plans use this fraction of the budget, so that a share somewhat larger than the estimate
   // does not push the traffic over it.

@@ -5,8 +5,8 @@
 
 #include <Eigen/Core>
 
-#include "grid/map_object.hpp"
 #include "grid/field_geometry.hpp"
+#include "grid/map_object.hpp"
 #include "grid/percepts.hpp"
 #include "team/team_parameters.hpp"
 

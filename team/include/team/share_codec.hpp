@@ -13,12 +13,11 @@
 
 #include "grid/frames.hpp"
 #include "grid/grid_map.hpp"
+#include "grid/mapping_parameters.hpp"
 #include "team/grid_sampling.hpp"
 #include "team/quantisation.hpp"
-
-// zstd's contexts, opaque here so that users of the header need not include zstd.h.
-struct ZSTD_CCtx_s;
-struct ZSTD_DCtx_s;
+#include "team/team_parameters.hpp"
+#include "team/zstd_frame.hpp"
 
 namespace team {
 
@@ -101,12 +100,11 @@ class RejectCounters {
 };
 
 // Encodes grids into shares. Keeps its zstd context (allocated once) and counts the sequence.
+// Defaults: team.yaml's (share-fine-quantisation off: eleven levels; share-zstd-level).
 class ShareEncoder {
  public:
-  explicit ShareEncoder(ShareEncoding encoding = ShareEncoding::Levels11Zstd, int zstdLevel = 19);
-  ~ShareEncoder();
-  ShareEncoder(const ShareEncoder&) = delete;
-  ShareEncoder& operator=(const ShareEncoder&) = delete;
+  explicit ShareEncoder(ShareEncoding encoding = ShareEncoding::Levels11Zstd,
+                        int zstdLevel = TeamParameters{}.shareZstdLevel);
 
   // Down-samples `map` (the sender's ObstacleGridMap: its own percepts only, never the
   // OccupancyGridMap, which holds the teammates' shares and would echo them back) by `factor`,
@@ -123,8 +121,7 @@ class ShareEncoder {
 
  private:
   Quantiser quantiser_;
-  int level_;
-  ZSTD_CCtx_s* context_;
+  ZstdCompressor zstd_;
   std::vector<std::uint8_t> codes_;
   std::uint32_t sequence_ = 0;
 };
@@ -135,11 +132,11 @@ inline constexpr double kSenderOffCarpetMargin = 1.0;
 
 // What the receiver checks a share against.
 struct DecodeContext {
-  std::uint16_t team = 0;     // own team: other teams' shares are refused
-  std::uint16_t robot = 0;    // own robot id: own shares are refused
-  double now = 0.0;           // s, receiver's clock (the team's common time base)
-  double maxAge = 3.0;        // max-teammodel-age (s)
-  double maxClockSkew = 0.1;  // share-max-clock-skew (s)
+  std::uint16_t team = 0;   // own team: other teams' shares are refused
+  std::uint16_t robot = 0;  // own robot id: own shares are refused
+  double now = 0.0;         // s, receiver's clock (the team's common time base)
+  double maxAge = grid::MappingParameters{}.maxTeammodelAge;  // max-teammodel-age (s)
+  double maxClockSkew = TeamParameters{}.shareMaxClockSkew;   // share-max-clock-skew (s)
   // The receiver's map: a share must cover the same carpet (same origin and heading, extent
   // within one share cell) at a resolution no finer than this map's.
   const grid::GridMapBase* receiver = nullptr;
@@ -171,9 +168,6 @@ class ShareDecoder {
   };
   ShareDecoder();
   explicit ShareDecoder(const Limits& limits);
-  ~ShareDecoder();
-  ShareDecoder(const ShareDecoder&) = delete;
-  ShareDecoder& operator=(const ShareDecoder&) = delete;
 
   DecodeResult decode(const TeamShare& share, const DecodeContext& context);
   // The checks that need no decompression (header, time, geometry, frame header); not counted.
@@ -185,7 +179,7 @@ class ShareDecoder {
   DecodeResult refuse(RejectReason reason, std::string detail);
 
   Limits limits_;
-  ZSTD_DCtx_s* context_;
+  ZstdDecompressor zstd_;
   std::vector<std::uint8_t> scratch_;
   RejectCounters counters_;
 };

@@ -11,6 +11,11 @@
 #include <cstdint>
 #include <span>
 #include <string>
+#include <vector>
+
+// zstd's contexts, opaque here so that users of the header need not include zstd.h.
+struct ZSTD_CCtx_s;
+struct ZSTD_DCtx_s;
 
 namespace team {
 
@@ -49,5 +54,40 @@ FrameCheck checkFrame(std::span<const std::uint8_t> frame, std::size_t content);
 // The fault a zstd error code of a decompression stands for: Truncated when the input ended
 // early, Corrupt otherwise; the detail is zstd's name of the error.
 FrameCheck zstdErrorFault(std::size_t code);
+
+// Writes the frames checkFrame accepts: a content checksum (a flipped bit is refused), the
+// declared content size (an oversized frame is refused before it is decompressed), no dictionary
+// id. Keeps its context, allocated once.
+class ZstdCompressor {
+ public:
+  explicit ZstdCompressor(int level);
+  ~ZstdCompressor();
+  ZstdCompressor(const ZstdCompressor&) = delete;
+  ZstdCompressor& operator=(const ZstdCompressor&) = delete;
+  // `content` as one frame into `frame` (resized to the frame).
+  void compress(std::span<const std::uint8_t> content, std::vector<std::uint8_t>& frame);
+  int level() const { return level_; }
+
+ private:
+  int level_;
+  ZSTD_CCtx_s* context_;
+};
+
+// Decompresses frames of exactly a known content size after checkFrame, into a buffer of that
+// size: nothing a peer sends can make it allocate more than the caller expects.
+class ZstdDecompressor {
+ public:
+  ZstdDecompressor();
+  ~ZstdDecompressor();
+  ZstdDecompressor(const ZstdDecompressor&) = delete;
+  ZstdDecompressor& operator=(const ZstdDecompressor&) = delete;
+  // `frame` into `content` (resized to `size` octets); the fault when it is not a frame of
+  // exactly `size` octets of content.
+  FrameCheck decompress(std::span<const std::uint8_t> frame, std::size_t size,
+                        std::vector<std::uint8_t>& content);
+
+ private:
+  ZSTD_DCtx_s* context_;
+};
 
 }  // namespace team

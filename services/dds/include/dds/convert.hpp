@@ -83,16 +83,19 @@ grid::RobotState fromDds(const gridgaze_RobotState& sample);
 grid::BallModel fromDds(const gridgaze_BallModel& sample);
 
 // A grid map's geometry and cell values (row-major, x fastest, one float per cell in [0, 1]) as
-// a Grid sample in GRID_ENCODING_FLOAT32, or in GRID_ENCODING_UINT8 (round(255·p), a quarter of
-// the bytes, error ≤ 1/510: what the gaze needs of the ObstacleGridMap every frame).
+// a Grid sample: GRID_ENCODING_FLOAT32 (exact), GRID_ENCODING_UINT8 (round(255·p), a quarter of
+// the bytes, error ≤ 1/510), or either as a zstd frame (grid_codec.hpp: what a robot's maps cross
+// a lossy link in). Not the team share's eleven levels.
 Sample<gridgaze_Grid> toDds(gridgaze_GridKind kind, const grid::GridMapBase& geometry,
                             std::span<const float> values, double sourceTime, RobotId who,
                             gridgaze_GridEncoding encoding = gridgaze_GRID_ENCODING_FLOAT32);
 // The geometry of a Grid or TeamShare sample (validated).
 grid::GridMapBase gridGeometry(const gridgaze_Grid& sample);
 grid::GridMapBase gridGeometry(const gridgaze_TeamShare& sample);
-// The cell values of a Grid sample in a raw encoding (FLOAT32 or UINT8 -> value / 255).
-// Compressed encodings are the team module's to decode; they throw std::invalid_argument.
+// The cell values of a validated Grid sample in any of its encodings, or why they cannot be read
+// (a corrupt zstd frame, cells out of [0, 1]).
+Validation gridValues(const gridgaze_Grid& sample, std::vector<float>& values);
+// The same, throwing std::invalid_argument when they cannot be read (tools and tests).
 std::vector<float> gridValues(const gridgaze_Grid& sample);
 
 // nav_msgs/OccupancyGrid of a probability map for RViz2: frame "world", origin the world pose

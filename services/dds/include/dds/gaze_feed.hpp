@@ -9,12 +9,13 @@
 
 namespace gridgaze::dds {
 
-// The feed as a sample of robot `who`. The team coverage travels in `coverageEncoding`:
-// GRID_ENCODING_UINT8 (a quarter of the octets, error <= 1/510 in a factor) or FLOAT32 (exact).
+// The feed as a sample of robot `who`. The team coverage travels in `coverageEncoding`, any of a
+// grid's (grid_codec.hpp): UINT8 has an error <= 1/510 in a factor, FLOAT32 none.
 Sample<gridgaze_GazeFeed> toDds(const pipeline::GazeFeed& feed, RobotId who,
                                 gridgaze_GridEncoding coverageEncoding);
 Validation validate(const gridgaze_GazeFeed& sample);
-// A validated sample into `feed`, reusing its buffers.
-void fromDds(const gridgaze_GazeFeed& sample, pipeline::GazeFeed& feed);
+// A validated sample into `feed`, reusing its buffers; the rejection when its team coverage
+// cannot be read (a corrupt zstd frame, factors out of [0, 1]).
+Validation fromDds(const gridgaze_GazeFeed& sample, pipeline::GazeFeed& feed);
 
 }  // namespace gridgaze::dds

@@ -19,9 +19,13 @@
 
 namespace pipeline {
 
+// The frame's ObstacleGridMap as its geometry and cell values, exactly what
+// gridgaze/obstacle_map carries (so that one process and the services give the gaze the same
+// input, bit for bit with a FLOAT32 encoding), and the same frame's feed.
 struct GazeInputs {
-  const grid::ObstacleGridMap* obstacles = nullptr;  // the frame's ObstacleGridMap
-  const GazeFeed* feed = nullptr;                    // the same frame's feed
+  grid::GridMapBase geometry;
+  std::span<const float> obstacles;  // row-major, x fastest, one value per cell of `geometry`
+  const GazeFeed* feed = nullptr;
 };
 
 struct GazeOutputs {
@@ -47,6 +51,8 @@ class GazeStage {
   std::vector<grid::ParameterTable*> parameterTables() { return {&table_}; }
   const gaze::GazeParameters& gazeParameters() const { return gaze_; }
 
+  // The ObstacleGridMap of the last step (null before the first).
+  const grid::ObstacleGridMap* obstacleMap() const { return obstacles_ ? &*obstacles_ : nullptr; }
   // The control, once the first map has fixed its geometry (null before).
   const gaze::ActiveGazeControl* control() const { return control_.get(); }
   const grid::DynamicMapObjectList& dynamicObjects() const { return dynamic_; }
@@ -55,7 +61,7 @@ class GazeStage {
   std::vector<Statistic> statistics() const;
 
  private:
-  void ensureControl(const grid::GridMapBase& geometry);
+  void ensureMap(const grid::GridMapBase& geometry);
   void takeObjects(const GazeFeed& feed);
 
   GazeStageParameters params_;
@@ -64,6 +70,7 @@ class GazeStage {
   grid::ParameterTable table_;
   grid::StaticMapObjectList static_;
   grid::DynamicMapObjectList dynamic_;
+  std::optional<grid::ObstacleGridMap> obstacles_;  // the input's values, in cells
   // Made for the geometry of the ObstacleGridMap it is given, made again when that changes (a
   // live map-resolution): the mapping decides the geometry, the gaze follows.
   std::unique_ptr<gaze::ActiveGazeControl> control_;

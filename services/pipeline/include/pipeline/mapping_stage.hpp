@@ -56,6 +56,9 @@ struct MappingOutputs {
   grid::FrameResult frame;      // what became of the frame (Rejected: nothing below is new)
   bool clockRestarted = false;  // the time base went back: every map started afresh
   const grid::ObstacleGridMap* obstacleMap = nullptr;
+  // Its cell values (row-major, x fastest): what the gaze is given and gridgaze/obstacle_map
+  // carries.
+  std::span<const float> obstacleValues;
   // Composed in this step because it was due (occupancy rate), else null.
   const grid::OccupancyGridMap* occupancyMap = nullptr;
   // The own ObstacleGridMap, down-sampled and compressed, to send to the teammates now; null
@@ -151,6 +154,7 @@ class MappingStage {
 
   grid::HeadState head_;
   GazeFeed feed_;
+  std::vector<float> obstacleValues_;
   double lastTime_ = 0.0;
   bool started_ = false;
   double lastOccupancy_ = -1e300;
