@@ -1,106 +1,93 @@
-// gridgaze-demo: builds an ObstacleGridMap from a fan of beams that hit two poles, draws the
-// obstacle percepts as Gaussians, composes it with the StaticMapObjectList and writes a PNG.
-// The smallest end-to-end use of libgrid (thesis 6.1.4, 6.2); services/run-team runs the team.
-#include <cmath>
+// gridgaze-demo: the smallest end-to-end run of the deployed pipeline in one process. A scenario
+// of the simulated world (default config/scenarios/team.yaml) is played for a few seconds; every
+// perceiving robot of team 1 runs its MappingStage and GazeStage, chained exactly as the services
+// chain them (pipeline::RobotPipeline, shares through pipeline::ShareExchange, eval::PipelineTeam),
+// and each robot's OccupancyGridMap (6.2: its ObstacleGridMap, the teammates' shares, the static
+// objects) is written as a PNG with the robots' true poses. services/run-team runs the same
+// stages as separate DDS services.
+//   gridgaze-demo [--out DIR] [--scenario FILE] [--seconds S]
+#include <cstdlib>
 #include <filesystem>
+#include <iomanip>
 #include <iostream>
-#include <numbers>
-#include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
-#include <optional>
+#include <sstream>
 #include <string>
 
-#include "grid/drawing_beam.hpp"
-#include "grid/drawing_gaussian.hpp"
-#include "grid/map_object.hpp"
+#include "eval/world_pipeline.hpp"
+#include "grid/map_rendering.hpp"
+#include "world/scenario.hpp"
 
 namespace {
 
-// Where a ray from `origin` along `direction` first meets a circle, if it does.
-std::optional<double> rayHitsCircle(const Eigen::Vector2d& origin, const Eigen::Vector2d& direction,
-                                    const Eigen::Vector2d& centre, double radius) {
-  const Eigen::Vector2d oc = origin - centre;
-  const double b = oc.dot(direction);
-  const double c = oc.squaredNorm() - radius * radius;
-  const double discriminant = b * b - c;
-  if (discriminant < 0.0) {
-    return std::nullopt;
-  }
-  const double t = -b - std::sqrt(discriminant);
-  return t > 0.0 ? std::optional<double>(t) : std::nullopt;
-}
+struct Arguments {
+  std::string out = "out/demo";
+  std::string scenario = std::string(GRIDGAZE_SCENARIO_DIR) + "/team.yaml";
+  double seconds = 10.0;
+};
 
-cv::Mat toImage(const grid::OccupancyGridMap& map) {
-  cv::Mat image(map.sizeY(), map.sizeX(), CV_8UC1);
-  for (int y = 0; y < map.sizeY(); ++y) {
-    for (int x = 0; x < map.sizeX(); ++x) {
-      // Row 0 of the image is the top: the map's largest y.
-      image.at<unsigned char>(map.sizeY() - 1 - y, x) =
-          static_cast<unsigned char>(255.0F * (1.0F - map.cell(x, y).getValue()));
+Arguments parse(int argc, char** argv) {
+  Arguments a;
+  for (int i = 1; i + 1 < argc; i += 2) {
+    const std::string flag = argv[i];
+    if (flag == "--out") {
+      a.out = argv[i + 1];
+    } else if (flag == "--scenario") {
+      a.scenario = argv[i + 1];
+    } else if (flag == "--seconds") {
+      a.seconds = std::atof(argv[i + 1]);
+    } else {
+      throw std::invalid_argument("unknown flag " + flag +
+                                  " (gridgaze-demo [--out DIR] [--scenario FILE] [--seconds S])");
     }
   }
-  cv::Mat scaled;
-  cv::resize(image, scaled, cv::Size(), 4.0, 4.0, cv::INTER_NEAREST);
-  return scaled;
+  if (argc % 2 == 0) {
+    throw std::invalid_argument(std::string("flag ") + argv[argc - 1] + " needs a value");
+  }
+  if (!(a.seconds > 0.0)) {
+    throw std::invalid_argument("--seconds must be positive");
+  }
+  return a;
 }
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  const std::string out = argc > 2 && std::string(argv[1]) == "--out" ? argv[2] : "out/demo";
-  std::filesystem::create_directories(out);
-
-  const grid::FieldGeometry field;
-  grid::ObstacleGridMap obstacles(field.carpetGrid(0.05));
-  const Eigen::Vector2d robot(-1.0, 0.0);
-  const std::vector<Eigen::Vector2d> poles = {{0.5, 0.3}, {1.0, -0.6}};
-  constexpr double kPoleRadius = 0.1;
-  constexpr double kMaxRange = 3.0;
-
-  // 30 frames of 60 beams over ±40°, as a camera sweeping over two poles would give them.
-  for (int frame = 0; frame < 30; ++frame) {
-    grid::DrawOptions options;
-    options.updateIndex = obstacles.beginFrame();
-    for (int i = 0; i < 60; ++i) {
-      const double angle = (-40.0 + 80.0 * i / 59.0 + 0.3 * (frame % 3)) * std::numbers::pi / 180;
-      const Eigen::Vector2d direction(std::cos(angle), std::sin(angle));
-      double range = kMaxRange;
-      bool hit = false;
-      for (const Eigen::Vector2d& pole : poles) {
-        if (auto t = rayHitsCircle(robot, direction, pole, kPoleRadius); t && *t < range) {
-          range = *t;
-          hit = true;
-        }
-      }
-      const Eigen::Vector2d end = robot + range * direction;
-      if (hit) {
-        grid::GaussianParameters g{end, Eigen::Matrix2d::Identity() * 0.0025, 0.95};
-        grid::drawGaussian(obstacles, g, 1.0F, grid::MergeCount{}, options);
-      }
-      grid::BeamParameters beam;
-      beam.robotPosition = robot;
-      beam.maxTrustedDistance = 4.0;
-      beam.isObstacle = hit;
-      grid::drawBeam(obstacles, robot + 0.2 * direction, end, beam, grid::MergeCount{}, options);
+int main(int argc, char** argv) try {
+  const Arguments args = parse(argc, argv);
+  std::filesystem::create_directories(args.out);
+  world::World w(world::loadScenario(args.scenario));
+  eval::PipelineTeam team(w, 1, pipeline::MappingStageParameters{},
+                          pipeline::GazeStageParameters{});
+  while (w.time() < args.seconds) {
+    w.step();
+    team.step(w);
+  }
+  int total = 0;
+  for (std::size_t k = 0; k < team.size(); ++k) {
+    pipeline::MappingStage& mapping = team.pipeline(k).mapping();
+    int occupied = 0;
+    for (const auto& cell : mapping.obstacleMap().cells()) {
+      occupied += cell.isOccupied() ? 1 : 0;
     }
-    obstacles.ageNotUpdated(1.0F / 30.0F, 2.0F);
+    total += occupied;
+    grid::MapImage image = grid::renderMap(mapping.composeOccupancyMap());
+    grid::drawFieldLines(image, mapping.modeling().field());
+    for (std::size_t j = 0; j < team.size(); ++j) {
+      grid::drawRobot(image, w.frame(team.worldIndex(j)).truth.pose);
+    }
+    const int robot = team.pipeline(k).identity().robot;
+    grid::drawCaption(image, "robot " + std::to_string(robot) +
+                                 " at t = " + std::to_string(w.time()) + " s: OccupancyGridMap");
+    const std::string path = args.out + "/robot" + std::to_string(robot) + "-occupancy.png";
+    if (!grid::writeImage(image.image(), path)) {
+      std::cerr << "gridgaze-demo: could not write " << path << "\n";
+      return 1;
+    }
+    std::cout << "gridgaze-demo: robot " << robot << ": " << occupied
+              << " occupied cells of its own, " << mapping.sharesFused()
+              << " teammates' shares fused; wrote " << path << "\n";
   }
-
-  grid::OccupancyGridMap occupancy(field.carpetGrid(0.05));
-  occupancy.copyValuesFrom(obstacles);
-  grid::StaticMapObjectList(field).drawInto(occupancy);
-
-  const std::string path = out + "/demo-occupancy.png";
-  if (!cv::imwrite(path, toImage(occupancy))) {
-    std::cerr << "gridgaze-demo: could not write " << path << "\n";
-    return 1;
-  }
-  int occupied = 0;
-  for (const auto& c : obstacles.cells()) {
-    occupied += c.isOccupied() ? 1 : 0;
-  }
-  std::cout << "gridgaze-demo: " << occupied << " occupied cells in the ObstacleGridMap; wrote "
-            << path << "\n";
-  return occupied > 0 ? 0 : 1;
+  return total > 0 ? 0 : 1;
+} catch (const std::exception& e) {
+  std::cerr << "gridgaze-demo: " << e.what() << "\n";
+  return 2;
 }

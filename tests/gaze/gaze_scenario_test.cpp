@@ -153,47 +153,43 @@ TEST(Figures, EntropyMapPictures) {
   // Figures 6.9-6.11 from a moment of experiment 1: written next to the test binary.
   const world::Scenario s = scenario("experiment-1.yaml");
   world::World w(s, 5);
-  grid::ObstacleMapModeling modeling(w.field(), w.camera());
-  ActiveGazeControl control(modeling.obstacleMap(), w.camera());
-  GazeInput in;
+  // The robot's pipeline as the services run it (eval::mappingInputsOf, pipeline::RobotPipeline).
+  pipeline::RobotPipeline robot(pipeline::MappingStageParameters{}, pipeline::GazeStageParameters{},
+                                {1, 1});
+  pipeline::GazeFeed feed;  // of the last frame
   while (w.time() < 8.0) {
     w.step();
-    const world::RobotFrame& f = w.frame(0);
-    modeling.update(f.camera, f.state);
-    modeling.updateBall(f.ballModel);
-    in.time = w.time();
-    in.obstacles = &modeling.obstacleMap();
-    in.staticObjects = &modeling.staticObjects();
-    in.dynamicObjects = &modeling.dynamicObjects();
-    in.robot = f.state;
+    pipeline::MappingInputs in = eval::mappingInputsOf(w.frame(0));
     in.robot.localizationReliability = 0.6;  // so that landmark entropy shows in 6.9d
-    in.ball = f.ballModel;
-    in.head = f.camera.head;
-    w.setGazeCommand(0, test::toWorld(control.update(in).target.command));
+    const pipeline::RobotStepOutputs out = robot.step(in);
+    eval::commandHead(w, 0, out);
+    feed = *out.mapping.gaze;
   }
+  const ActiveGazeControl& control = *robot.gaze().control();
+  const grid::ObstacleGridMap& obstacles = *robot.gaze().obstacleMap();
   const std::filesystem::path dir = std::filesystem::path(GAZE_FIGURE_DIR);
   std::filesystem::create_directories(dir);
   GazePictureOptions options;
   options.field = &w.field();
-  const cv::Mat picture = renderGazePicture(control, in.head, options);
+  const cv::Mat picture = renderGazePicture(control, feed.head, options);
   ASSERT_FALSE(picture.empty());
   // 148 × 108 cells at 4 pixels each.
   EXPECT_EQ(picture.cols, 148 * 4);
   EXPECT_EQ(picture.rows, 108 * 4);
   EXPECT_TRUE(grid::writeImage(picture, (dir / "figure-6.10-6.11-gaze.png").string()));
   EntropySources sources;
-  sources.obstacles = in.obstacles;
-  sources.staticObjects = in.staticObjects;
-  sources.dynamicObjects = in.dynamicObjects;
-  sources.ball = &in.ball;
-  sources.localizationReliability = in.robot.localizationReliability;
+  sources.obstacles = &obstacles;
+  sources.staticObjects = &robot.gaze().staticObjects();
+  sources.dynamicObjects = &robot.gaze().dynamicObjects();
+  sources.ball = &feed.ball;
+  sources.localizationReliability = 0.6;
   sources.inhibition = &control.inhibition();
-  sources.time = in.time;
-  const cv::Mat panels = renderFigure69(modeling.obstacleMap(), sources, EntropyMapOptions{});
+  sources.time = feed.time;
+  const cv::Mat panels = renderFigure69(obstacles, sources, EntropyMapOptions{});
   EXPECT_EQ(panels.cols, 5 * 148 * 4);
   EXPECT_TRUE(grid::writeImage(panels, (dir / "figure-6.9-entropy-sources.png").string()));
   // The best candidate is drawn green where it is.
-  const grid::MapImage probe(modeling.obstacleMap(), 4, picture);
+  const grid::MapImage probe(obstacles, 4, picture);
   ASSERT_FALSE(control.decision().candidates.empty());
   const cv::Point2d at = probe.toPixel(control.decision().candidates.front().world);
   const cv::Vec3b colour = picture.at<cv::Vec3b>(static_cast<int>(at.y), static_cast<int>(at.x));

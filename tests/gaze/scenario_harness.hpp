@@ -6,7 +6,7 @@
 #pragma once
 
 #include "eval/coverage.hpp"
-#include "grid/obstacle_map_modeling.hpp"
+#include "eval/world_pipeline.hpp"
 
 namespace gaze::test {
 
@@ -17,6 +17,5 @@ using eval::RunOptions;
 using eval::RunResult;
 using eval::runScenario;
 using eval::staringShare;
-using eval::toWorld;
 
 }  // namespace gaze::test

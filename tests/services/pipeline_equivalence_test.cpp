@@ -54,13 +54,10 @@ InProcess runInProcess(const std::filesystem::path& scenario) {
 }
 
 TEST(PipelineEquivalence, TheServicesComputeWhatOneProcessChainingTheStagesComputes) {
-  LoopbackTeam team(LoopbackTeam::Options{
-      .domain = kDomain,
-      .robots = kRobots,
-      .name = "equivalence",
-      .worldFlags = {"--lockstep", "--seconds", std::to_string(kSeconds), "--speed", "4"},
-      .mapperFlags = {"--map-encoding", "float32-zstd"},
-      .gazeFlags = {}});
+  LoopbackTeam team(
+      LoopbackTeam::Options{.domain = kDomain, .robots = kRobots, .name = "equivalence"});
+  team.addFlags("world", {"--lockstep", "--seconds", std::to_string(kSeconds), "--speed", "4"});
+  team.addFlags("mapper", {"--map-encoding", "float32-zstd"});
   const InProcess expected = runInProcess(team.scenarioPath());
   ASSERT_EQ(expected.obstacles.size(), static_cast<std::size_t>(kRobots));
 

@@ -81,11 +81,15 @@ std::vector<std::string> LoopbackTeam::argv(const std::string& service, int robo
     a.insert(a.end(), {"--robot", std::to_string(robot), "--config",
                        (kConfig / (service == "mapper" ? "mapping.yaml" : "gaze.yaml")).string()});
   }
-  const std::vector<std::string>& flags = service == "world"    ? options_.worldFlags
-                                          : service == "mapper" ? options_.mapperFlags
-                                                                : options_.gazeFlags;
-  a.insert(a.end(), flags.begin(), flags.end());
+  if (const auto flags = flags_.find(service); flags != flags_.end()) {
+    a.insert(a.end(), flags->second.begin(), flags->second.end());
+  }
   return a;
+}
+
+void LoopbackTeam::addFlags(const std::string& service, const std::vector<std::string>& flags) {
+  std::vector<std::string>& kept = flags_[service];
+  kept.insert(kept.end(), flags.begin(), flags.end());
 }
 
 void LoopbackTeam::startAll() {

@@ -45,10 +45,6 @@ class LoopbackTeam {
     std::string scenario = "services-test.yaml";  // in config/scenarios
     std::string xml = "cyclonedds-loopback.xml";  // in config/, for every process of the team
     std::string name = "team";                    // for the log folder
-    // Extra flags of each kind of service (e.g. the world's --lockstep).
-    std::vector<std::string> worldFlags;
-    std::vector<std::string> mapperFlags;
-    std::vector<std::string> gazeFlags;
   };
   explicit LoopbackTeam(const Options& options);
   // Kills whatever is still running (a failed test) and removes the logs.
@@ -56,6 +52,9 @@ class LoopbackTeam {
   LoopbackTeam(const LoopbackTeam&) = delete;
   LoopbackTeam& operator=(const LoopbackTeam&) = delete;
 
+  // Extra flags for every later start of a kind of service ("world", "mapper", "gaze"), e.g. the
+  // world's --lockstep.
+  void addFlags(const std::string& service, const std::vector<std::string>& flags);
   // Starts the world and every robot's mapper and gaze.
   void startAll();
   // Starts one service: "world" (robot 0), "mapper" or "gaze" of `robot`; named e.g. "mapper2".
@@ -83,6 +82,7 @@ class LoopbackTeam {
   std::vector<std::string> argv(const std::string& service, int robot) const;
 
   Options options_;
+  std::map<std::string, std::vector<std::string>> flags_;  // by kind of service
   std::filesystem::path logs_;
   std::filesystem::path scenario_;
   std::unique_ptr<dds::Participant> participant_;

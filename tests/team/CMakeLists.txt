@@ -19,9 +19,9 @@ target_compile_definitions(team_tests PRIVATE GRIDGAZE_CONFIG_DIR="${PROJECT_SOU
 gridgaze_benchmark(team_bench team_bench.cpp)
 target_link_libraries(team_bench PRIVATE gridgaze::team)
 
-# Sharing between two mapping pipelines on the simulated world; skipped while services/world is
-# left out of the build.
-if(TARGET gridgaze::world)
+# Sharing between two robots' MappingStages on the simulated world; skipped while services/eval
+# (and with it the world) is left out of the build.
+if(TARGET gridgaze::eval)
   gridgaze_test(team_world_tests world_scenario_test.cpp)
-  target_link_libraries(team_world_tests PRIVATE gridgaze::team gridgaze::world)
+  target_link_libraries(team_world_tests PRIVATE gridgaze::eval)
 endif()

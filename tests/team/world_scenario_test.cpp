@@ -1,12 +1,11 @@
-// Team map sharing on the simulated world (issue 3) with two mapping pipelines (issue 4) in one
-// process: robot B sees a box that a wall hides from robot A; B's share, sent at the share rate
-// through encoder, decoder and fusion, puts it into A's OccupancyGridMap (thesis 8.1: "regions
-// a robot cannot see are covered by its teammates"). The DDS transport is the services' job.
+// Team map sharing on the simulated world (issue 3) with two robots' MappingStages (the deployed
+// pipeline, services/pipeline) in one process: robot B sees a box that a wall hides from robot A;
+// B's share, sent at the share rate through encoder, the ShareExchange (the team_share topic in one
+// process), decoder and fusion, puts it into A's OccupancyGridMap (thesis 8.1: "regions a robot
+// cannot see are covered by its teammates"). The heads are scripted; the gaze plays no part.
 #include <gtest/gtest.h>
 
-#include "grid/obstacle_map_modeling.hpp"
-#include "team/bandwidth.hpp"
-#include "team/team_fusion.hpp"
+#include "eval/world_pipeline.hpp"
 #include "world/scenario.hpp"
 #include "world/world.hpp"
 
@@ -32,52 +31,36 @@ TEST(TeamOnSimulatedWorld, BoxHiddenFromASeenByBEndsUpInAsOccupancyMap) {
   const std::size_t b = *sim.findRobot("b");
   sim.setGazeCommand(a, world::GazeCommand::worldPoint({-0.3, 0.0}));
   sim.setGazeCommand(b, world::GazeCommand::worldPoint({0.0, 0.3}));
-  grid::ObstacleMapModeling mappingA(sim.field(), sim.camera());
-  grid::ObstacleMapModeling mappingB(sim.field(), sim.camera());
+  pipeline::MappingStage mappingA(pipeline::MappingStageParameters{}, {1, 1});
+  pipeline::MappingStage mappingB(pipeline::MappingStageParameters{}, {1, 2});
   const grid::GridMapBase& geometry = mappingA.obstacleMap();
-
-  const TeamParameters parameters;
-  FusionSettings settings = FusionSettings::from(parameters, mappingA.parameters(), 1, 2);
-  settings.robot = 1;
-  TeamFusion fusionA(settings, geometry);
-  ShareEncoder encoderB;
-  BandwidthController bandwidthB(BandwidthSettings::from(parameters), mappingB.obstacleMap());
+  pipeline::ShareExchange exchange(2);
 
   std::size_t sent = 0;
   grid::ObstacleGridMap lastShared = mappingB.obstacleMap();  // B's map as it was last sent
   for (int step = 0; step < 90; ++step) {                     // 3 s at 30 Hz
     sim.step();
-    for (const auto& [robot, mapping] : {std::pair{a, &mappingA}, std::pair{b, &mappingB}}) {
-      const world::RobotFrame& f = sim.frame(robot);
-      if (f.perceived) {
-        mapping->update(f.camera, f.state);
-      } else {
-        mapping->update(f.state);
-      }
+    const pipeline::MappingOutputs outA =
+        mappingA.step(eval::mappingInputsOf(sim.frame(a), exchange.inbox(0)));
+    const pipeline::MappingOutputs outB =
+        mappingB.step(eval::mappingInputsOf(sim.frame(b), exchange.inbox(1)));
+    for (const pipeline::Rejection& r : outA.rejections) {
+      EXPECT_EQ(r.reason, "team_share_unreliable_sender") << r.detail;
     }
-    // B shares at the rate its bandwidth plan allows; A fuses what arrives and recomposes.
-    const world::RobotFrame& fb = sim.frame(b);
-    if (bandwidthB.due(sim.time())) {
-      ShareSender sender;
-      sender.team = 1;
-      sender.robot = 2;
-      sender.sourceTime = fb.state.time;
-      sender.pose = fb.state.pose;
-      sender.localizationReliability = fb.state.localizationReliability;
-      const SharePlan plan = bandwidthB.plan();
-      const TeamShare share = encoderB.encode(mappingB.obstacleMap(), plan.factor, sender);
+    if (outA.share != nullptr) {
+      exchange.send(0, *outA.share);
+    }
+    if (outB.share != nullptr) {
+      exchange.send(1, *outB.share);
       lastShared = mappingB.obstacleMap();
-      bandwidthB.recordSent(sim.time(), plan.factor, share.wireSize());
-      const FusionResult r = fusionA.receive(share, sim.time(), mappingA.dynamicObjects());
-      EXPECT_TRUE(r.reason == RejectReason::None || r.reason == RejectReason::UnreliableSender)
-          << toString(r.reason) << ": " << r.detail;
       ++sent;
     }
-    fusionA.refresh(sim.time(), mappingA.dynamicObjects());
-    mappingA.composeOccupancyMap();
   }
   EXPECT_GE(sent, 5U);  // 2 Hz for 3 s
-  EXPECT_LT(bandwidthB.bytesPerSecond(sim.time()), parameters.bandwidthBudget);
+  EXPECT_LT(mappingB.shareBytesPerSecond(sim.time()), TeamParameters{}.bandwidthBudget);
+  // A fuses B's shares at its next frame: all but the last one sent.
+  EXPECT_GE(mappingA.sharesFused(), sent - 1);
+  const grid::OccupancyGridMap& occupancyA = mappingA.composeOccupancyMap();
 
   // Cells of the hidden box's face that B saw occupied in its last share and A does not know.
   std::vector<grid::CellIndex> face;
@@ -93,7 +76,7 @@ TEST(TeamOnSimulatedWorld, BoxHiddenFromASeenByBEndsUpInAsOccupancyMap) {
   ASSERT_GE(face.size(), 3U) << "B must see the box that A cannot";
   int shown = 0;
   for (const grid::CellIndex& c : face) {
-    shown += mappingA.occupancyMap().cell(c).isOccupied() ? 1 : 0;
+    shown += occupancyA.cell(c).isOccupied() ? 1 : 0;
   }
   EXPECT_EQ(shown, static_cast<int>(face.size()));
 }

@@ -53,9 +53,8 @@ Validation rawValues(std::span<const std::uint8_t> octets, bool asFloat, std::si
   }
   std::memcpy(values.data(), octets.data(), need);
   for (std::size_t i = 0; i < cells; ++i) {
-    if (!(values[i] >= 0.0F && values[i] <= 1.0F)) {
-      return Rejection{std::isfinite(values[i]) ? reason::kOutOfRange : reason::kNonFinite,
-                       "cell " + std::to_string(i) + " is not in [0, 1]"};
+    if (!std::isfinite(values[i])) {
+      return Rejection{reason::kNonFinite, "cell " + std::to_string(i) + " is not finite"};
     }
   }
   return std::nullopt;

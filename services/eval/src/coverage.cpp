@@ -44,18 +44,6 @@ Coverage observed(const grid::ObstacleGridMap& map, const grid::FieldGeometry& f
   return c;
 }
 
-world::GazeCommand toWorld(const gaze::HeadCommand& c) {
-  switch (c.kind) {
-    case gaze::HeadCommand::Kind::Angles:
-      return world::GazeCommand::headAngles(c.angles.pan, c.angles.tilt);
-    case gaze::HeadCommand::Kind::RobotPoint:
-      return world::GazeCommand::robotPoint(c.point);
-    case gaze::HeadCommand::Kind::WorldPoint:
-      return world::GazeCommand::worldPoint(c.point);
-  }
-  return world::GazeCommand::headAngles(c.angles.pan, c.angles.tilt);
-}
-
 RunResult runScenario(const world::Scenario& scenario, const RunOptions& options) {
   world::World w =
       options.seed != 0 ? world::World(scenario, options.seed) : world::World(scenario);

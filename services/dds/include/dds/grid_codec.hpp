@@ -24,10 +24,11 @@ class GridCodec {
   static GridCodec& forThisThread();
   // Whether a robot's grids may travel in `encoding` (not the team share's eleven levels).
   static bool supports(const gridgaze_GridEncoding& encoding);
-  // `values` (each in [0, 1]) as the octets of `encoding`; UINT8 is round(255·p).
+  // `values` as the octets of `encoding`: FLOAT32 as they are (an EntropyGridMap's bits too),
+  // UINT8 as round(255·p) of p clamped to [0, 1].
   void encode(std::span<const float> values, gridgaze_GridEncoding encoding,
               std::vector<std::uint8_t>& octets);
-  // Exactly `cells` values from `octets` of `encoding`, or the rejection (bad_zstd_frame,
+  // Exactly `cells` finite values from `octets` of `encoding`, or the rejection (bad_zstd_frame,
   // data_size_mismatch, non_finite, unsupported_encoding) when they are not that.
   Validation decode(std::span<const std::uint8_t> octets, const gridgaze_GridEncoding& encoding,
                     std::size_t cells, std::vector<float>& values);

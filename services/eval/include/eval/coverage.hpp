@@ -1,6 +1,7 @@
 // Observation coverage with a head behaviour in the loop (thesis 7.4, tables 7.6 and 7.7) and the
-// inhibition-of-return comparison (7.5, figure 7.5): world → percepts → ObstacleMapModeling →
-// ActiveGazeControl (or a fixed head behaviour) → head command → world, sampling every 500 ms the
+// inhibition-of-return comparison (7.5, figure 7.5): world → percepts → the deployed
+// pipeline::RobotPipeline (MappingStage, then GazeStage with active gaze or a fixed head
+// behaviour) → head angles → world, as the services chain it, sampling every 500 ms the
 // ball model's validity, the share of the soccer field observed and of the robot's front (a 120°
 // cone of 1 m) observed, where a cell counts as observed while its ObstacleGridMap value differs
 // from the default 0.5 (7.4). It records the head's path for the staring measure, and can time
@@ -70,8 +71,6 @@ struct RunResult {
   std::vector<FrameTiming> timings;
   std::vector<RayFrame> rays;  // the beams the sensor model drew, frame by frame
 };
-
-world::GazeCommand toWorld(const gaze::HeadCommand& c);
 
 RunResult runScenario(const world::Scenario& scenario, const RunOptions& options);
 
