@@ -16,34 +16,6 @@ double millisecondsSince(Clock::time_point start) {
 }
 }  // namespace
 
-Coverage observed(const grid::ObstacleGridMap& map, const grid::FieldGeometry& field,
-                  const grid::Pose2& truth) {
-  const Eigen::Isometry2d robotTworld = truth.transform().inverse();
-  int fieldCells = 0;
-  int fieldSeen = 0;
-  int frontCells = 0;
-  int frontSeen = 0;
-  for (int y = 0; y < map.sizeY(); ++y) {
-    for (int x = 0; x < map.sizeX(); ++x) {
-      const Eigen::Vector2d w = map.cellCentreToWorld({x, y});
-      const bool seen = observedCell(map.cell(x, y).getValue());
-      if (field.insideField(w)) {
-        ++fieldCells;
-        fieldSeen += seen ? 1 : 0;
-      }
-      const Eigen::Vector2d r = robotTworld * w;
-      if (r.norm() <= 1.0 && std::abs(std::atan2(r.y(), r.x())) <= std::numbers::pi / 3.0) {
-        ++frontCells;
-        frontSeen += seen ? 1 : 0;
-      }
-    }
-  }
-  Coverage c;
-  c.fieldObserved = fieldCells > 0 ? static_cast<double>(fieldSeen) / fieldCells : 0.0;
-  c.frontObserved = frontCells > 0 ? static_cast<double>(frontSeen) / frontCells : 0.0;
-  return c;
-}
-
 RunResult runScenario(const world::Scenario& scenario, const RunOptions& options) {
   world::World w =
       options.seed != 0 ? world::World(scenario, options.seed) : world::World(scenario);

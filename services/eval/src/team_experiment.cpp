@@ -96,21 +96,6 @@ void sampleBallReach(const world::World& w, const world::RobotFrame& f,
   r.ballDistance += toBall.norm();
 }
 
-// Field cells the fused OccupancyGridMap knows.
-double fusedObservedShare(const grid::OccupancyGridMap& fused, const world::World& w) {
-  int known = 0;
-  int inside = 0;
-  for (int y = 0; y < fused.sizeY(); ++y) {
-    for (int x = 0; x < fused.sizeX(); ++x) {
-      if (w.field().insideField(fused.cellCentreToWorld({x, y}))) {
-        ++inside;
-        known += observedCell(fused.cell(x, y).getValue()) ? 1 : 0;
-      }
-    }
-  }
-  return inside > 0 ? static_cast<double>(known) / inside : 0.0;
-}
-
 void sampleRobot(PipelineTeam& team, std::size_t k, const world::World& w,
                  const world::TruthGrid& truth, TeamRobotResult& r) {
   pipeline::MappingStage& mapping = team.pipeline(k).mapping();
@@ -123,7 +108,7 @@ void sampleRobot(PipelineTeam& team, std::size_t k, const world::World& w,
   r.own.frontObserved += c.frontObserved;
   r.ownAccuracy += mapAccuracy(mapping.obstacleMap(), w, truth, self);
   const grid::OccupancyGridMap& fused = mapping.composeOccupancyMap();
-  r.fusedObserved += fusedObservedShare(fused, w);
+  r.fusedObserved += observed(fused, w.field(), f.truth.pose).fieldObserved;
   r.fusedAccuracy += mapAccuracy(fused, w, truth, self);
 }
 

@@ -9,6 +9,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cmath>
 #include <cstdint>
 #include <functional>
 #include <numbers>
@@ -38,8 +39,34 @@ inline bool observedCell(float value) {
 
 // Share of cells observed: every cell of the field, and the cells within 1 m and ±60° of the
 // robot's true pose (the cone 7.4 names). Ball validity is left 0.
-Coverage observed(const grid::ObstacleGridMap& map, const grid::FieldGeometry& field,
-                  const grid::Pose2& truth);
+template <grid::GridCell Cell>
+Coverage observed(const grid::GridMap<Cell>& map, const grid::FieldGeometry& field,
+                  const grid::Pose2& truth) {
+  const Eigen::Isometry2d robotTworld = truth.transform().inverse();
+  int fieldCells = 0;
+  int fieldSeen = 0;
+  int frontCells = 0;
+  int frontSeen = 0;
+  for (int y = 0; y < map.sizeY(); ++y) {
+    for (int x = 0; x < map.sizeX(); ++x) {
+      const Eigen::Vector2d w = map.cellCentreToWorld({x, y});
+      const bool seen = observedCell(map.cell(x, y).getValue());
+      if (field.insideField(w)) {
+        ++fieldCells;
+        fieldSeen += seen ? 1 : 0;
+      }
+      const Eigen::Vector2d r = robotTworld * w;
+      if (r.norm() <= 1.0 && std::abs(std::atan2(r.y(), r.x())) <= std::numbers::pi / 3.0) {
+        ++frontCells;
+        frontSeen += seen ? 1 : 0;
+      }
+    }
+  }
+  Coverage c;
+  c.fieldObserved = fieldCells > 0 ? static_cast<double>(fieldSeen) / fieldCells : 0.0;
+  c.frontObserved = frontCells > 0 ? static_cast<double>(frontSeen) / frontCells : 0.0;
+  return c;
+}
 
 // One frame's time per component (ms), measured with a steady clock.
 struct FrameTiming {
