@@ -180,6 +180,8 @@ std::string_view encoding(const gridgaze_GridEncoding& e) {
       return "float32+zstd";
     case gridgaze_GRID_ENCODING_UINT8_ZSTD:
       return "uint8+zstd";
+    case gridgaze_GRID_ENCODING_LEVELS11_ZSTD:
+      return "levels11+zstd";
   }
   return "unknown";
 }

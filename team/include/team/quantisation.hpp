@@ -10,8 +10,8 @@
 namespace team {
 
 // How a share's payload is laid out: one octet per share cell, row-major from cell (0, 0),
-// x fastest, in one zstd frame. The numbers are those of idl/grid.idl's GridEncoding where the
-// IDL has the encoding (UINT8_ZSTD = 3); Levels11Zstd = 4 is not in the IDL yet (report).
+// x fastest, in one zstd frame. The numbers are those of idl/grid.idl's GridEncoding
+// (UINT8_ZSTD = 3, LEVELS11_ZSTD = 4).
 enum class ShareEncoding : std::uint32_t {
   // value = octet / 255 except octet 128, which is "unknown" (exactly 0.5; 128/255 is within
   // half a step of it). Error ≤ 1/255 (rounding, plus one step where a class must be kept).
