@@ -1,4 +1,5 @@
-// Seeds of the sample validation fuzz target: one valid sample of every incoming type,
+// Seeds of the sample validation fuzz target: one valid sample of every incoming type (a Grid and a
+// GazeFeed in each encoding their cells travel in, and a GazeFeed without team coverage),
 // serialised by Cyclone (XCDR1, native byte order) and prefixed with the target's two selector
 // bytes (type, byte order). Shared by the seed writer of the clang build and the g++ replay.
 #pragma once
@@ -13,11 +14,19 @@
 #include <vector>
 
 #include "dds/convert.hpp"
+#include "dds/gaze_feed.hpp"
 #include "dds/sample.hpp"
+#include "grid/map_object.hpp"
+#include "pipeline/gaze_feed.hpp"
 
 namespace gridgaze::dds::fuzz {
 
 inline constexpr RobotId kSeedRobot{1, 2};
+
+// The fuzz target's path for one input (sample_validation_fuzzer.cpp, which defines it): whether
+// the sample came through deserialisation, validation and conversion, aborting on a broken
+// invariant. The replay checks with it that every seed is accepted, so that no seed goes stale.
+bool sampleAccepted(const std::uint8_t* data, std::size_t size);
 
 template <IdlType T>
 std::vector<std::uint8_t> seedOf(std::uint8_t type, const T& sample) {
@@ -31,6 +40,41 @@ std::vector<std::uint8_t> seedOf(std::uint8_t type, const T& sample) {
   out.insert(out.end(), os.m_buffer, os.m_buffer + os.m_index);
   dds_ostream_fini(&os);
   return out;
+}
+
+// A robot's gaze feed: a teammate with its own covariance and an opponent without, and a team
+// coverage of 6 × 4 cells from 0 to 1 (empty without `coverage`).
+inline pipeline::GazeFeed gazeFeedSeed(bool coverage) {
+  pipeline::GazeFeed feed;
+  feed.time = 2.0;
+  feed.robot.time = 2.0;
+  feed.robot.pose = {-1.0, 0.5, 0.3};
+  feed.robot.localizationReliability = 0.8;
+  feed.head = {0.2, 0.4, 0.01, 0.02, 0.1, -0.1};
+  feed.ball.time = 1.9;
+  feed.ball.position = {1.0, -0.5};
+  feed.ball.velocity = {0.3, 0.0};
+  feed.ball.validity = 0.7;
+  pipeline::MapObjectState teammate{grid::makeGuid(grid::MapObjectKind::Teammate, 2), {}};
+  teammate.model.position = {0.5, 1.0};
+  teammate.model.size = {0.3, 0.3};
+  teammate.model.confidence = 0.9;
+  teammate.model.covariance = Eigen::Matrix2d{{0.04, 0.01}, {0.01, 0.09}};
+  teammate.model.time = 1.8;
+  pipeline::MapObjectState opponent{grid::makeGuid(grid::MapObjectKind::Opponent, 1), {}};
+  opponent.model.position = {2.0, -1.5};
+  opponent.model.orientation = 1.0;
+  opponent.model.size = {0.4, 0.2};
+  opponent.model.confidence = 0.5;
+  opponent.model.uncertaintyStretch = {0.5, 1.5};
+  opponent.model.time = 1.7;
+  feed.objects = {teammate, opponent};
+  if (coverage) {
+    for (int i = 0; i < 24; ++i) {
+      feed.teamCoverage.push_back(static_cast<float>(i) / 23.0F);
+    }
+  }
+  return feed;
 }
 
 inline std::vector<std::pair<std::string, std::vector<std::uint8_t>>> sampleSeeds() {
@@ -50,6 +94,12 @@ inline std::vector<std::pair<std::string, std::vector<std::uint8_t>>> sampleSeed
     const std::vector<float> cells{0.1F, 0.2F, 0.3F, 0.4F};
     seeds.emplace_back("grid",
                        seedOf(3, *toDds(gridgaze_GRID_OBSTACLE, geometry, cells, 1.0, kSeedRobot)));
+    seeds.emplace_back("grid_uint8_zstd",
+                       seedOf(3, *toDds(gridgaze_GRID_OCCUPANCY, geometry, cells, 1.0, kSeedRobot,
+                                        gridgaze_GRID_ENCODING_UINT8_ZSTD)));
+    seeds.emplace_back("grid_float32_zstd",
+                       seedOf(3, *toDds(gridgaze_GRID_OBSTACLE, geometry, cells, 1.0, kSeedRobot,
+                                        gridgaze_GRID_ENCODING_FLOAT32_ZSTD)));
     seeds.emplace_back("ros_map", seedOf(9, *toRosMap(geometry, cells, 1.0)));
   }
   {
@@ -119,6 +169,17 @@ inline std::vector<std::pair<std::string, std::vector<std::uint8_t>>> sampleSeed
     stats[1].value = 900;
     seeds.emplace_back("status", seedOf(8, *s));
   }
+  const std::pair<const char*, gridgaze_GridEncoding> coverages[] = {
+      {"gaze_feed_uint8", gridgaze_GRID_ENCODING_UINT8},
+      {"gaze_feed_float32", gridgaze_GRID_ENCODING_FLOAT32},
+      {"gaze_feed_uint8_zstd", gridgaze_GRID_ENCODING_UINT8_ZSTD},
+      {"gaze_feed_float32_zstd", gridgaze_GRID_ENCODING_FLOAT32_ZSTD}};
+  for (const auto& [name, encoding] : coverages) {
+    seeds.emplace_back(name, seedOf(10, *toDds(gazeFeedSeed(true), kSeedRobot, encoding)));
+  }
+  seeds.emplace_back(
+      "gaze_feed_no_coverage",
+      seedOf(10, *toDds(gazeFeedSeed(false), kSeedRobot, gridgaze_GRID_ENCODING_UINT8_ZSTD)));
   return seeds;
 }
 
