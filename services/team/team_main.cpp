@@ -318,10 +318,10 @@ struct LauncherDds {
 };
 
 bool writeMapPng(const gridgaze_Grid& sample, const fs::path& path) {
-  if (gdds::validate(sample)) {
+  std::vector<float> values;
+  if (gdds::validate(sample) || gdds::gridValues(sample, values)) {
     return false;
   }
-  const std::vector<float> values = gdds::gridValues(sample);
   const int width = static_cast<int>(sample.width);
   const int height = static_cast<int>(sample.height);
   cv::Mat image(height, width, CV_8UC1);

@@ -125,6 +125,10 @@ TEST(GazeFeedSample, MalformedSamplesAreRefusedWithTheirReason) {
   expectRejected(validate(*sample), reason::kUnknownEnum, "objects[1]");
 
   sample = toDds(feed(), kWho, gridgaze_GRID_ENCODING_FLOAT32);
+  sample->objects._buffer[0].guid |= std::uint64_t{1} << 40;  // bits that no GUID sets
+  expectRejected(validate(*sample), reason::kUnknownEnum, "objects[0]");
+
+  sample = toDds(feed(), kWho, gridgaze_GRID_ENCODING_FLOAT32);
   sample->objects._buffer[0].confidence = kNaN;
   expectRejected(validate(*sample), reason::kNonFinite, "objects[0].confidence");
 

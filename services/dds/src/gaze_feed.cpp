@@ -55,7 +55,9 @@ pipeline::MapObjectState fromDds(const gridgaze_MapObjectState& s) {
 
 Validation checkObject(const gridgaze_MapObjectState& s, std::size_t index) {
   const std::string name = "objects[" + std::to_string(index) + "]";
-  if (!pipeline::carriedToGaze(grid::guidKind(s.guid))) {
+  const grid::MapObjectKind kind = grid::guidKind(s.guid & 0xFF'FFFF'FFFFULL);
+  if (s.guid != grid::makeGuid(kind, static_cast<std::uint32_t>(s.guid)) ||
+      !pipeline::carriedToGaze(kind)) {
     return reject(reason::kUnknownEnum, name + " has the GUID of a kind the feed does not carry");
   }
   if (auto bad = finite({{name + ".position.x", s.position.x},
