@@ -46,6 +46,12 @@ class MapperEdge {
     }
   }
 
+  // The stage's counters, and how many teammates read the robot's share (their mappers).
+  void reportStatus() {
+    host_.report(stage_.statistics());
+    host_.status().setStat("share_readers_matched", shareWriter_.matchedReaders());
+  }
+
  private:
   void takePercepts() {
     service::takeValidated(percepts_, host_.status(), [this](const auto& sample) {
@@ -163,8 +169,8 @@ int run(int argc, char** argv) {
   pipeline::MappingStage stage(parameters, {options.team, options.robot});
   service::ServiceHost host(options, "mapper", {options.team, options.robot});
   host.serveParameters(stage.parameterTables());
-  host.beforeStatus([&] { host.report(stage.statistics()); });
   MapperEdge edge(host, stage, encoding->second);
+  host.beforeStatus([&] { edge.reportStatus(); });
   std::cerr << "gridgaze-mapper: robot " << options.robot << " of team " << options.team
             << " running\n";
   host.run();

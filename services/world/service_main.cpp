@@ -231,29 +231,32 @@ int run(int argc, char** argv) {
     host.status().setStat("latency_us_median", median);
     host.status().setStat("latency_us_p99", p99);
   });
+  const auto frameTick = [&] {
+    bool timedOut = false;
+    if (!lockstep.ready(robots, timedOut)) {
+      return service::ServiceHost::Tick::Waiting;
+    }
+    if (timedOut) {
+      host.status().rejected("lockstep_timeout",
+                             "a live gaze service did not answer a frame in time");
+    }
+    // --seconds reached: in lockstep the last frame has now gone through every robot's chain.
+    if (stopAfter >= 0.0 && simulation.time() >= stopAfter) {
+      return service::ServiceHost::Tick::Stop;
+    }
+    const auto started = Clock::now();
+    simulation.step();
+    for (const auto& robot : robots) {
+      publishFrame(simulation, *robot, latency);
+    }
+    lockstep.sent(simulation.time(), robots.size());
+    host.setSourceTime(simulation.time());
+    host.status().cycle(std::chrono::duration<double>(Clock::now() - started).count());
+    return service::ServiceHost::Tick::Ran;
+  };
   host.every(std::chrono::duration_cast<std::chrono::nanoseconds>(
                  std::chrono::duration<double>(simulation.stepDuration() / speed)),
-             [&] {
-               bool timedOut = false;
-               if (!lockstep.ready(robots, timedOut)) {
-                 return service::ServiceHost::Tick::Waiting;
-               }
-               if (timedOut) {
-                 host.status().rejected("lockstep_timeout",
-                                        "a live gaze service did not answer a frame in time");
-               }
-               const auto started = Clock::now();
-               simulation.step();
-               for (const auto& robot : robots) {
-                 publishFrame(simulation, *robot, latency);
-               }
-               lockstep.sent(simulation.time(), robots.size());
-               host.setSourceTime(simulation.time());
-               host.status().cycle(std::chrono::duration<double>(Clock::now() - started).count());
-               return stopAfter >= 0.0 && simulation.time() >= stopAfter
-                          ? service::ServiceHost::Tick::Stop
-                          : service::ServiceHost::Tick::Ran;
-             });
+             frameTick);
   host.run();
   std::cerr << "gridgaze-world: stopped at t = " << simulation.time() << " s after "
             << host.status().cycles() << " frames\n";

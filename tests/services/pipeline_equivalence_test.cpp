@@ -61,12 +61,29 @@ TEST(PipelineEquivalence, TheServicesComputeWhatOneProcessChainingTheStagesCompu
   const InProcess expected = runInProcess(team.scenarioPath());
   ASSERT_EQ(expected.obstacles.size(), static_cast<std::size_t>(kRobots));
 
-  // Mappers and gazes first: the lockstep world starts once every gaze is alive and every mapper
-  // reads its percepts, so that no frame is lost to discovery.
+  // Mappers and gazes first, and the world once every mapper's share reaches its teammates (a
+  // share sent before a teammate matched would reach it late, through transient local): the
+  // lockstep world itself starts once every gaze is alive and every mapper reads its percepts, so
+  // that no frame is lost to discovery.
   for (int r = 1; r <= kRobots; ++r) {
     team.start("mapper", r);
     team.start("gaze", r);
   }
+  Statuses statuses;
+  ASSERT_TRUE(team.waitForStatus(statuses, 60s,
+                                 [](const Statuses& s) {
+                                   for (int r = 1; r <= kRobots; ++r) {
+                                     const auto mapper = s.find({r, "mapper"});
+                                     if (mapper == s.end() ||
+                                         statusExtra(*mapper->second, "share_readers_matched") <
+                                             kRobots - 1) {
+                                       return false;
+                                     }
+                                   }
+                                   return true;
+                                 }))
+      << "the mappers never matched each other's shares\n"
+      << team.allLogs();
   team.start("world");
   for (int r = 1; r <= kRobots; ++r) {
     std::vector<float> values;
@@ -97,7 +114,6 @@ TEST(PipelineEquivalence, TheServicesComputeWhatOneProcessChainingTheStagesCompu
               << " cells differ between the services and one process (largest " << largest << ")\n";
     EXPECT_EQ(differing, 0U) << "robot " << r << "\n" << team.allLogs();
   }
-  Statuses statuses;
   team.waitForStatus(statuses, 10s, [](const Statuses& s) { return s.count({0, "world"}) > 0; });
   if (statuses.count({0, "world"}) > 0) {
     const gridgaze_ServiceStatus& world = *statuses.at({0, "world"});
