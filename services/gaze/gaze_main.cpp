@@ -1,7 +1,7 @@
 // gridgaze-gaze: one robot's pipeline::GazeStage (thesis 6.3) as a service: take, convert, step,
 // convert, write.
-//   subscribes  gridgaze/obstacle_map and gridgaze/gaze_feed of the robot's mapper (own robot
-//               partition): one decision per frame, once both of its samples are here
+//   subscribes  gridgaze/gaze_feed of the robot's mapper (own robot partition): the frame's
+//               ObstacleGridMap and GazeFeed, one decision per frame
 //               gridgaze/param_request (live parameters: gaze.yaml's keys)
 //   publishes   gridgaze/gaze_command  every frame: the head angles and the ranked candidates
 //               gridgaze/status        once a second (service "gaze")
@@ -27,47 +27,33 @@ namespace service = gridgaze::service;
 class GazeEdge {
  public:
   GazeEdge(service::ServiceHost& host, pipeline::GazeStage& stage) : host_(host), stage_(stage) {
-    host.on(maps_.dataCondition(), [this] { takeMaps(); });
     host.on(feeds_.dataCondition(), [this] { takeFeeds(); });
   }
 
  private:
-  // Only the newest of each matters; the decision runs when both are of the same frame.
-  void takeMaps() {
-    service::takeValidated(maps_, host_.status(), [this](gdds::Sample<gridgaze_Grid>& sample) {
-      if (gdds::enumValue(sample->kind) != gridgaze_GRID_OBSTACLE) {
-        host_.status().rejected("bad_kind", "gridgaze/obstacle_map carries another kind of map");
-        return;
-      }
-      if (const gdds::Validation bad = gdds::gridValues(*sample, values_)) {
+  // A burst of frames (a slow cycle): only the newest is worth a decision.
+  void takeFeeds() {
+    bool fresh = false;
+    service::takeValidated(feeds_, host_.status(), [&](const auto& sample) {
+      if (const gdds::Validation bad = gdds::gridValues(sample->obstacle_map, values_)) {
         host_.status().rejected(std::string(bad->reason), "obstacle_map: " + bad->detail);
         return;
       }
-      geometry_ = gdds::gridGeometry(*sample);
-      mapTime_ = sample->source_time;
-    });
-    decideWhenPaired();
-  }
-  void takeFeeds() {
-    service::takeValidated(feeds_, host_.status(), [this](const auto& sample) {
       if (const gdds::Validation bad = gdds::fromDds(*sample, feed_)) {
         host_.status().rejected(std::string(bad->reason), "gaze_feed: " + bad->detail);
-        feedTime_.reset();
         return;
       }
-      feedTime_ = feed_.time;
+      geometry_ = gdds::gridGeometry(sample->obstacle_map);
+      fresh = true;
     });
-    decideWhenPaired();
+    if (fresh) {
+      decide();
+    }
   }
 
-  void decideWhenPaired() {
-    if (!mapTime_ || !feedTime_ || *mapTime_ != *feedTime_) {
-      return;
-    }
+  void decide() {
     const auto started = std::chrono::steady_clock::now();
     const pipeline::GazeOutputs out = stage_.step({*geometry_, values_, &feed_});
-    mapTime_.reset();
-    feedTime_.reset();
     host_.report(out.rejections);
     if (out.clockRestarted) {
       std::cerr << "gridgaze-gaze robot " << host_.id().robot << ": clock went back to "
@@ -84,8 +70,6 @@ class GazeEdge {
 
   service::ServiceHost& host_;
   pipeline::GazeStage& stage_;
-  gdds::Reader<gridgaze_Grid> maps_ =
-      gdds::makeReader<gdds::TopicId::ObstacleMap>(host_.participant());
   gdds::Reader<gridgaze_GazeFeed> feeds_ =
       gdds::makeReader<gdds::TopicId::GazeFeed>(host_.participant());
   gdds::Writer<gridgaze_GazeCommand> commands_ =
@@ -93,8 +77,6 @@ class GazeEdge {
   std::optional<grid::GridMapBase> geometry_;
   std::vector<float> values_;
   pipeline::GazeFeed feed_;
-  std::optional<double> mapTime_;
-  std::optional<double> feedTime_;
   std::uint32_t sequence_ = 0;
 };
 

@@ -5,8 +5,9 @@
 //               gridgaze/team_share   of the teammates (gridgaze/team<T>/robot*)
 //               gridgaze/param_request (live parameters: mapping.yaml's and team.yaml's keys)
 //   publishes   gridgaze/team_share    the own ObstacleGridMap, when the bandwidth plan allows
-//               gridgaze/gaze_feed     every frame, what the gaze needs beside the map
-//               gridgaze/obstacle_map  every frame, for the robot's gaze service
+//               gridgaze/gaze_feed     every frame, all the gaze needs: the obstacle map and the
+//                                      stage's GazeFeed
+//               gridgaze/obstacle_map  every frame, the same map for tools
 //               gridgaze/occupancy_map and rt/team<T>/robot<R>/map (nav_msgs/OccupancyGrid) at
 //                                      occupancy-rate
 //               gridgaze/status        once a second (service "mapper")
@@ -93,9 +94,10 @@ class MapperEdge {
     if (out.share != nullptr) {
       shareWriter_.write(*service::toDds(*out.share));
     }
-    feedWriter_.write(*gdds::toDds(*out.gaze, host_.id(), encoding_));
-    obstacleMapWriter_.write(*gdds::toDds(gridgaze_GRID_OBSTACLE, *out.obstacleMap,
-                                          out.obstacleValues, robot.time, host_.id(), encoding_));
+    const auto map = gdds::toDds(gridgaze_GRID_OBSTACLE, *out.obstacleMap, out.obstacleValues,
+                                 robot.time, host_.id(), encoding_);
+    feedWriter_.write(*gdds::toDds(*out.gaze, *map, host_.id(), encoding_));
+    obstacleMapWriter_.write(*map);
     if (out.occupancyMap != nullptr) {
       const auto cells = out.occupancyMap->cells();
       values_.resize(cells.size());

@@ -10,6 +10,8 @@
 #include <cstring>
 #include <limits>
 
+#include "grid/field_geometry.hpp"
+
 namespace gridgaze::dds {
 namespace {
 
@@ -44,6 +46,17 @@ pipeline::GazeFeed feed() {
   return f;
 }
 
+// The feed as the mapper sends it, with an obstacle map of its coverage's cells (2 x 2, or the
+// carpet's 148 x 108) in the same encoding.
+Sample<gridgaze_GazeFeed> sampleOf(const pipeline::GazeFeed& f, gridgaze_GridEncoding encoding) {
+  const grid::GridMapBase geometry = f.teamCoverage.size() == 4
+                                         ? grid::GridMapBase::covering({0, 0}, {1, 1}, 0.5)
+                                         : grid::FieldGeometry().carpetGrid(0.05);
+  const std::vector<float> cells(geometry.cellCount(), 0.5F);
+  const auto map = toDds(gridgaze_GRID_OBSTACLE, geometry, cells, f.time, kWho, encoding);
+  return toDds(f, *map, kWho, encoding);
+}
+
 void expectRejected(const Validation& v, std::string_view why, std::string_view field) {
   ASSERT_TRUE(v.has_value()) << "accepted, expected " << why;
   EXPECT_EQ(v->reason, why) << v->detail;
@@ -52,7 +65,7 @@ void expectRejected(const Validation& v, std::string_view why, std::string_view 
 
 TEST(GazeFeedSample, RoundTripsExactlyWithFloatCoverage) {
   const pipeline::GazeFeed in = feed();
-  const auto sample = toDds(in, kWho, gridgaze_GRID_ENCODING_FLOAT32);
+  const auto sample = sampleOf(in, gridgaze_GRID_ENCODING_FLOAT32);
   ASSERT_FALSE(validate(*sample));
   pipeline::GazeFeed out;
   ASSERT_FALSE(fromDds(*sample, out));
@@ -73,7 +86,7 @@ TEST(GazeFeedSample, RoundTripsExactlyWithFloatCoverage) {
 
 TEST(GazeFeedSample, Uint8CoverageIsWithinHalfAStep) {
   const pipeline::GazeFeed in = feed();
-  const auto sample = toDds(in, kWho, gridgaze_GRID_ENCODING_UINT8);
+  const auto sample = sampleOf(in, gridgaze_GRID_ENCODING_UINT8);
   EXPECT_EQ(sample->team_coverage._length, 4U);
   EXPECT_EQ(sample->coverage_cells, 4U);
   pipeline::GazeFeed out;
@@ -89,7 +102,7 @@ TEST(GazeFeedSample, CompressedCoverageIsExactAndSmallerAndACorruptFrameIsRefuse
   pipeline::GazeFeed in = feed();
   in.teamCoverage.assign(148 * 108, 1.0F);  // a carpet nobody covers but a corner
   std::fill_n(in.teamCoverage.begin(), 200, 0.5F);
-  auto sample = toDds(in, kWho, gridgaze_GRID_ENCODING_FLOAT32_ZSTD);
+  auto sample = sampleOf(in, gridgaze_GRID_ENCODING_FLOAT32_ZSTD);
   ASSERT_FALSE(validate(*sample));
   EXPECT_LT(sample->team_coverage._length, 1000U);  // 63 936 octets raw
   pipeline::GazeFeed out;
@@ -104,62 +117,83 @@ TEST(GazeFeedSample, CompressedCoverageIsExactAndSmallerAndACorruptFrameIsRefuse
 }
 
 TEST(GazeFeedSample, MalformedSamplesAreRefusedWithTheirReason) {
-  auto sample = toDds(feed(), kWho, gridgaze_GRID_ENCODING_FLOAT32);
+  auto sample = sampleOf(feed(), gridgaze_GRID_ENCODING_FLOAT32);
   sample->robot_state.robot = 3;
   expectRejected(validate(*sample), reason::kInconsistent, "robot_state");
 
-  sample = toDds(feed(), kWho, gridgaze_GRID_ENCODING_FLOAT32);
+  sample = sampleOf(feed(), gridgaze_GRID_ENCODING_FLOAT32);
   sample->robot_state.pose.x = kNaN;
   expectRejected(validate(*sample), reason::kNonFinite, "robot_state: pose.x");
 
-  sample = toDds(feed(), kWho, gridgaze_GRID_ENCODING_FLOAT32);
+  sample = sampleOf(feed(), gridgaze_GRID_ENCODING_FLOAT32);
   sample->ball.validity = 1.5;
   expectRejected(validate(*sample), reason::kReliabilityOutOfRange, "ball: validity");
 
-  sample = toDds(feed(), kWho, gridgaze_GRID_ENCODING_FLOAT32);
+  sample = sampleOf(feed(), gridgaze_GRID_ENCODING_FLOAT32);
   sample->head.pan_std_dev = -0.1;
   expectRejected(validate(*sample), reason::kOutOfRange, "standard deviation");
 
-  sample = toDds(feed(), kWho, gridgaze_GRID_ENCODING_FLOAT32);
+  sample = sampleOf(feed(), gridgaze_GRID_ENCODING_FLOAT32);
   sample->objects._buffer[1].guid = grid::makeGuid(grid::MapObjectKind::TeamShare, 2);
   expectRejected(validate(*sample), reason::kUnknownEnum, "objects[1]");
 
-  sample = toDds(feed(), kWho, gridgaze_GRID_ENCODING_FLOAT32);
+  sample = sampleOf(feed(), gridgaze_GRID_ENCODING_FLOAT32);
   sample->objects._buffer[0].guid |= std::uint64_t{1} << 40;  // bits that no GUID sets
   expectRejected(validate(*sample), reason::kUnknownEnum, "objects[0]");
 
-  sample = toDds(feed(), kWho, gridgaze_GRID_ENCODING_FLOAT32);
+  sample = sampleOf(feed(), gridgaze_GRID_ENCODING_FLOAT32);
   sample->objects._buffer[0].confidence = kNaN;
   expectRejected(validate(*sample), reason::kNonFinite, "objects[0].confidence");
 
-  sample = toDds(feed(), kWho, gridgaze_GRID_ENCODING_FLOAT32);
+  sample = sampleOf(feed(), gridgaze_GRID_ENCODING_FLOAT32);
   sample->objects._buffer[1].covariance[1] = 0.5;  // no longer symmetric
   expectRejected(validate(*sample), reason::kBadCovariance, "objects[1].covariance");
 
-  sample = toDds(feed(), kWho, gridgaze_GRID_ENCODING_FLOAT32);
+  sample = sampleOf(feed(), gridgaze_GRID_ENCODING_FLOAT32);
   sample->objects._buffer[0].size.x = -0.4;
   expectRejected(validate(*sample), reason::kOutOfRange, "objects[0]");
 
-  sample = toDds(feed(), kWho, gridgaze_GRID_ENCODING_FLOAT32);
+  sample = sampleOf(feed(), gridgaze_GRID_ENCODING_FLOAT32);
   const float bad = 1.5F;
   std::memcpy(sample->team_coverage._buffer + 4, &bad, sizeof bad);
   ASSERT_FALSE(validate(*sample));  // the values are checked as they are read
   pipeline::GazeFeed out;
   expectRejected(fromDds(*sample, out), reason::kOutOfRange, "cell 1");
 
-  sample = toDds(feed(), kWho, gridgaze_GRID_ENCODING_FLOAT32);
+  sample = sampleOf(feed(), gridgaze_GRID_ENCODING_FLOAT32);
   sample->team_coverage._length = 7;  // not the coverage's cells
   expectRejected(validate(*sample), reason::kDataSizeMismatch, "team_coverage");
 
-  sample = toDds(feed(), kWho, gridgaze_GRID_ENCODING_FLOAT32);
+  sample = sampleOf(feed(), gridgaze_GRID_ENCODING_FLOAT32);
   sample->coverage_cells = 0;  // octets without cells
   expectRejected(validate(*sample), reason::kDataSizeMismatch, "0 cells");
 
-  sample = toDds(feed(), kWho, gridgaze_GRID_ENCODING_UINT8);
+  sample = sampleOf(feed(), gridgaze_GRID_ENCODING_UINT8);
   sample->coverage_encoding = gridgaze_GRID_ENCODING_LEVELS11_ZSTD;
   expectRejected(validate(*sample), reason::kUnsupportedEncoding, "team_coverage");
 
-  sample = toDds(feed(), kWho, gridgaze_GRID_ENCODING_FLOAT32);
+  sample = sampleOf(feed(), gridgaze_GRID_ENCODING_FLOAT32);
+  sample->obstacle_map.robot = 3;
+  expectRejected(validate(*sample), reason::kInconsistent, "obstacle_map");
+
+  sample = sampleOf(feed(), gridgaze_GRID_ENCODING_FLOAT32);
+  sample->obstacle_map.source_time = 2.4;  // another frame's map
+  expectRejected(validate(*sample), reason::kInconsistent, "source time");
+
+  sample = sampleOf(feed(), gridgaze_GRID_ENCODING_FLOAT32);
+  sample->obstacle_map.kind = gridgaze_GRID_OCCUPANCY;
+  expectRejected(validate(*sample), reason::kInconsistent, "ObstacleGridMap");
+
+  sample = sampleOf(feed(), gridgaze_GRID_ENCODING_FLOAT32);
+  sample->obstacle_map.width = 3;  // 3 x 2 cells of data for 2 x 2
+  expectRejected(validate(*sample), reason::kDataSizeMismatch, "obstacle_map");
+
+  sample = sampleOf(feed(), gridgaze_GRID_ENCODING_FLOAT32);
+  sample->coverage_cells = 5;
+  sample->team_coverage._length = 20;
+  expectRejected(validate(*sample), reason::kInconsistent, "obstacle map of 4");
+
+  sample = sampleOf(feed(), gridgaze_GRID_ENCODING_FLOAT32);
   sample->source_time = -1.0;
   expectRejected(validate(*sample), reason::kNegativeTime, "source_time");
 }

@@ -43,7 +43,8 @@ std::vector<std::uint8_t> seedOf(std::uint8_t type, const T& sample) {
 }
 
 // A robot's gaze feed: a teammate with its own covariance and an opponent without, and a team
-// coverage of 6 × 4 cells from 0 to 1 (empty without `coverage`).
+// coverage of 6 × 4 cells from 0 to 1 (empty without `coverage`); its obstacle map goes in with
+// toDds.
 inline pipeline::GazeFeed gazeFeedSeed(bool coverage) {
   pipeline::GazeFeed feed;
   feed.time = 2.0;
@@ -174,12 +175,22 @@ inline std::vector<std::pair<std::string, std::vector<std::uint8_t>>> sampleSeed
       {"gaze_feed_float32", gridgaze_GRID_ENCODING_FLOAT32},
       {"gaze_feed_uint8_zstd", gridgaze_GRID_ENCODING_UINT8_ZSTD},
       {"gaze_feed_float32_zstd", gridgaze_GRID_ENCODING_FLOAT32_ZSTD}};
-  for (const auto& [name, encoding] : coverages) {
-    seeds.emplace_back(name, seedOf(10, *toDds(gazeFeedSeed(true), kSeedRobot, encoding)));
+  // The feed's obstacle map: the 6 x 4 cells of its coverage, in the encoding of the coverage.
+  const grid::GridMapBase feedGeometry = grid::GridMapBase::covering({0, 0}, {1.2, 0.8}, 0.2);
+  std::vector<float> feedCells(feedGeometry.cellCount());
+  for (std::size_t i = 0; i < feedCells.size(); ++i) {
+    feedCells[i] = static_cast<float>(i) / static_cast<float>(feedCells.size());
   }
+  for (const auto& [name, encoding] : coverages) {
+    const auto map =
+        toDds(gridgaze_GRID_OBSTACLE, feedGeometry, feedCells, 2.0, kSeedRobot, encoding);
+    seeds.emplace_back(name, seedOf(10, *toDds(gazeFeedSeed(true), *map, kSeedRobot, encoding)));
+  }
+  const auto map = toDds(gridgaze_GRID_OBSTACLE, feedGeometry, feedCells, 2.0, kSeedRobot,
+                         gridgaze_GRID_ENCODING_UINT8_ZSTD);
   seeds.emplace_back(
       "gaze_feed_no_coverage",
-      seedOf(10, *toDds(gazeFeedSeed(false), kSeedRobot, gridgaze_GRID_ENCODING_UINT8_ZSTD)));
+      seedOf(10, *toDds(gazeFeedSeed(false), *map, kSeedRobot, gridgaze_GRID_ENCODING_UINT8_ZSTD)));
   return seeds;
 }
 

@@ -156,6 +156,10 @@ void checkFeed(const pipeline::GazeFeed& feed, const gridgaze_GazeFeed& s) {
 // As the gaze reads gridgaze/gaze_feed: into a fresh feed, and into the feed it keeps from frame to
 // frame (here one a previous, different sample filled), which must come out the same.
 bool use(const gridgaze_GazeFeed& s) {
+  // Its obstacle map is read as a Grid sample of its own is.
+  if (!use(s.obstacle_map)) {
+    return false;
+  }
   pipeline::GazeFeed fresh;
   const gdds::Validation v = gdds::fromDds(s, fresh);
   pipeline::GazeFeed reused;

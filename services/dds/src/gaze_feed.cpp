@@ -120,8 +120,8 @@ Validation checkCoverage(const gridgaze_GazeFeed& s) {
 
 }  // namespace
 
-Sample<gridgaze_GazeFeed> toDds(const pipeline::GazeFeed& feed, RobotId who,
-                                gridgaze_GridEncoding coverageEncoding) {
+Sample<gridgaze_GazeFeed> toDds(const pipeline::GazeFeed& feed, const gridgaze_Grid& obstacleMap,
+                                RobotId who, gridgaze_GridEncoding coverageEncoding) {
   static_assert(std::endian::native == std::endian::little,
                 "GRID_ENCODING_FLOAT32 is little-endian; a big-endian host must swap");
   Sample<gridgaze_GazeFeed> sample;
@@ -129,6 +129,17 @@ Sample<gridgaze_GazeFeed> toDds(const pipeline::GazeFeed& feed, RobotId who,
   s.team = who.team;
   s.robot = who.robot;
   s.source_time = feed.time;
+  gridgaze_Grid& map = s.obstacle_map;
+  map.team = obstacleMap.team;
+  map.robot = obstacleMap.robot;
+  map.source_time = obstacleMap.source_time;
+  map.kind = obstacleMap.kind;
+  map.width = obstacleMap.width;
+  map.height = obstacleMap.height;
+  map.resolution = obstacleMap.resolution;
+  map.origin = obstacleMap.origin;
+  map.encoding = obstacleMap.encoding;
+  assignSequence(map.data, elements(obstacleMap.data));
   s.robot_state = toDds(feed.robot, who);
   s.head = toDds(feed.head);
   s.ball = toDds(feed.ball, who);
@@ -151,9 +162,23 @@ Validation validate(const gridgaze_GazeFeed& s) {
   if (auto bad = checkSender(s.robot, s.source_time, "gaze_feed")) {
     return bad;
   }
+  const gridgaze_Grid& map = s.obstacle_map;
   if (s.robot_state.team != s.team || s.robot_state.robot != s.robot || s.ball.team != s.team ||
-      s.ball.robot != s.robot) {
-    return reject(reason::kInconsistent, "robot_state or ball names another robot than the feed");
+      s.ball.robot != s.robot || map.team != s.team || map.robot != s.robot) {
+    return reject(reason::kInconsistent,
+                  "obstacle_map, robot_state or ball names another robot than the feed");
+  }
+  if (auto bad = validate(map)) {
+    return Rejection{bad->reason, "obstacle_map: " + bad->detail};
+  }
+  if (enumValue(map.kind) != gridgaze_GRID_OBSTACLE || map.source_time != s.source_time) {
+    return reject(reason::kInconsistent,
+                  "obstacle_map is no ObstacleGridMap of the feed's source time");
+  }
+  if (s.coverage_cells != 0 && s.coverage_cells != std::uint64_t{map.width} * map.height) {
+    return reject(reason::kInconsistent, "team_coverage of " + std::to_string(s.coverage_cells) +
+                                             " cells for an obstacle map of " +
+                                             std::to_string(std::uint64_t{map.width} * map.height));
   }
   if (auto bad = validate(s.robot_state)) {
     return Rejection{bad->reason, "robot_state: " + bad->detail};
