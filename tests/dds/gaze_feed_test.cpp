@@ -109,7 +109,7 @@ TEST(GazeFeedSample, CompressedCoverageIsExactAndSmallerAndACorruptFrameIsRefuse
   ASSERT_FALSE(fromDds(*sample, out));
   EXPECT_EQ(out.teamCoverage, in.teamCoverage);
   sample->team_coverage._buffer[sample->team_coverage._length - 1] ^= 0xFF;  // the checksum
-  ASSERT_FALSE(validate(*sample));  // the envelope is fine
+  ASSERT_FALSE(validate(*sample));                                           // the envelope is fine
   const Validation bad = fromDds(*sample, out);
   ASSERT_TRUE(bad.has_value());
   EXPECT_EQ(bad->reason, reason::kBadZstdFrame);

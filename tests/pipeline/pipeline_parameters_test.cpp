@@ -51,7 +51,7 @@ TEST(PipelineParameters, ANonDefaultFileReachesTheRunningStage) {
 TEST(PipelineParameters, DerivedTeamSettingsHaveNoDefaultsOfTheirOwn) {
   const team::FusionSettings fusion;
   EXPECT_EQ(fusion, team::FusionSettings::from(team::TeamParameters{}, grid::MappingParameters{},
-                                                fusion.team, fusion.robot));
+                                               fusion.team, fusion.robot));
   const team::BandwidthSettings bandwidth;
   const team::BandwidthSettings derived = team::BandwidthSettings::from(team::TeamParameters{});
   EXPECT_EQ(bandwidth.budget, derived.budget);

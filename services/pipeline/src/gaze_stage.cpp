@@ -57,10 +57,9 @@ GazeOutputs GazeStage::step(const GazeInputs& in) {
   }
   const GazeFeed& feed = *in.feed;
   if (!feed.teamCoverage.empty() && feed.teamCoverage.size() != in.geometry.cellCount()) {
-    rejections_.add("bad_team_coverage", "team coverage of " +
-                                             std::to_string(feed.teamCoverage.size()) +
-                                             " cells for an obstacle map of " +
-                                             std::to_string(in.geometry.cellCount()));
+    rejections_.add("bad_team_coverage",
+                    "team coverage of " + std::to_string(feed.teamCoverage.size()) +
+                        " cells for an obstacle map of " + std::to_string(in.geometry.cellCount()));
     out.rejections = rejections_.list();
     return out;
   }
