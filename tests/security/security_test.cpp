@@ -6,8 +6,10 @@
 // intruders report what they could do (writers created, samples written, readers matched).
 // Domains 224..227, one per case; ctest runs the program as one test (security_dds).
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
@@ -160,6 +162,38 @@ void expectOnlyLegitimateArrives(const Report& reader, const Report& unsecured, 
   EXPECT_EQ(rogue.matched, 0) << rogue.log;
   EXPECT_TRUE(otherTeam.refused) << otherTeam.log;
   EXPECT_EQ(otherTeam.exit, 3) << otherTeam.log;
+}
+
+// Issue 17: what --secure deploys lets nobody sign an identity or a grant. The CA keys are in the
+// separate folder only; the folder that is deployed holds every robot's own material.
+TEST_F(SecurityTest, TheDeployedFolderHoldsNoCaKey) {
+  const fs::path deployed = root_ / "team1";
+  const fs::path cas = root_ / "team1-ca";
+  std::vector<std::string> keys;
+  for (const auto& entry : fs::directory_iterator(deployed)) {
+    const std::string name = entry.path().filename().string();
+    if (name.ends_with("_key.pem")) {
+      keys.push_back(name);
+    }
+  }
+  std::sort(keys.begin(), keys.end());
+  // Each identity's own key, which its process needs, and nothing else.
+  EXPECT_EQ(keys, (std::vector<std::string>{"robot1_key.pem", "robot2_key.pem", "tools_key.pem",
+                                            "world_key.pem"}));
+  EXPECT_TRUE(fs::exists(cas / "identity_ca_key.pem"));
+  EXPECT_TRUE(fs::exists(cas / "permissions_ca_key.pem"));
+  EXPECT_TRUE(fs::exists(deployed / "identity_ca.pem"));
+  EXPECT_TRUE(fs::exists(deployed / "permissions_ca.pem"));
+  // A CA folder inside the deployed one is refused before anything is made.
+  const std::string script =
+      std::string(GRIDGAZE_SOURCE_DIR) + "/services/security/make-team-certs";
+  const fs::path nested = root_ / "nested";
+  const std::string command = script + " --team 3 --out " + nested.string() + " --ca-dir " +
+                              (nested / "ca").string() + " > /dev/null 2>&1";
+  const int status = std::system(command.c_str());
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 2) << command;
+  EXPECT_FALSE(fs::exists(nested / "ca" / "identity_ca_key.pem"));
+  EXPECT_FALSE(fs::exists(nested / "identity_ca.pem"));
 }
 
 TEST_F(SecurityTest, NobodyOutsideTheTeamInjectsAShare) {
