@@ -110,6 +110,10 @@ TEST(Qos, PresetsSetReliabilityDurabilityHistoryAndLease) {
          DDS_DURABILITY_TRANSIENT_LOCAL, 1, second);
   expect(writerQos(QosPreset::Commands), DDS_RELIABILITY_RELIABLE, DDS_DURABILITY_VOLATILE,
          kCommandDepth, second);
+  expect(writerQos(QosPreset::Setpoint), DDS_RELIABILITY_RELIABLE, DDS_DURABILITY_VOLATILE, 1,
+         second);
+  expect(readerQos(QosPreset::Setpoint), DDS_RELIABILITY_RELIABLE, DDS_DURABILITY_VOLATILE, 1,
+         second);
   expect(readerQos(QosPreset::LatestState), DDS_RELIABILITY_RELIABLE,
          DDS_DURABILITY_TRANSIENT_LOCAL, 1, second);
   expect(readerQos(QosPreset::SensorData, std::nullopt), DDS_RELIABILITY_BEST_EFFORT,

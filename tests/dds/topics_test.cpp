@@ -45,7 +45,7 @@ TEST(Topics, EndpointsPutRobotTopicsTeamTopicsAndTheRosMapInTheirPartitions) {
   EXPECT_EQ(map.topic, "rt/team3/robot2/map");
   EXPECT_EQ(map.partition, "");  // ROS 2 uses the default partition
   EXPECT_EQ(map.qos, QosPreset::LatestState);
-  EXPECT_EQ(endpointFor(TopicId::GazeCommand, who).qos, QosPreset::Commands);
+  EXPECT_EQ(endpointFor(TopicId::GazeCommand, who).qos, QosPreset::Setpoint);
   EXPECT_EQ(teamWideEndpointFor(TopicId::Status, 3).partition, "gridgaze/team3/robot*");
   EXPECT_EQ(teamWideEndpointFor(TopicId::TeamShare, 3).partition, "gridgaze/team3/robot*");
   EXPECT_THROW(teamWideEndpointFor(TopicId::RosMap, 3), std::invalid_argument);

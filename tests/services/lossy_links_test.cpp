@@ -3,15 +3,17 @@
 // mille, in each process's XML: the loopback XML plus that element), since the kernel's netem is
 // not available here. At 10 % and 30 % the team map still converges — each robot finds its
 // pole, robot 1 sees pole-3 through robot 3's shares — the best-effort sensor topics degrade by
-// about the loss, and the reliable topics stay complete (no gap in the gaze commands' sequence).
+// about the loss, and the head follows the newest gaze command within a bound (setpoint QoS).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <fstream>
 #include <iostream>
 #include <map>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "dds/convert.hpp"
 #include "dds/reader.hpp"
@@ -54,12 +56,17 @@ struct Figures {
   double sharedP = 0.0;      // its probability then
   double perceptRate = 0.0;  // fraction of robot 1's percepts frames the test received
   std::uint64_t commands = 0;
-  std::uint64_t commandGaps = 0;  // missing sequence numbers of robot 1's gaze commands
+  std::uint64_t commandGaps = 0;  // sequence numbers of robot 1's commands the test never saw
+  // The world's percept-to-command latency (its status' latency_us_*: a frame's percepts sent to
+  // the gaze command answering that frame applied to the head), the middle of three reports
+  // (each covers one second), so that one report's burst of repairs does not decide alone.
+  double latencyMedian = 0.0;  // s
+  double latencyP99 = 0.0;     // s
 };
 
 class LossyLinks : public ::testing::TestWithParam<int> {};
 
-TEST_P(LossyLinks, TheTeamMapConvergesAndReliableTopicsStayComplete) {
+TEST_P(LossyLinks, TheTeamMapConvergesAndTheHeadFollowsTheNewestCommand) {
   const int perMille = GetParam();
   const fs::path xml = lossyXml(perMille);
   Figures f;
@@ -90,7 +97,8 @@ TEST_P(LossyLinks, TheTeamMapConvergesAndReliableTopicsStayComplete) {
         << team.allLogs();
     f.sharedPole = std::chrono::duration<double>(Clock::now() - started).count();
 
-    // 5 s of robot 1's percepts (best effort) and gaze commands (reliable).
+    // 5 s of robot 1's percepts (best effort) and gaze commands (setpoint: the test's keep-last-1
+    // reader sees fewer of them than the world applies when two arrive between takes).
     auto percepts = gdds::makeReader<gdds::TopicId::Percepts>(team.participant(), {1, 1});
     auto commands = gdds::makeReader<gdds::TopicId::GazeCommand>(team.participant(), {1, 1});
     // Discovery of these new readers needs repairs too at this loss: count from the match on.
@@ -128,6 +136,24 @@ TEST_P(LossyLinks, TheTeamMapConvergesAndReliableTopicsStayComplete) {
     ASSERT_TRUE(firstFrame.has_value()) << "no percepts at all";
     f.perceptRate =
         static_cast<double>(perceptCount) / static_cast<double>(lastFrame - *firstFrame + 1);
+    Statuses statuses;
+    std::optional<std::uint64_t> lastCycles;
+    std::vector<double> medians;
+    std::vector<double> p99s;
+    ASSERT_TRUE(team.waitForStatus(statuses, 20s, [&](const Statuses& all) {
+      const auto it = all.find({0, "world"});
+      if (it == all.end() || it->second->cycles == lastCycles) {
+        return false;
+      }
+      lastCycles = it->second->cycles;
+      medians.push_back(1e-6 * static_cast<double>(statusExtra(*it->second, "latency_us_median")));
+      p99s.push_back(1e-6 * static_cast<double>(statusExtra(*it->second, "latency_us_p99")));
+      return medians.size() >= 3;
+    })) << "fewer than three status reports of the world";
+    std::sort(medians.begin(), medians.end());
+    std::sort(p99s.begin(), p99s.end());
+    f.latencyMedian = medians[1];
+    f.latencyP99 = p99s[1];
     std::string why;
     EXPECT_TRUE(team.stopAll(&why)) << why;
   }
@@ -135,16 +161,23 @@ TEST_P(LossyLinks, TheTeamMapConvergesAndReliableTopicsStayComplete) {
   std::cout << perMille / 10 << " % loss: own poles after " << f.ownPoles
             << " s, pole-3 via the share after " << f.sharedPole << " s (p = " << f.sharedP
             << "), percepts received " << 100.0 * f.perceptRate << " %, " << f.commands
-            << " gaze commands with " << f.commandGaps << " missing\n";
+            << " gaze commands with " << f.commandGaps << " never seen, world's latency median "
+            << 1e3 * f.latencyMedian << " ms, p99 " << 1e3 * f.latencyP99 << " ms\n";
   const double loss = perMille / 1000.0;
   // Best effort degrades by about the loss (one packet per percepts sample), never to nothing.
   EXPECT_LT(f.perceptRate, 1.0 - 0.3 * loss);
   EXPECT_GT(f.perceptRate, 1.0 - 2.5 * loss);
-  // Reliable: every command arrives, late at worst. The gaze decides once per obstacle map, a
-  // reliable 16 kB sample of a dozen fragments that needs repairs at this loss, so it slows
-  // down (measured: about 25 Hz at 10 %, 10 Hz at 30 %) but keeps deciding at 5 Hz or more.
+  // Gaze commands are a setpoint stream (QosPreset::Setpoint): a lost command is not repaired
+  // once a newer one exists, so some never arrive (commandGaps), and the newest one never waits
+  // behind repairs. What matters is that the head follows the newest command: the world's
+  // percept-to-command latency. Measured on a loaded machine (load 10), middle of three reports:
+  // median 3.7-5.1 ms, p99 63-150 ms at 10 and 30 % loss; with the reliable keep-last-64 stream of
+  // before, median 12 / 238 ms and p99 318 / 838 ms at 10 / 30 %, which these bounds refuse.
+  EXPECT_LT(f.latencyMedian, 0.05);
+  EXPECT_LT(f.latencyP99, 0.25);
+  // The gaze decides once per gaze feed, a reliable sample of a few fragments that needs repairs
+  // at this loss, so it slows down but keeps deciding at 5 Hz or more.
   EXPECT_GE(f.commands, 25U);
-  EXPECT_EQ(f.commandGaps, 0U);
 }
 
 INSTANTIATE_TEST_SUITE_P(PerMille, LossyLinks, ::testing::Values(100, 300));

@@ -28,6 +28,11 @@ void applyPreset(dds_qos_t* qos, QosPreset preset) {
       dds_qset_durability(qos, DDS_DURABILITY_VOLATILE);
       dds_qset_history(qos, DDS_HISTORY_KEEP_LAST, kCommandDepth);
       break;
+    case QosPreset::Setpoint:
+      dds_qset_reliability(qos, DDS_RELIABILITY_RELIABLE, DDS_MSECS(100));
+      dds_qset_durability(qos, DDS_DURABILITY_VOLATILE);
+      dds_qset_history(qos, DDS_HISTORY_KEEP_LAST, 1);
+      break;
   }
 }
 
@@ -41,6 +46,8 @@ std::string_view presetName(QosPreset preset) {
       return "latest-state";
     case QosPreset::Commands:
       return "commands";
+    case QosPreset::Setpoint:
+      return "setpoint";
   }
   return "unknown";
 }

@@ -22,7 +22,7 @@ constexpr std::array<TopicInfo, 12> kTopics{{
      Scope::Robot},
     {TopicId::GazeFeed, "gridgaze/gaze_feed", "gridgaze::GazeFeed", QosPreset::LatestState,
      Scope::Robot},
-    {TopicId::GazeCommand, "gridgaze/gaze_command", "gridgaze::GazeCommand", QosPreset::Commands,
+    {TopicId::GazeCommand, "gridgaze/gaze_command", "gridgaze::GazeCommand", QosPreset::Setpoint,
      Scope::Robot},
     {TopicId::ParamRequest, "gridgaze/param_request", "gridgaze::ParamRequest", QosPreset::Commands,
      Scope::Robot},

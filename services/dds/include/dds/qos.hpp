@@ -22,9 +22,15 @@ enum class QosPreset {
   // The newest value of something (maps, team shares, status): reliable, transient local, keep
   // last 1, so that a reader that joins late still gets the current value of each instance.
   LatestState,
-  // Requests and decisions (gaze commands, parameter requests and replies): reliable,
-  // volatile, keep last kCommandDepth, so that a burst of commands is not collapsed into one.
+  // Requests and their replies (parameter requests and replies): reliable, volatile, keep last
+  // kCommandDepth, so that a burst of requests is not collapsed into one.
   Commands,
+  // A setpoint stream (gaze commands): reliable, volatile, keep last 1 on both sides. Only the
+  // newest command matters: a writer whose history holds one sample repairs only that one, so a
+  // lost command is never repaired once a newer one exists (the reader is sent a gap instead) and
+  // the newest never waits behind repairs of older ones; reliable still delivers the last
+  // command of a burst that a lost packet would otherwise leave unanswered for good.
+  Setpoint,
 };
 
 std::string_view presetName(QosPreset preset);
@@ -32,9 +38,9 @@ std::string_view presetName(QosPreset preset);
 // Writers offer this lease; a killed writer is reported not-alive 0.2-1.0 s later. Readers of
 // services request the same lease, which a writer must not exceed to match (offered <= asked).
 inline constexpr std::chrono::milliseconds kLivelinessLease{1000};
-// History depth of the Commands preset: two seconds of gaze commands at 30 Hz. A reliable
-// KEEP_LAST writer drops its oldest unacknowledged sample when the history is full; with 16 (half
-// a second) one command in 50 was lost for good on a link dropping 30 % of the packets
+// History depth of the Commands preset (it was the gaze commands' once: two seconds at 30 Hz). A
+// reliable KEEP_LAST writer drops its oldest unacknowledged sample when the history is full; with
+// 16 (half a second) one command in 50 was lost for good on a link dropping 30 % of the packets
 // (tests/services/lossy_links_test.cpp), with 64 the repairs always finish first.
 inline constexpr std::int32_t kCommandDepth = 64;
 

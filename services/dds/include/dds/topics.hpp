@@ -25,7 +25,7 @@
 // | gridgaze/obstacle_map  | gridgaze::Grid                     | latest-state | robot     |
 // | gridgaze/occupancy_map | gridgaze::Grid                     | latest-state | robot     |
 // | gridgaze/gaze_feed     | gridgaze::GazeFeed                 | latest-state | robot     |
-// | gridgaze/gaze_command  | gridgaze::GazeCommand              | commands     | robot     |
+// | gridgaze/gaze_command  | gridgaze::GazeCommand              | setpoint     | robot     |
 // | gridgaze/param_request | gridgaze::ParamRequest             | commands     | robot     |
 // | gridgaze/param_reply   | gridgaze::ParamReply               | commands     | robot     |
 // | gridgaze/status        | gridgaze::ServiceStatus            | latest-state | robot     |
