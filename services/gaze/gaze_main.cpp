@@ -62,7 +62,7 @@ class GazeEdge {
     if (out.decision == nullptr) {
       return;
     }
-    commands_.write(*gdds::toDds(*out.decision, host_.id(), feed_.time, sequence_++));
+    commandOut_.send(gdds::toDds(*out.decision, host_.id(), feed_.time, sequence_++));
     host_.setSourceTime(feed_.time);
     host_.status().cycle(
         std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
@@ -74,6 +74,8 @@ class GazeEdge {
       gdds::makeReader<gdds::TopicId::GazeFeed>(host_.participant());
   gdds::Writer<gridgaze_GazeCommand> commands_ =
       gdds::makeWriter<gdds::TopicId::GazeCommand>(host_.participant());
+  // A failed write is tried again at the next cycle, unless a newer command replaced it.
+  service::Outbox<gridgaze_GazeCommand> commandOut_{host_, commands_};
   std::optional<grid::GridMapBase> geometry_;
   std::vector<float> values_;
   pipeline::GazeFeed feed_;

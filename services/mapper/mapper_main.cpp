@@ -92,21 +92,21 @@ class MapperEdge {
     }
     host_.setSourceTime(robot.time);
     if (out.share != nullptr) {
-      shareWriter_.write(*service::toDds(*out.share));
+      shareOut_.send(service::toDds(*out.share));
     }
-    const auto map = gdds::toDds(gridgaze_GRID_OBSTACLE, *out.obstacleMap, out.obstacleValues,
-                                 robot.time, host_.id(), encoding_);
-    feedWriter_.write(*gdds::toDds(*out.gaze, *map, host_.id(), encoding_));
-    obstacleMapWriter_.write(*map);
+    auto map = gdds::toDds(gridgaze_GRID_OBSTACLE, *out.obstacleMap, out.obstacleValues, robot.time,
+                           host_.id(), encoding_);
+    feedOut_.send(gdds::toDds(*out.gaze, *map, host_.id(), encoding_));
+    obstacleMapOut_.send(std::move(map));
     if (out.occupancyMap != nullptr) {
       const auto cells = out.occupancyMap->cells();
       values_.resize(cells.size());
       for (std::size_t i = 0; i < cells.size(); ++i) {
         values_[i] = cells[i].getValue();
       }
-      occupancyMapWriter_.write(*gdds::toDds(gridgaze_GRID_OCCUPANCY, *out.occupancyMap, values_,
-                                             robot.time, host_.id()));
-      rosMapWriter_.write(*gdds::toRosMap(*out.occupancyMap, values_, robot.time));
+      occupancyMapOut_.send(
+          gdds::toDds(gridgaze_GRID_OCCUPANCY, *out.occupancyMap, values_, robot.time, host_.id()));
+      rosMapOut_.send(gdds::toRosMap(*out.occupancyMap, values_, robot.time));
     }
     host_.status().cycle(
         std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
@@ -135,6 +135,13 @@ class MapperEdge {
       gdds::makeWriter<gdds::TopicId::OccupancyMap>(host_.participant());
   gdds::Writer<nav_msgs_msg_dds__OccupancyGrid_> rosMapWriter_ =
       gdds::makeWriter<gdds::TopicId::RosMap>(host_.participant());
+  // A write that fails is tried again at the next cycle (ServiceHost): no exception from DDS
+  // ends the service.
+  service::Outbox<gridgaze_TeamShare> shareOut_{host_, shareWriter_};
+  service::Outbox<gridgaze_GazeFeed> feedOut_{host_, feedWriter_};
+  service::Outbox<gridgaze_Grid> obstacleMapOut_{host_, obstacleMapWriter_};
+  service::Outbox<gridgaze_Grid> occupancyMapOut_{host_, occupancyMapWriter_};
+  service::Outbox<nav_msgs_msg_dds__OccupancyGrid_> rosMapOut_{host_, rosMapWriter_};
   service::FrameAssembly frames_;
   std::optional<grid::BallModel> ball_;
   service::TeamIntake intake_;

@@ -246,8 +246,10 @@ int run(int argc, char** argv) {
     }
     const auto started = Clock::now();
     simulation.step();
+    // One robot's failed write (counted by the host) does not keep the others' frames back; a
+    // frame's sensor data are not written again, the next frame replaces them.
     for (const auto& robot : robots) {
-      publishFrame(simulation, *robot, latency);
+      host.guarded([&] { publishFrame(simulation, *robot, latency); });
     }
     lockstep.sent(simulation.time(), robots.size());
     host.setSourceTime(simulation.time());

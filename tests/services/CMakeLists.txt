@@ -36,3 +36,9 @@ gridgaze_test(team_link_tests team_link_test.cpp)
 target_link_libraries(team_link_tests PRIVATE gridgaze::service)
 target_compile_definitions(team_link_tests PRIVATE
   GRIDGAZE_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
+
+# ServiceHost and Outbox in one process: failed DDS calls are counted, the loop goes on.
+gridgaze_test(service_host_tests service_host_test.cpp)
+target_link_libraries(service_host_tests PRIVATE gridgaze::service)
+target_compile_definitions(service_host_tests PRIVATE
+  GRIDGAZE_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")

@@ -86,25 +86,40 @@ void ServiceHost::runTickIfDue() {
   }
 }
 
+bool ServiceHost::guarded(const std::function<void()>& f) {
+  try {
+    f();
+    return true;
+  } catch (const dds::Error& e) {
+    status_.failed(e.function() + "_failed", e.what());
+    return false;
+  }
+}
+
 void ServiceHost::run() {
+  const auto publishStatus = [this] {
+    if (beforeStatus_) {
+      beforeStatus_();
+    }
+    status_.publish();
+  };
   while (!stop_.triggered() && !ended_) {
-    for (const dds_attach_t tag : waitset_.wait(timeUntilTick())) {
+    for (const auto& retry : eachCycle_) {
+      retry();
+    }
+    std::vector<dds_attach_t> triggered;
+    guarded([&] { triggered = waitset_.wait(timeUntilTick()); });
+    for (const dds_attach_t tag : triggered) {
       if (tag != kStopTag) {
-        handlers_[static_cast<std::size_t>(tag) - 1]();
+        guarded(handlers_[static_cast<std::size_t>(tag) - 1]);
       }
     }
-    runTickIfDue();
+    guarded([this] { runTickIfDue(); });
     if (status_.due(Clock::now())) {
-      if (beforeStatus_) {
-        beforeStatus_();
-      }
-      status_.publish();
+      guarded(publishStatus);
     }
   }
-  if (beforeStatus_) {
-    beforeStatus_();
-  }
-  status_.publish();
+  guarded(publishStatus);
 }
 
 }  // namespace gridgaze::service

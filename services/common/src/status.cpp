@@ -71,6 +71,14 @@ void StatusReporter::setStat(const std::string& key, std::uint64_t value) {
   stats_[key] = value;
 }
 
+void StatusReporter::failed(const std::string& counter, const std::string& detail) {
+  std::uint64_t& n = stats_[counter];
+  if (n++ == 0) {
+    std::cerr << "gridgaze-" << service_ << " robot " << id_.robot << ": " << detail
+              << "; the service goes on, further failures are counted as " << counter << "\n";
+  }
+}
+
 void StatusReporter::parameterChanged(double sourceTime, const std::string& name,
                                       const std::string& value) {
   changes_.push_back({sourceTime, name, value});

@@ -38,6 +38,9 @@ class StatusReporter {
   // each key travels in every report, the first SERVICE_STATUS_MAX_STATS keys in name order.
   // Throws std::invalid_argument for an empty key.
   void setStat(const std::string& key, std::uint64_t value);
+  // Counts a failed DDS call (a stat named `counter`, e.g. dds_write_failed, that only grows);
+  // prints the first of each counter. Not a rejected sample: samples_rejected stays as it is.
+  void failed(const std::string& counter, const std::string& detail);
 
   bool due(std::chrono::steady_clock::time_point now) const {
     return now - lastPublish_ >= period_;

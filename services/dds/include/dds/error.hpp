@@ -15,9 +15,12 @@ class Error : public std::runtime_error {
   Error(std::string_view operation, dds_return_t code);
   // The DDS_RETCODE_* value (negative), e.g. DDS_RETCODE_TIMEOUT.
   dds_return_t code() const { return code_; }
+  // The C function that failed, without what it was called on ("dds_write", "dds_take").
+  const std::string& function() const { return function_; }
 
  private:
   dds_return_t code_;
+  std::string function_;
 };
 
 // Throws Error when rc is negative; returns rc (counts, handles) otherwise.
