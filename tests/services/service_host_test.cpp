@@ -20,7 +20,8 @@ namespace gridgaze::service {
 namespace {
 
 namespace gdds = gridgaze::dds;
-constexpr std::uint32_t kDomain = 71;
+// Away from the other suites' domains (tests/dds/support.hpp: 190 and up; tests/services: 61-79).
+constexpr std::uint32_t kDomain = 180;
 
 class ServiceHostTest : public ::testing::Test {
  protected:
