@@ -53,7 +53,9 @@ class GazeEdge {
 
   void decide() {
     const auto started = std::chrono::steady_clock::now();
-    const pipeline::GazeOutputs out = stage_.step({*geometry_, values_, &feed_});
+    const pipeline::GazeOutputs out =
+        stage_.step({*geometry_, values_, &feed_,
+                     std::chrono::duration<double>(started.time_since_epoch()).count()});
     host_.report(out.rejections);
     if (out.clockRestarted) {
       std::cerr << "gridgaze-gaze robot " << host_.id().robot << ": clock went back to "

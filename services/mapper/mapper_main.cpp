@@ -79,7 +79,8 @@ class MapperEdge {
     const auto started = std::chrono::steady_clock::now();
     const std::optional<grid::CameraFrame> camera = frames_.takeFor(robot.time);
     const pipeline::MappingOutputs out =
-        stage_.step({robot, camera ? &*camera : nullptr, ball_, intake_.shares, intake_.lost});
+        stage_.step({robot, camera ? &*camera : nullptr, ball_, intake_.shares, intake_.lost,
+                     std::chrono::duration<double>(started.time_since_epoch()).count()});
     intake_.clear();
     host_.report(out.rejections);
     if (out.clockRestarted) {

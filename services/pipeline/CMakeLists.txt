@@ -7,6 +7,7 @@ add_library(gridgaze_pipeline
   src/mapping_stage.cpp
   src/gaze_stage.cpp
   src/robot_pipeline.cpp
+  src/time_base.cpp
 )
 target_include_directories(gridgaze_pipeline PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(gridgaze_pipeline PUBLIC gridgaze::grid gridgaze::gaze gridgaze::team

@@ -5,6 +5,7 @@ gridgaze_test(pipeline_tests
   pipeline_parameters_test.cpp
   mapping_stage_test.cpp
   gaze_stage_test.cpp
+  time_base_test.cpp
 )
 target_link_libraries(pipeline_tests PRIVATE gridgaze::pipeline gridgaze::grid_yaml)
 target_compile_definitions(pipeline_tests PRIVATE GRIDGAZE_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")

@@ -113,8 +113,23 @@ TEST(GazeStage, ATimeBaseThatWentBackRestartsTheControl) {
     GazeFeed feed = feedAt(100.0 + i / 30.0);
     EXPECT_FALSE(stage.step(map.with(feed)).clockRestarted);
   }
-  GazeFeed feed = feedAt(0.5);
-  EXPECT_TRUE(stage.step(map.with(feed)).clockRestarted);
+  // One feed far from the time base is refused, and restarts nothing (issue 17).
+  GazeFeed hostile = feedAt(1.0e6);
+  const GazeOutputs refused = stage.step(map.with(hostile));
+  EXPECT_FALSE(refused.clockRestarted);
+  EXPECT_EQ(refused.decision, nullptr);
+  ASSERT_EQ(refused.rejections.size(), 1U);
+  EXPECT_EQ(refused.rejections[0].reason, "time_far_ahead");
+  // A new base from 0.5 s is taken at its tenth frame, once its frames span 0.3 s (TimeBase).
+  int frames = 0;
+  bool restarted = false;
+  while (!restarted && frames < 20) {
+    GazeFeed feed = feedAt(0.5 + frames / 30.0);
+    restarted = stage.step(map.with(feed)).clockRestarted;
+    ++frames;
+  }
+  EXPECT_TRUE(restarted);
+  EXPECT_EQ(frames, 10);
   EXPECT_EQ(stage.statistics()[1].name, "clock_restarts");
   EXPECT_EQ(stage.statistics()[1].value, 1U);
 }

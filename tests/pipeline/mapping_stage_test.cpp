@@ -220,15 +220,53 @@ TEST(MappingStage, ATimeBaseThatWentBackStartsAfresh) {
   MappingStage stage(MappingStageParameters{}, {1, 1});
   feedShares(stage, 3, 100.0);
   EXPECT_EQ(stage.fusion()->teammates().size(), 1U);
-  const MappingOutputs out = stepWith(stage, 0.5);
+  // The new base (from 0.5 s) is taken once its frames span confirmTime, 0.3 s: at its tenth
+  // frame (in one process the frames' own times stand in for arrival times, TimeBase). The nine
+  // before are refused and change nothing.
+  MappingOutputs out;
+  int refused = 0;
+  for (int k = 0; k < 20; ++k) {
+    out = stepWith(stage, 0.5 + k * kFrame);
+    if (out.clockRestarted) {
+      break;
+    }
+    ++refused;
+    EXPECT_EQ(out.frame.status, grid::FrameStatus::Rejected);
+    ASSERT_EQ(out.rejections.size(), 1U);
+    EXPECT_EQ(out.rejections[0].reason, "time_far_behind");
+    EXPECT_EQ(stage.fusion()->teammates().size(), 1U);
+  }
+  EXPECT_EQ(refused, 9);
   EXPECT_TRUE(out.clockRestarted);
   EXPECT_EQ(out.frame.status, grid::FrameStatus::Suspended);  // a frame, not a refused one
   EXPECT_TRUE(stage.fusion()->teammates().empty());
   EXPECT_FALSE(hasKind(stage.dynamicObjects(), grid::MapObjectKind::TeamShare));
-  // A late sample of the old clock, by contrast, is refused as going backwards.
-  const MappingOutputs late = stepWith(stage, 0.4);
+  // A late sample of the new clock, by contrast, is refused as going backwards.
+  const MappingOutputs late = stepWith(stage, 0.5 + 8 * kFrame);
   EXPECT_FALSE(late.clockRestarted);
   EXPECT_EQ(late.frame.status, grid::FrameStatus::Rejected);
+}
+
+// Issue 17: one sample far from the robot's time base (a hostile participant's, a glitch of the
+// time service) is refused and counted; the map it would have reset keeps what it holds.
+TEST(MappingStage, OneFrameFarFromTheTimeBaseIsRefusedAndTheMapsStay) {
+  MappingStage stage(MappingStageParameters{}, {1, 1});
+  feedShares(stage, 3, 100.0);
+  const double t = 100.0 + 3 * kFrame;
+  stepWith(stage, t);
+  ASSERT_GT(cellAt(stage.composeOccupancyMap(), kObstacle), 0.7F);  // robot 2's obstacle
+  for (const double hostile : {1.0e6, 0.001, -5.0}) {
+    const MappingOutputs out = stepWith(stage, hostile);
+    EXPECT_FALSE(out.clockRestarted) << hostile;
+    EXPECT_EQ(out.frame.status, grid::FrameStatus::Rejected) << hostile;
+    ASSERT_EQ(out.rejections.size(), 1U);
+    EXPECT_EQ(out.rejections[0].reason, hostile > t ? "time_far_ahead" : "time_far_behind");
+  }
+  const MappingOutputs next = stepWith(stage, t + kFrame);
+  EXPECT_FALSE(next.clockRestarted);
+  EXPECT_NE(next.frame.status, grid::FrameStatus::Rejected);
+  EXPECT_EQ(stage.fusion()->teammates().size(), 1U);
+  EXPECT_GT(cellAt(stage.composeOccupancyMap(), kObstacle), 0.7F);
 }
 
 TEST(MappingStage, ARefusedFrameGivesTheGazeNothing) {

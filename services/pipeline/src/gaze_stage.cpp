@@ -56,6 +56,14 @@ GazeOutputs GazeStage::step(const GazeInputs& in) {
     return out;
   }
   const GazeFeed& feed = *in.feed;
+  const TimeBase::Judgement time = timeBase_.judge(feed.time, in.arrival);
+  if (time.verdict == TimeBase::Verdict::Refuse) {
+    rejections_.add(std::string(time.reason), "gaze feed at " + std::to_string(feed.time) +
+                                                  " s, the robot's time base at " +
+                                                  std::to_string(lastTime_) + " s");
+    out.rejections = rejections_.list();
+    return out;
+  }
   if (!feed.teamCoverage.empty() && feed.teamCoverage.size() != in.geometry.cellCount()) {
     rejections_.add("bad_team_coverage",
                     "team coverage of " + std::to_string(feed.teamCoverage.size()) +
@@ -68,8 +76,7 @@ GazeOutputs GazeStage::step(const GazeInputs& in) {
   for (std::size_t i = 0; i < cells.size(); ++i) {
     cells[i].setValue(in.obstacles[i]);
   }
-  if (started_ && std::isfinite(feed.time) &&
-      feed.time + params_.clock.restartThreshold < lastTime_) {
+  if (time.verdict == TimeBase::Verdict::Restart) {
     // A new time base (the perception process restarted): targets, inhibition marks and the
     // fallback rule's timers belong to the old clock.
     control_->restartClock();
@@ -92,7 +99,7 @@ GazeOutputs GazeStage::step(const GazeInputs& in) {
     rejections_.add("gaze_input_refused", decision.error);
   }
   lastTime_ = feed.time;
-  started_ = true;
+  timeBase_.accepted(feed.time);
   out.decision = &decision;
   out.head = decision.target.angles;
   out.rejections = rejections_.list();

@@ -47,8 +47,20 @@ MappingOutputs MappingStage::step(const MappingInputs& in) {
   share_.reset();
   MappingOutputs out;
   const double now = in.robot.time;
-  if (started_ && std::isfinite(now) && now + params_.clock.restartThreshold < lastTime_) {
+  const TimeBase::Judgement time = timeBase_.judge(now, in.arrival);
+  if (time.verdict == TimeBase::Verdict::Refuse) {
+    rejections_.add(std::string(time.reason), "frame at " + std::to_string(now) +
+                                                  " s, the robot's time base at " +
+                                                  std::to_string(lastTime_) + " s");
+    out.frame.status = grid::FrameStatus::Rejected;
+    out.frame.rejection = "its time does not belong to the robot's time base";
+    out.obstacleMap = &modeling_.obstacleMap();
+    out.rejections = rejections_.list();
+    return out;
+  }
+  if (time.verdict == TimeBase::Verdict::Restart) {
     restartClock(now);
+    timeBase_.accepted(now);
     out.clockRestarted = true;
   }
   applyTeamParameters();
@@ -69,7 +81,7 @@ MappingOutputs MappingStage::step(const MappingInputs& in) {
     return out;
   }
   lastTime_ = now;
-  started_ = true;
+  timeBase_.accepted(now);
   if (in.camera != nullptr) {
     head_ = in.camera->head;
   }

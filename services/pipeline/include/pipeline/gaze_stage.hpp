@@ -5,6 +5,7 @@
 // robot (the MappingStage's) serves both stages.
 #pragma once
 
+#include <limits>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -16,6 +17,7 @@
 #include "pipeline/gaze_feed.hpp"
 #include "pipeline/pipeline_parameters.hpp"
 #include "pipeline/stage_report.hpp"
+#include "pipeline/time_base.hpp"
 
 namespace pipeline {
 
@@ -26,6 +28,8 @@ struct GazeInputs {
   grid::GridMapBase geometry;
   std::span<const float> obstacles;  // row-major, x fastest, one value per cell of `geometry`
   const GazeFeed* feed = nullptr;
+  // When the feed arrived, s of the receiver's steady clock (TimeBase); NaN in one process.
+  double arrival = std::numeric_limits<double>::quiet_NaN();
 };
 
 struct GazeOutputs {
@@ -80,7 +84,7 @@ class GazeStage {
   std::shared_ptr<const grid::EntropyEstimator> gaussian_;
   Rejections rejections_;
   double lastTime_ = 0.0;
-  bool started_ = false;
+  TimeBase timeBase_{params_.clock};
   std::uint64_t clockRestarts_ = 0;
 };
 

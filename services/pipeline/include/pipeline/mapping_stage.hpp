@@ -11,6 +11,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <map>
 #include <memory>
 #include <optional>
@@ -25,6 +26,7 @@
 #include "pipeline/gaze_feed.hpp"
 #include "pipeline/pipeline_parameters.hpp"
 #include "pipeline/stage_report.hpp"
+#include "pipeline/time_base.hpp"
 #include "team/bandwidth.hpp"
 #include "team/kalman_filter.hpp"
 #include "team/opponent_tracker.hpp"
@@ -50,6 +52,9 @@ struct MappingInputs {
   // Teammates whose share writer is gone (their process died or stopped): what they sent ages
   // out, and their next share is fused again.
   std::span<const std::uint16_t> teammatesLost;
+  // When the frame's pose estimate arrived, s of the receiver's steady clock (TimeBase); NaN in
+  // one process, where the frame's own time stands in.
+  double arrival = std::numeric_limits<double>::quiet_NaN();
 };
 
 struct MappingOutputs {
@@ -156,7 +161,7 @@ class MappingStage {
   GazeFeed feed_;
   std::vector<float> obstacleValues_;
   double lastTime_ = 0.0;
-  bool started_ = false;
+  TimeBase timeBase_{params_.clock};
   double lastOccupancy_ = -1e300;
   std::uint64_t clockRestarts_ = 0;
 };

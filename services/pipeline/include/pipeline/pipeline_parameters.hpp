@@ -23,12 +23,19 @@ struct RobotIdentity {
   std::uint16_t robot = 1;
 };
 
-// How a stage tells a restarted time base from a late sample.
+// How a stage tells a restarted time base from a late sample and from a sample it should not
+// believe (TimeBase, time_base.hpp, states the rule).
 struct ClockParameters {
-  // A frame this much older than the last one means the robot's perception came back with a new
-  // clock (here: gridgaze-world restarted), not a late sample: the stage starts afresh instead of
-  // refusing every frame as older than its map. 1 s is 30 frames, far beyond any reordering.
+  // A frame this much older than the last one is not a late sample but, when its successors
+  // agree, a new clock (here: gridgaze-world restarted). 1 s is 30 frames, far beyond reordering.
   double restartThreshold = 1.0;  // s
+  // A frame this much newer than the last one is not the next frame (a robot that stood still
+  // sends frames anyway: its pose estimate runs at the camera rate).
+  double maxStep = 1.0;  // s
+  // A new time base is taken once this many frames agree on it, over at least confirmTime of
+  // arrival without a frame of the old one: a restarted perception is followed within 0.3 s.
+  int confirmFrames = 3;
+  double confirmTime = 0.3;  // s of the receiver's clock
 };
 
 struct MappingStageParameters {
