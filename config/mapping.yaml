@@ -60,6 +60,15 @@ mapping:
   # - [0.1, 1000]; c_max of CountGridCell (6.5). Default 10: a cell flips after about a third
   # of a second of contrary evidence at 30 Hz.
   max-count: 10
+  # use the CountGridCell of the thesis exactly: occupancy (6.3) is the ratio of the counts (one
+  # faint count makes a cell certain) and any update restores full reliability. For reproducing
+  # the thesis' experiments. Default false: the Beta-prior cell of prior-count.
+  thesis-occupancy: false
+  # - [0.01, 1000]; counts (the unit of max-count, free-count, occupied-count): the pseudo-count
+  # the Beta prior adds to each counter, p = rel (c_occ + a)/(c_free + c_occ + 2a) + (1 - rel)/2,
+  # with the reliability raised by each update's count w: rel' = rel + min(1, w)(1 - rel).
+  # PRIOR_REASON
+  prior-count: 1
   # mm [1, 50000]; d_max of the beam's linear measurement reliability (6.9). Default 5000, so a
   # free cell at max-beam-length still counts 0.4.
   max-trusted-distance: 5000

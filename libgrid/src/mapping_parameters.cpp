@@ -36,6 +36,12 @@ ParameterTable mappingParameterTable(MappingParameters& p) {
   t.addNumber("map-resolution", &p.resolution, "mm", kMm, 10.0, 500.0,
               "cell edge of ObstacleGridMap and OccupancyGridMap");
   t.addNumber("max-count", &p.maxCount, "-", 1.0, 0.1, 1000.0, "c_max of CountGridCell (6.5)");
+  t.addSwitch("thesis-occupancy", &p.thesisOccupancy,
+              "CountGridCell occupancy as the thesis' (6.3), without the prior count");
+  // a > 0: a = 0 would leave p = 0 after one faint count, what the prior is there to avoid
+  // (thesis-occupancy is that cell, with its reliability rule too).
+  t.addNumber("prior-count", &p.priorCount, "-", 1.0, 0.01, 1000.0,
+              "pseudo-count of the Beta prior on each CountGridCell counter");
   t.addNumber("max-trusted-distance", &p.maxTrustedDistance, "mm", kMm, 1.0, 50000.0,
               "d_max of the beam's measurement reliability (6.9)");
   t.addNumber("free-count", &p.freeCount, "-", 1.0, 0.0, 100.0,

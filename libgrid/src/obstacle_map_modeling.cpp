@@ -64,9 +64,8 @@ ObstacleMapModeling::ObstacleMapModeling(const FieldGeometry& field, const Camer
       params_(parameters),
       table_(mappingParameterTable(params_)),
       builtResolution_(parameters.resolution),
-      builtMaxCount_(parameters.maxCount),
-      obstacleMap_(field.carpetGrid(parameters.resolution),
-                   CountGridCell(static_cast<float>(parameters.maxCount))),
+      builtCell_(obstacleCell(parameters)),
+      obstacleMap_(field.carpetGrid(parameters.resolution), builtCell_),
       occupancyMap_(field.carpetGrid(parameters.resolution)),
       staticObjects_(field),
       sensorModel_(camera, CameraSensorModelParameters::from(parameters)) {
@@ -81,14 +80,16 @@ void ObstacleMapModeling::setParameters(const MappingParameters& parameters) {
 
 void ObstacleMapModeling::applyParameters() {
   sensorModel_.setParameters(CameraSensorModelParameters::from(params_));
-  if (params_.resolution != builtResolution_ || params_.maxCount != builtMaxCount_) {
-    // A new geometry or c_max needs new cells; what the old map knew cannot be carried over
-    // without resampling, and a map that is relearnt within a few seconds is not worth it.
-    obstacleMap_ = ObstacleGridMap(field_.carpetGrid(params_.resolution),
-                                   CountGridCell(static_cast<float>(params_.maxCount)));
+  const CountGridCell cell = obstacleCell(params_);
+  if (params_.resolution != builtResolution_ || cell.maxCount() != builtCell_.maxCount() ||
+      cell.priorCount() != builtCell_.priorCount()) {
+    // A new geometry or cell model (c_max, prior) needs new cells; what the old map knew cannot
+    // be carried over without resampling, and a map that is relearnt within a few seconds is not
+    // worth it.
+    obstacleMap_ = ObstacleGridMap(field_.carpetGrid(params_.resolution), cell);
     occupancyMap_ = OccupancyGridMap(field_.carpetGrid(params_.resolution));
     builtResolution_ = params_.resolution;
-    builtMaxCount_ = params_.maxCount;
+    builtCell_ = cell;
   }
   // The ball's drawing follows draw-ball.
   const Guid ball = makeGuid(MapObjectKind::Ball, 0);

@@ -93,8 +93,8 @@ TEST(GridCellBase, NeverConvergesToZeroOrOne) {
   EXPECT_LT(cell.getValue(), kMaxProbability);
 }
 
-TEST(CountGridCell, CountsAndOccupancyOfEquations6_1To6_7ByHand) {
-  CountGridCell cell(10.0F);
+TEST(ThesisCountGridCell, CountsAndOccupancyOfEquations6_1To6_7ByHand) {
+  CountGridCell cell(10.0F, 0.0F);  // the thesis' cell (6.3)
   EXPECT_FLOAT_EQ(cell.getValue(), 0.5F);  // 6.3, no counts
   cell.updateOccupied(1.0F);
   EXPECT_FLOAT_EQ(cell.occupiedCount(), 1.0F);
@@ -108,8 +108,8 @@ TEST(CountGridCell, CountsAndOccupancyOfEquations6_1To6_7ByHand) {
   EXPECT_FLOAT_EQ(cell.freeCount(), 0.0F);  // 6.7: max(0, 1 − 2·1/2)
 }
 
-TEST(CountGridCell, ClampsAtMaxCount) {
-  CountGridCell cell(10.0F);
+TEST(ThesisCountGridCell, ClampsAtMaxCount) {
+  CountGridCell cell(10.0F, 0.0F);  // the thesis' cell (6.3)
   for (int i = 0; i < 25; ++i) {
     cell.updateOccupied(1.0F);
   }
@@ -122,8 +122,8 @@ TEST(CountGridCell, ClampsAtMaxCount) {
   EXPECT_NEAR(cell.occupiedCount(), 10.0 * std::pow(0.65, 25), 1e-6);
 }
 
-TEST(CountGridCell, AgingLowersReliabilityAndResetsAtZero) {
-  CountGridCell cell(10.0F);
+TEST(ThesisCountGridCell, AgingLowersReliabilityAndResetsAtZero) {
+  CountGridCell cell(10.0F, 0.0F);  // the thesis' cell (6.3)
   cell.updateOccupied(1.0F);
   cell.updateFree(1.0F);     // c_free = 1, c_occ = 0.5, p = 1/3
   cell.doAging(0.5F, 2.0F);  // 6.2: rel = 1 − 0.25 = 0.75
@@ -139,8 +139,8 @@ TEST(CountGridCell, AgingLowersReliabilityAndResetsAtZero) {
   EXPECT_FLOAT_EQ(cell.occupiedCount(), 0.0F);
 }
 
-TEST(CountGridCell, UpdateRestoresFullReliability) {
-  CountGridCell cell(10.0F);
+TEST(ThesisCountGridCell, UpdateRestoresFullReliability) {
+  CountGridCell cell(10.0F, 0.0F);  // the thesis' cell (6.3)
   cell.updateOccupied(1.0F);
   cell.doAging(1.9F, 2.0F);
   EXPECT_NEAR(cell.reliability(), 0.05F, 1e-6F);
@@ -150,8 +150,8 @@ TEST(CountGridCell, UpdateRestoresFullReliability) {
   EXPECT_FLOAT_EQ(cell.getValue(), 1.0F);
 }
 
-TEST(CountGridCell, UpdateValueMapsProbabilityToCounts) {
-  CountGridCell cell(10.0F);
+TEST(ThesisCountGridCell, UpdateValueMapsProbabilityToCounts) {
+  CountGridCell cell(10.0F, 0.0F);  // the thesis' cell (6.3)
   cell.updateValue(0.75F);  // occupied with weight 0.5
   EXPECT_FLOAT_EQ(cell.occupiedCount(), 0.5F);
   cell.updateValue(0.25F);  // free with weight 0.5
@@ -159,6 +159,131 @@ TEST(CountGridCell, UpdateValueMapsProbabilityToCounts) {
   EXPECT_FLOAT_EQ(cell.occupiedCount(), 0.375F);  // 0.5 − 0.5·0.5/2
   cell.setValue(0.8F);
   EXPECT_NEAR(cell.getValue(), 0.8F, 1e-6F);
+}
+
+// The Beta-prior cell, a = 1, c_max = 10 (grid_cell.hpp):
+//   p = rel·(c_occ + 1)/(c_free + c_occ + 2) + (1 − rel)·0.5, rel' = rel + min(1, w)(1 − rel).
+TEST(CountGridCell, OneFaintCountIsNotCertainty) {
+  CountGridCell cell(10.0F, 1.0F);
+  EXPECT_FLOAT_EQ(cell.getValue(), 0.5F);
+  EXPECT_FLOAT_EQ(cell.reliability(), 0.0F);  // a reset cell knows nothing
+  cell.updateFree(0.05F);
+  // rel = 0.05; p_beta = 1/2.05 = 0.487805; p = 0.05·0.487805 + 0.95·0.5 = 0.499390.
+  EXPECT_FLOAT_EQ(cell.reliability(), 0.05F);
+  EXPECT_NEAR(cell.getValue(), 0.499390F, 1e-6F);
+  EXPECT_FALSE(cell.isFree());
+  // The thesis' cell: 0/(0.05 + 0)·1 + 0 = 0, certainly free.
+  CountGridCell thesis(10.0F, 0.0F);
+  thesis.updateFree(0.05F);
+  EXPECT_FLOAT_EQ(thesis.getValue(), 0.0F);
+  EXPECT_FLOAT_EQ(thesis.reliability(), 1.0F);
+}
+
+TEST(CountGridCell, MovesTowardsFreeWithEvidenceNotInOneStep) {
+  CountGridCell cell(10.0F, 1.0F);
+  // A beam at 3 m of a 5 m d_max: w = 1 − 3/5 = 0.4 per frame.
+  cell.updateFree(0.4F);  // rel 0.4, p_beta = 1/2.4 = 0.416667, p = 0.166667 + 0.3 = 0.466667
+  EXPECT_NEAR(cell.getValue(), 0.466667F, 1e-6F);
+  EXPECT_FALSE(cell.isFree());
+  // rel = 0.4 + 0.4·0.6 = 0.64, p_beta = 1/2.8 = 0.357143, p = 0.228571 + 0.18 = 0.408571.
+  cell.updateFree(0.4F);
+  EXPECT_NEAR(cell.reliability(), 0.64F, 1e-6F);
+  EXPECT_NEAR(cell.getValue(), 0.408571F, 1e-6F);
+  EXPECT_TRUE(cell.isFree());
+  // At c_max the prior bounds it: rel → 1, p → 1/12 = 0.083333.
+  for (int i = 0; i < 200; ++i) {
+    cell.updateFree(0.4F);
+  }
+  EXPECT_FLOAT_EQ(cell.freeCount(), 10.0F);
+  EXPECT_NEAR(cell.getValue(), 1.0F / 12.0F, 1e-6F);
+}
+
+TEST(CountGridCell, CountsOf6_5To6_7WithThePriorByHand) {
+  CountGridCell cell(10.0F, 1.0F);
+  cell.updateOccupied(1.0F);  // c_occ 1, rel 1: p = 2/3
+  EXPECT_FLOAT_EQ(cell.reliability(), 1.0F);
+  EXPECT_NEAR(cell.getValue(), 2.0F / 3.0F, 1e-6F);
+  EXPECT_TRUE(cell.isOccupied());
+  cell.updateFree(1.0F);  // c_free 1, c_occ 1 − 1·1/2 = 0.5 (6.6): p = 1.5/3.5 = 0.428571
+  EXPECT_FLOAT_EQ(cell.occupiedCount(), 0.5F);
+  EXPECT_NEAR(cell.getValue(), 1.5F / 3.5F, 1e-6F);
+  // Aging as 6.2: rel 0.75, p = 0.75·0.428571 + 0.125 = 0.446429.
+  cell.doAging(0.5F, 2.0F);
+  EXPECT_FLOAT_EQ(cell.reliability(), 0.75F);
+  EXPECT_NEAR(cell.getValue(), 0.446429F, 1e-6F);
+  // Reset at reliability 0: back to no counts and rel 0.
+  cell.doAging(2.0F, 2.0F);
+  EXPECT_FLOAT_EQ(cell.getValue(), 0.5F);
+  EXPECT_FLOAT_EQ(cell.freeCount(), 0.0F);
+  EXPECT_FLOAT_EQ(cell.reliability(), 0.0F);
+}
+
+TEST(CountGridCell, AFaintUpdateRefreshesReliabilityByItsWeight) {
+  CountGridCell cell(10.0F, 1.0F);
+  for (int i = 0; i < 10; ++i) {
+    cell.updateOccupied(1.0F);
+  }
+  EXPECT_FLOAT_EQ(cell.occupiedCount(), 10.0F);  // p = 11/12
+  cell.doAging(1.5F, 2.0F);                      // rel 0.25: p = 0.229167 + 0.375 = 0.604167
+  EXPECT_NEAR(cell.getValue(), 0.604167F, 1e-6F);
+  // A faint contrary glimpse, w = 0.05: c_free 0.05, c_occ 10 − 0.05·10/2 = 9.75,
+  // rel = 0.25 + 0.05·0.75 = 0.2875, p_beta = 10.75/11.8 = 0.911017,
+  // p = 0.2875·0.911017 + 0.7125·0.5 = 0.261917 + 0.35625 = 0.618167.
+  cell.updateFree(0.05F);
+  EXPECT_FLOAT_EQ(cell.occupiedCount(), 9.75F);
+  EXPECT_NEAR(cell.reliability(), 0.2875F, 1e-6F);
+  EXPECT_NEAR(cell.getValue(), 0.618167F, 1e-5F);
+  // The thesis' cell makes the old obstacle fully fresh: rel 1, p = 9.75/9.8 = 0.994898.
+  CountGridCell thesis(10.0F, 0.0F);
+  for (int i = 0; i < 10; ++i) {
+    thesis.updateOccupied(1.0F);
+  }
+  thesis.doAging(1.5F, 2.0F);
+  thesis.updateFree(0.05F);
+  EXPECT_FLOAT_EQ(thesis.reliability(), 1.0F);
+  EXPECT_NEAR(thesis.getValue(), 0.994898F, 1e-6F);
+  // A weight above 1 refreshes fully, not beyond.
+  CountGridCell strong(10.0F, 1.0F);
+  strong.updateOccupied(3.0F);
+  EXPECT_FLOAT_EQ(strong.reliability(), 1.0F);
+}
+
+TEST(CountGridCell, SetValueRoundTripsUnderBothModels) {
+  for (const float prior : {0.0F, 0.5F, 1.0F, 4.0F}) {
+    for (const float v : {0.0F, 0.001F, 0.05F, 0.2F, 0.45F, 0.5F, 0.8F, 0.999F, 1.0F}) {
+      CountGridCell cell(10.0F, prior);
+      cell.setValue(v);
+      EXPECT_EQ(cell.getValue(), v) << "prior " << prior;
+      EXPECT_FLOAT_EQ(cell.reliability(), 1.0F);
+    }
+  }
+  // Within the prior's range the counts say the same: a = 1, 0.8 → c_occ = 0.8·12 − 1 = 8.6,
+  // c_free = 1.4, and recomputing (aging by 0 s) gives (8.6 + 1)/12 = 0.8 again.
+  CountGridCell cell(10.0F, 1.0F);
+  cell.setValue(0.8F);
+  EXPECT_NEAR(cell.occupiedCount(), 8.6F, 1e-5F);
+  EXPECT_NEAR(cell.freeCount(), 1.4F, 1e-5F);
+  cell.doAging(0.0F, 2.0F);
+  EXPECT_NEAR(cell.getValue(), 0.8F, 1e-6F);
+  // Beyond it (0 < 1/12) the counts are the bound's, c_free = c_max, which aging then reads.
+  cell.setValue(0.0F);
+  EXPECT_FLOAT_EQ(cell.freeCount(), 10.0F);
+  EXPECT_FLOAT_EQ(cell.occupiedCount(), 0.0F);
+  cell.doAging(0.0F, 2.0F);
+  EXPECT_NEAR(cell.getValue(), 1.0F / 12.0F, 1e-6F);
+  // The thesis' cell: c_occ = 0.8·10 = 8, c_free = 2 (6.3 gives 0.8 again).
+  CountGridCell thesis(10.0F, 0.0F);
+  thesis.setValue(0.8F);
+  EXPECT_NEAR(thesis.occupiedCount(), 8.0F, 1e-5F);
+  thesis.doAging(0.0F, 2.0F);
+  EXPECT_NEAR(thesis.getValue(), 0.8F, 1e-6F);
+}
+
+TEST(CountGridCell, DefaultIsTheBetaPriorCell) {
+  const CountGridCell cell;
+  EXPECT_FLOAT_EQ(cell.maxCount(), CountGridCell::kDefaultMaxCount);
+  EXPECT_FLOAT_EQ(cell.priorCount(), CountGridCell::kDefaultPriorCount);
+  EXPECT_GT(cell.priorCount(), 0.0F);
 }
 
 TEST(EMACountGridCell, ExponentialMovingAverageOf6_8ByHand) {

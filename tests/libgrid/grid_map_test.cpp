@@ -82,7 +82,9 @@ TEST(GridMap, CopyValuesFromRequiresSameGeometry) {
   counts.cell(1, 1).updateOccupied(1.0F);
   GridMap<GridCellBase> occupancy(3, 3, 0.1, Eigen::Isometry2d::Identity());
   occupancy.copyValuesFrom(counts);
-  EXPECT_FLOAT_EQ(occupancy.cell(1, 1).getValue(), 1.0F);
+  // The default (Beta-prior) CountGridCell: (1 + a)/(1 + 2a) at reliability 1.
+  const float a = CountGridCell::kDefaultPriorCount;
+  EXPECT_FLOAT_EQ(occupancy.cell(1, 1).getValue(), (1.0F + a) / (1.0F + 2.0F * a));
   EXPECT_FLOAT_EQ(occupancy.cell(0, 0).getValue(), 0.5F);
   GridMap<GridCellBase> other(3, 4, 0.1, Eigen::Isometry2d::Identity());
   EXPECT_THROW(other.copyValuesFrom(counts), std::invalid_argument);

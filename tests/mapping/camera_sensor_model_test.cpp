@@ -21,9 +21,11 @@ ScanlinePercept freePercept(const Eigen::Vector2d& start, const Eigen::Vector2d&
 }
 
 // 61 × 61 cells of 0.1 m; the world origin is the centre of cell (30, 30), so cell i has its
-// centre at 0.1·(i − 30).
-ObstacleGridMap testMap() {
-  return ObstacleGridMap(GridMapBase::covering({-3.05, -3.05}, {6.1, 6.1}, 0.1));
+// centre at 0.1·(i − 30). The thesis' cell by default (prior 0, 6.3), whose occupancy and
+// shading the hand numbers below follow; BetaCellNeedsEvidenceBeforeItShades has the prior.
+ObstacleGridMap testMap(float priorCount = 0.0F) {
+  return ObstacleGridMap(GridMapBase::covering({-3.05, -3.05}, {6.1, 6.1}, 0.1),
+                         CountGridCell(CountGridCell::kDefaultMaxCount, priorCount));
 }
 
 // σ floors and the reference σ of one cell, so that a head at rest gives Σ = 0.01·I and a
@@ -207,6 +209,36 @@ TEST(CameraSensorModel, OneFrameDrawnByHand) {
   }
   // Total: 21 + 10 + 28 + 21 (cells 27 down to 7) cells updated.
   EXPECT_EQ(stats.cellsFree, 10 + 28 + 21);
+}
+
+TEST(CameraSensorModel, BetaCellNeedsEvidenceBeforeItShades) {
+  // OneFrameDrawnByHand's frame on Beta-prior cells (a = 1): the same counts, but
+  // p = w·(w + 1)/(w + 2) + (1 − w)·0.5 for a fresh cell given occupied count w.
+  ObstacleGridMap map = testMap(1.0F);
+  CameraSensorModel model(CameraModel{}, oneCellParameters());
+  map.beginFrame();
+  const SensorUpdateStats stats = model.update(map, handFrame(), Pose2{}, 0.5F);
+  EXPECT_EQ(stats.cellsOccupied, 21);
+  EXPECT_FLOAT_EQ(map.cell(47, 31).occupiedCount(), 0.5F * 0.082084999F);
+  // Δ² = 5, w = 0.041042: p_beta = 1.041042/2.041042 = 0.510054, p = 0.020934 + 0.479479.
+  EXPECT_NEAR(map.cell(47, 31).getValue(), 0.500413F, 1e-6F);
+  // Δ² = 1, w = 0.303265: p_beta = 1.303265/2.303265 = 0.565834, p = 0.171596 + 0.348367.
+  EXPECT_NEAR(map.cell(46, 30).getValue(), 0.519965F, 1e-6F);
+  // No Gaussian cell of this faint first sighting (ValueScaling 0.5) is occupied yet, so the
+  // beam of scanline 1 is not shaded: it runs to its percept, skipping the cells the Gaussian
+  // updated this frame (UpdateIndex).
+  for (const CountGridCell& c : map.cells()) {
+    ASSERT_FALSE(c.isOccupied());
+  }
+  EXPECT_FALSE(model.lastDecisions()[1].shaded);
+  EXPECT_FLOAT_EQ(map.cell(42, 30).freeCount(), 0.5F * 0.76F);
+  EXPECT_FLOAT_EQ(map.cell(43, 30).freeCount(), 0.0F);
+  // Seen again at full reliability the next frame, the centre is occupied and shades:
+  // c_occ 0.5 + 1 = 1.5, rel = 0.5 + 1·0.5 = 1, p = 2.5/3.5 = 0.714286.
+  map.beginFrame();
+  model.update(map, handFrame(), Pose2{}, 1.0F);
+  EXPECT_NEAR(map.cell(45, 30).getValue(), 2.5F / 3.5F, 1e-6F);
+  EXPECT_TRUE(model.lastDecisions()[1].shaded);
 }
 
 TEST(CameraSensorModel, MinOccupiedCountCutsFaintTailsAndSmearedPercepts) {

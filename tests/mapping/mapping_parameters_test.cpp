@@ -37,6 +37,8 @@ MappingParameters allChanged() {
   p.maxObstacleDistance += 1.0;
   p.resolution += 0.01;
   p.maxCount += 1.0;
+  p.thesisOccupancy = !p.thesisOccupancy;
+  p.priorCount += 1.0;
   p.maxTrustedDistance += 1.0;
   p.freeCount += 1.0;
   p.occupiedCount += 1.0;
@@ -102,6 +104,8 @@ TEST(MappingParameters, ConfigFileHoldsEveryKeyWithItsDocumentedDefault) {
   EXPECT_DOUBLE_EQ(p.maxObstacleDistance, d.maxObstacleDistance);
   EXPECT_DOUBLE_EQ(p.resolution, d.resolution);
   EXPECT_DOUBLE_EQ(p.maxCount, d.maxCount);
+  EXPECT_EQ(p.thesisOccupancy, d.thesisOccupancy);
+  EXPECT_DOUBLE_EQ(p.priorCount, d.priorCount);
   EXPECT_DOUBLE_EQ(p.maxTrustedDistance, d.maxTrustedDistance);
   EXPECT_DOUBLE_EQ(p.freeCount, d.freeCount);
   EXPECT_DOUBLE_EQ(p.occupiedCount, d.occupiedCount);

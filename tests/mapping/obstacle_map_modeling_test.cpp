@@ -43,6 +43,18 @@ CameraFrame emptyFrame(double time) {
   return f;
 }
 
+// The hand numbers below are the thesis' cell's (6.3: one occupied count reads p = 1), so these
+// tests run with thesis-occupancy; BetaCellIsTheDefault checks the parameters of the default.
+MappingParameters thesisCell() {
+  MappingParameters p;
+  p.thesisOccupancy = true;
+  return p;
+}
+class ThesisModeling : public ObstacleMapModeling {
+ public:
+  ThesisModeling() : ObstacleMapModeling(FieldGeometry{}, CameraModel{}, thesisCell()) {}
+};
+
 const CountGridCell& cellAt(const ObstacleMapModeling& m, const CellIndex& c) {
   return m.obstacleMap().cell(c);
 }
@@ -69,7 +81,7 @@ TEST(ObstacleMapModeling, CarpetGeometryAtTheDefaultResolution) {
 }
 
 TEST(ObstacleMapModeling, UpdateDrawsThePerceptAndScalesByLocalizationReliability) {
-  ObstacleMapModeling m;
+  ThesisModeling m;
   const FrameResult r = m.update(obstacleFrame(0.0, kA), robotAt(0.0, {}, 0.5));
   EXPECT_EQ(r.status, FrameStatus::Updated);
   EXPECT_EQ(r.sensor.obstaclePercepts, 1);
@@ -77,19 +89,19 @@ TEST(ObstacleMapModeling, UpdateDrawsThePerceptAndScalesByLocalizationReliabilit
   EXPECT_FLOAT_EQ(cellAt(m, kCellA).occupiedCount(), 0.5F);             // ValueScaling = 0.5
   EXPECT_FLOAT_EQ(m.obstacleMap().cell(95, 54).occupiedCount(), 0.0F);  // exp(−2) < 0.2
   // With min-occupied-count 0.05 the neighbours are drawn too: exp(−2)·0.5 = 0.068.
-  ObstacleMapModeling wider;
+  ThesisModeling wider;
   wider.parameterTable().set("min-occupied-count", 0.05);
   EXPECT_EQ(wider.update(obstacleFrame(0.0, kA), robotAt(0.0, {}, 0.5)).sensor.cellsOccupied, 5);
   EXPECT_FLOAT_EQ(wider.obstacleMap().cell(95, 54).occupiedCount(), 0.5F * 0.13533528F);
   // min-occupied-count compares the scaled evidence: at reliability 0.15 the peak 0.15 < 0.2,
   // nothing is marked occupied, the free beam is still drawn (scaled).
-  ObstacleMapModeling lost;
+  ThesisModeling lost;
   const FrameResult l = lost.update(obstacleFrame(0.0, kA), robotAt(0.0, {}, 0.15));
   EXPECT_EQ(l.sensor.uncertain, 1);
   EXPECT_EQ(l.sensor.cellsOccupied, 0);
   EXPECT_GT(l.sensor.cellsFree, 0);
   // Reliability 0: nothing at all.
-  ObstacleMapModeling unlocalized;
+  ThesisModeling unlocalized;
   const FrameResult u = unlocalized.update(obstacleFrame(0.0, kA), robotAt(0.0, {}, 0.0));
   EXPECT_EQ(u.sensor.cellsOccupied + u.sensor.cellsFree, 0);
   EXPECT_EQ(cellsWithIndex(unlocalized.obstacleMap(), u.updateIndex), 0);
@@ -98,7 +110,7 @@ TEST(ObstacleMapModeling, UpdateDrawsThePerceptAndScalesByLocalizationReliabilit
 }
 
 TEST(ObstacleMapModeling, AgingOfCellsNotUpdated6_2) {
-  ObstacleMapModeling m;
+  ThesisModeling m;
   m.update(obstacleFrame(0.0, kA), robotAt(0.0));
   ASSERT_FLOAT_EQ(cellAt(m, kCellA).getValue(), 1.0F);
   // 1 s later, nothing seen: rel = 1 − 1/5 = 0.8, p = 1·0.8 + 0.5 − 0.4 = 0.9 (6.2, 6.3).
@@ -114,7 +126,7 @@ TEST(ObstacleMapModeling, AgingOfCellsNotUpdated6_2) {
 }
 
 TEST(ObstacleMapModeling, CellsUpdatedThisFrameAreNotAged) {
-  ObstacleMapModeling m;
+  ThesisModeling m;
   m.update(obstacleFrame(0.0, kA), robotAt(0.0));
   m.update(obstacleFrame(1.0, kA), robotAt(1.0));
   EXPECT_FLOAT_EQ(cellAt(m, kCellA).reliability(), 1.0F);
@@ -122,7 +134,7 @@ TEST(ObstacleMapModeling, CellsUpdatedThisFrameAreNotAged) {
 }
 
 TEST(ObstacleMapModeling, SwitchDoAging) {
-  ObstacleMapModeling m;
+  ThesisModeling m;
   m.parameterTable().set("do-aging", false);
   m.update(obstacleFrame(0.0, kA), robotAt(0.0));
   const FrameResult r = m.update(emptyFrame(4.0), robotAt(4.0));
@@ -131,7 +143,7 @@ TEST(ObstacleMapModeling, SwitchDoAging) {
 }
 
 TEST(ObstacleMapModeling, SwitchMaxAge) {
-  ObstacleMapModeling m;
+  ThesisModeling m;
   ASSERT_FALSE(m.parameterTable().set("max-age", std::int64_t{2000}));  // 2000 ms
   EXPECT_DOUBLE_EQ(m.parameters().maxAge, 2.0);
   m.update(obstacleFrame(0.0, kA), robotAt(0.0));
@@ -141,7 +153,7 @@ TEST(ObstacleMapModeling, SwitchMaxAge) {
 }
 
 TEST(ObstacleMapModeling, SwitchGenerateObstaclesMapWithKeepLastState) {
-  ObstacleMapModeling m;
+  ThesisModeling m;
   m.update(obstacleFrame(0.0, kA), robotAt(0.0));
   m.parameterTable().set("generate-obstacles-map", false);
   // keep-last-state (default on): neither updated nor aged.
@@ -161,21 +173,21 @@ TEST(ObstacleMapModeling, SwitchGenerateObstaclesMapWithKeepLastState) {
 }
 
 TEST(ObstacleMapModeling, SwitchClearBeforeUpdate) {
-  ObstacleMapModeling m;
+  ThesisModeling m;
   m.parameterTable().set("clear-before-update", true);
   m.update(obstacleFrame(0.0, kA), robotAt(0.0));
   m.update(obstacleFrame(0.1, kB), robotAt(0.1));
   EXPECT_FLOAT_EQ(cellAt(m, kCellA).getValue(), 0.5F);  // gone, not merely aged
   EXPECT_FLOAT_EQ(cellAt(m, kCellB).getValue(), 1.0F);
   // Without clearing, A is only aged by 0.1/5: p = 0.98·1 + 0.5 − 0.49.
-  ObstacleMapModeling keep;
+  ThesisModeling keep;
   keep.update(obstacleFrame(0.0, kA), robotAt(0.0));
   keep.update(obstacleFrame(0.1, kB), robotAt(0.1));
   EXPECT_NEAR(cellAt(keep, kCellA).getValue(), 0.99F, 1e-5F);
 }
 
 TEST(ObstacleMapModeling, SwitchesOfTheComposition) {
-  ObstacleMapModeling m;
+  ThesisModeling m;
   // A cell inside the own goal (x ∈ [−3.5, −3], |y| ≤ 0.75) and one at the left pole (0, 2.4).
   const CellIndex goal(5, 54);    // (−3.425, 0.025)
   const CellIndex pole(74, 102);  // (0.025, 2.425), 0.035 m from the pole centre
@@ -218,7 +230,7 @@ TEST(ObstacleMapModeling, SwitchesOfTheComposition) {
 }
 
 TEST(ObstacleMapModeling, SwitchMaxTeammodelAge) {
-  ObstacleMapModeling m;
+  ThesisModeling m;
   ASSERT_TRUE(m.updateTeammate(3, Pose2{1.0, 1.0, 0.0}, 0.0, 1.0));
   ASSERT_TRUE(m.updateBall(
       BallModel{0.0, {0.5, 0.5}, {0.0, 0.0}, Eigen::Matrix2d::Identity() * 0.01, 0.9}));
@@ -239,7 +251,7 @@ TEST(ObstacleMapModeling, SwitchMaxTeammodelAge) {
 }
 
 TEST(ObstacleMapModeling, BallIsDrawnOnlyWithDrawBall) {
-  ObstacleMapModeling m;
+  ThesisModeling m;
   const BallModel ball{0.0, {1.025, -1.025}, {0.0, 0.0}, Eigen::Matrix2d::Identity() * 0.01, 1.0};
   ASSERT_TRUE(m.updateBall(ball));
   const CellIndex at = m.occupancyMap().worldToCell(ball.position);
@@ -256,7 +268,7 @@ TEST(ObstacleMapModeling, SwitchFilterMaxObstacleWithinDistance) {
   f.scanlines = {{PerceptClass::Obstacle, {0.2, 0.0}, kA},
                  {PerceptClass::Obstacle, {0.2, 0.0}, kA + Eigen::Vector2d(0.0, 0.3)}};
   const CellIndex second(94, 60);  // (1.025, 0.325)
-  ObstacleMapModeling m;
+  ThesisModeling m;
   FrameResult r = m.update(f, robotAt(0.0));
   EXPECT_EQ(r.sensor.outliersFiltered, 2);
   EXPECT_FLOAT_EQ(cellAt(m, second).getValue(), 0.5F);
@@ -271,13 +283,13 @@ TEST(ObstacleMapModeling, SwitchMaxBeamLength) {
   CameraFrame f;
   // Along y = 0.025 (cell row 54's centre line, away from a cell border).
   f.scanlines = {{PerceptClass::Free, {0.2, 0.025}, {4.0, 0.025}}};
-  ObstacleMapModeling m;
+  ThesisModeling m;
   m.update(f, robotAt(0.0));
   // Cells up to the default 3.5 m are free: the clip point x = √(12.25 − 0.025²) = 3.499911
   // lies in cell 143 (3.45..3.5), which is updated; cell 144 (3.5..3.55) is not.
   EXPECT_GT(m.obstacleMap().cell(143, 54).freeCount(), 0.0F);
   EXPECT_EQ(m.obstacleMap().cell(144, 54).getUpdateIndex(), kNeverUpdated);
-  ObstacleMapModeling shorter;
+  ThesisModeling shorter;
   shorter.parameterTable().set("max-beam-length", std::int64_t{2000});
   shorter.update(f, robotAt(0.0));
   EXPECT_GT(shorter.obstacleMap().cell(112, 54).freeCount(), 0.0F);                // 1.925 m
@@ -286,10 +298,10 @@ TEST(ObstacleMapModeling, SwitchMaxBeamLength) {
 
 TEST(ObstacleMapModeling, SwitchMaxObstacleDistance) {
   const Eigen::Vector2d far(3.025, 0.025);  // cell (134, 54)
-  ObstacleMapModeling m;
+  ThesisModeling m;
   m.update(obstacleFrame(0.0, far), robotAt(0.0));
   EXPECT_FLOAT_EQ(m.obstacleMap().cell(134, 54).getValue(), 1.0F);  // 3.0 m < 3.5 m
-  ObstacleMapModeling nearer;
+  ThesisModeling nearer;
   nearer.parameterTable().set("max-obstacle-distance", std::int64_t{2500});
   const FrameResult r = nearer.update(obstacleFrame(0.0, far), robotAt(0.0));
   EXPECT_EQ(r.sensor.tooFar, 1);
@@ -299,7 +311,7 @@ TEST(ObstacleMapModeling, SwitchMaxObstacleDistance) {
 }
 
 TEST(ObstacleMapModeling, NoUpdatesWhileFallenButAgingGoesOn6_2_1) {
-  ObstacleMapModeling m;
+  ThesisModeling m;
   m.update(obstacleFrame(0.0, kA), robotAt(0.0));
   RobotState fallen = robotAt(1.0);
   fallen.fallen = true;
@@ -318,7 +330,7 @@ TEST(ObstacleMapModeling, NoUpdatesWhileFallenButAgingGoesOn6_2_1) {
 }
 
 TEST(ObstacleMapModeling, LocalizationJumpSuspendsUntilThePoseSettles6_2_1) {
-  ObstacleMapModeling m;  // pose-settle-time 1 s
+  ThesisModeling m;  // pose-settle-time 1 s
   const double dt = 1.0 / 30.0;
   EXPECT_EQ(m.update(emptyFrame(0.0), robotAt(0.0)).status, FrameStatus::Updated);
   RobotState jumped = robotAt(dt, Pose2{0.0, 0.0, 0.0});
@@ -338,7 +350,7 @@ TEST(ObstacleMapModeling, LocalizationJumpSuspendsUntilThePoseSettles6_2_1) {
 }
 
 TEST(ObstacleMapModeling, UnflaggedPoseJumpIsDetectedFromTheStep) {
-  ObstacleMapModeling m;
+  ThesisModeling m;
   m.update(emptyFrame(0.0), robotAt(0.0));
   // 1 cm per frame (walking) is no jump.
   EXPECT_EQ(m.update(emptyFrame(0.033), robotAt(0.033, Pose2{0.01, 0.0, 0.0})).status,
@@ -363,7 +375,7 @@ std::vector<std::tuple<float, float, float, int>> snapshot(const ObstacleGridMap
 }
 
 TEST(ObstacleMapModeling, BadInputIsRejectedCountedAndChangesNothing) {
-  ObstacleMapModeling m;
+  ThesisModeling m;
   m.update(obstacleFrame(0.0, kA), robotAt(0.0));
   const auto before = snapshot(m.obstacleMap());
   const float occupancy = occupancyAt(m, kCellA);
@@ -409,7 +421,7 @@ TEST(ObstacleMapModeling, BadInputIsRejectedCountedAndChangesNothing) {
 }
 
 TEST(ObstacleMapModeling, LiveParameterChangesRebuildTheMapsWhenNeeded) {
-  ObstacleMapModeling m;
+  ThesisModeling m;
   m.update(obstacleFrame(0.0, kA), robotAt(0.0));
   ASSERT_FALSE(m.parameterTable().set("max-count", 20.0));
   EXPECT_FLOAT_EQ(m.obstacleMap().cell(0, 0).maxCount(), 20.0F);
@@ -427,8 +439,29 @@ TEST(ObstacleMapModeling, LiveParameterChangesRebuildTheMapsWhenNeeded) {
   EXPECT_DOUBLE_EQ(m.parameters().maxAge, 5.0);
 }
 
-TEST(ObstacleMapModeling, ResetForgetsEverything) {
+TEST(ObstacleMapModeling, BetaCellIsTheDefaultAndTheModelSwitchesLive) {
   ObstacleMapModeling m;
+  EXPECT_FLOAT_EQ(cellAt(m, kCellA).priorCount(), CountGridCell::kDefaultPriorCount);
+  // The percept's cell gets count 1 at reliability 1: rel = 1, p = (1 + a)/(1 + 2a).
+  m.update(obstacleFrame(0.0, kA), robotAt(0.0));
+  const float a = CountGridCell::kDefaultPriorCount;
+  EXPECT_NEAR(cellAt(m, kCellA).getValue(), (1.0F + a) / (1.0F + 2.0F * a), 1e-6F);
+  // thesis-occupancy and prior-count build new cells (what was learnt is relearnt).
+  ASSERT_FALSE(m.parameterTable().set("thesis-occupancy", true));
+  EXPECT_FLOAT_EQ(cellAt(m, kCellA).priorCount(), 0.0F);
+  EXPECT_FLOAT_EQ(cellAt(m, kCellA).getValue(), 0.5F);
+  m.update(obstacleFrame(0.1, kA), robotAt(0.1));
+  EXPECT_FLOAT_EQ(cellAt(m, kCellA).getValue(), 1.0F);  // 6.3: 1/(0 + 1)
+  ASSERT_FALSE(m.parameterTable().set("thesis-occupancy", false));
+  ASSERT_FALSE(m.parameterTable().set("prior-count", 3.0));
+  EXPECT_FLOAT_EQ(cellAt(m, kCellA).priorCount(), 3.0F);
+  m.update(obstacleFrame(0.2, kA), robotAt(0.2));
+  EXPECT_NEAR(cellAt(m, kCellA).getValue(), 4.0F / 7.0F, 1e-6F);  // (1 + 3)/(1 + 6)
+  EXPECT_TRUE(m.parameterTable().set("prior-count", 0.0));        // 0 is thesis-occupancy's
+}
+
+TEST(ObstacleMapModeling, ResetForgetsEverything) {
+  ThesisModeling m;
   m.updateTeammate(2, Pose2{1.0, 1.0, 0.0}, 0.0, 1.0);
   m.update(obstacleFrame(0.0, kA), robotAt(0.0));
   m.reset();

@@ -141,8 +141,21 @@ class LogOddsGridCell {
 // What CountGridCell and EMACountGridCell share (6.1.2, 6.2, 6.3): a free and an occupied
 // counter, the reliability that aging lowers, the occupancy cached from them and the UpdateIndex.
 // `Cell` (CRTP) supplies the counter rule as updateFree and updateOccupied, which hand the new
-// counters to setCounts(). Aging (6.2) lowers only the reliability, so that knowledge is kept
-// while the head looks elsewhere for less than t_max; at reliability 0 the cell resets.
+// counters and the update's count to setCounts(). Aging (6.2) lowers only the reliability, so
+// that knowledge is kept while the head looks elsewhere for less than t_max; at reliability 0
+// the cell resets.
+//
+// Occupancy, with a prior pseudo-count a per counter (`priorCount`, a per-map constant like c_max):
+//   p = rel·(c_occ + a)/(c_free + c_occ + 2a) + (1 − rel)·0.5,
+// the mean of a Beta(c_occ + a, c_free + a) posterior shrunk towards 0.5 by the reliability as
+// (6.3) shrinks its ratio. With a = 0 this is (6.3) exactly (0.5 without counts).
+// Reliability after an update of count w:
+//   a > 0: rel' = rel + min(1, w)·(1 − rel), starting from 0 (a reset cell knows nothing), so a
+//          faint glimpse refreshes old knowledge only by as much as it weighs;
+//   a = 0: rel' = 1 and a reset cell starts at 1, as in the thesis.
+// So a = 0 is the thesis' cell (MappingParameters::thesisOccupancy), a > 0 the Beta-prior cell:
+// one count of 0.05 then gives p = 0.4994 (a = 1), not 0, and p moves towards 0 or 1 as counts
+// accumulate. The prior also bounds p to [a/(c_max + 2a), (c_max + a)/(c_max + 2a)].
 template <class Cell>
 class CountingCellBase {
  public:
@@ -175,7 +188,7 @@ class CountingCellBase {
   void resetGridCell() {
     free_ = 0.0F;
     occupied_ = 0.0F;
-    reliability_ = 1.0F;
+    reliability_ = prior_ > 0.0F ? 0.0F : 1.0F;
     value_ = kUnknown;
   }
   float getInitialValue() const { return kUnknown; }
@@ -185,25 +198,46 @@ class CountingCellBase {
   float freeCount() const { return free_; }
   float occupiedCount() const { return occupied_; }
   float reliability() const { return reliability_; }
+  // a: 0 for the thesis' (6.3).
+  float priorCount() const { return prior_; }
 
  protected:
-  // The counters after an update or setValue: fresh evidence, so full reliability again.
-  void setCounts(float free, float occupied) {
+  CountingCellBase() = default;
+  explicit CountingCellBase(float priorCount)
+      : prior_(std::max(0.0F, priorCount)), reliability_(prior_ > 0.0F ? 0.0F : 1.0F) {}
+
+  // The counters after an update of `count`: fresh evidence, so the reliability rises by its
+  // weight (the thesis: back to 1).
+  void setCounts(float free, float occupied, float count) {
+    free_ = free;
+    occupied_ = occupied;
+    reliability_ = prior_ > 0.0F
+                       ? reliability_ + std::clamp(count, 0.0F, 1.0F) * (1.0F - reliability_)
+                       : 1.0F;
+    recompute();
+  }
+  // setValue: counters at full reliability whose occupancy is as near `value` as the model
+  // reaches; the cached value is `value` itself, so that getValue() returns exactly what was set
+  // (a grid copied value by value, e.g. into the gaze, reads the same) until the next update or
+  // aging recomputes it from the counters.
+  void setCountsForValue(float free, float occupied, float value) {
     free_ = free;
     occupied_ = occupied;
     reliability_ = 1.0F;
-    recompute();
+    value_ = value;
   }
 
  private:
-  // 6.3: p = c_occ/(c_free + c_occ)·rel + 0.5 − rel/2, or 0.5 without counts. Cached because
-  // a cell is read far more often than it is updated (6.1.1).
+  // Cached because a cell is read far more often than it is updated (6.1.1). One formula for
+  // both models (a = 0 is 6.3); the denominator is 0 only for a = 0 without counts.
   void recompute() {
-    const float total = free_ + occupied_;
-    value_ =
-        total > 0.0F ? occupied_ / total * reliability_ + kUnknown - 0.5F * reliability_ : kUnknown;
+    const float total = free_ + occupied_ + 2.0F * prior_;
+    value_ = total > 0.0F
+                 ? (occupied_ + prior_) / total * reliability_ + kUnknown - 0.5F * reliability_
+                 : kUnknown;
   }
 
+  float prior_ = 0.0F;
   float free_ = 0.0F;
   float occupied_ = 0.0F;
   float reliability_ = 1.0F;
@@ -213,31 +247,40 @@ class CountingCellBase {
 
 // CountGridCell (6.1.2, equations 6.1-6.7): counts how often the cell was seen free and
 // occupied, bounded by c_max, with the contrary counter decreased on every update so that moving
-// obstacles are followed. Aging and occupancy: CountingCellBase (6.2, 6.3).
+// obstacles are followed. Aging and occupancy: CountingCellBase (6.2, 6.3, with or without the
+// prior count).
 class CountGridCell : public CountingCellBase<CountGridCell> {
  public:
   // c_max of 6.5, the default of max-count (MappingParameters). 10: a cell flips after about a
   // third of a second of contrary evidence at 30 Hz (6.6, 6.7 halve the contrary count on each
   // full update).
   static constexpr float kDefaultMaxCount = 10.0F;
+  // a, the default of prior-count (MappingParameters), whose comment says why.
+  static constexpr float kDefaultPriorCount = 1.0F;
 
-  CountGridCell() = default;
-  explicit CountGridCell(float maxCount) : maxCount_(maxCount) {}
+  CountGridCell() : CountGridCell(kDefaultMaxCount) {}
+  // priorCount 0: the thesis' cell (6.3).
+  explicit CountGridCell(float maxCount, float priorCount = kDefaultPriorCount)
+      : CountingCellBase(priorCount), maxCount_(maxCount) {}
 
-  // Sets counters that reproduce p = value at full reliability.
+  // Counters that reproduce p = value at full reliability with c_free + c_occ = c_max:
+  // c_occ = p·(c_max + 2a) − a. Beyond what the prior lets counts up to c_max reach (p below
+  // a/(c_max + 2a) or above (c_max + a)/(c_max + 2a)) the counters are those of that bound.
   void setValue(float value) {
     const float p = std::clamp(value, 0.0F, 1.0F);
-    setCounts((1.0F - p) * maxCount_, p * maxCount_);
+    const float occupied =
+        std::clamp(p * (maxCount_ + 2.0F * priorCount()) - priorCount(), 0.0F, maxCount_);
+    setCountsForValue(maxCount_ - occupied, occupied, p);
   }
   // 6.5 for the free counter, 6.6 for the occupied one.
   void updateFree(float count) {
     setCounts(std::min(maxCount_, freeCount() + count),
-              std::max(0.0F, occupiedCount() - count * occupiedCount() * 0.5F));
+              std::max(0.0F, occupiedCount() - count * occupiedCount() * 0.5F), count);
   }
   // 6.5 for the occupied counter, 6.7 for the free one.
   void updateOccupied(float count) {
     setCounts(std::max(0.0F, freeCount() - count * freeCount() * 0.5F),
-              std::min(maxCount_, occupiedCount() + count));
+              std::min(maxCount_, occupiedCount() + count), count);
   }
   float maxCount() const { return maxCount_; }
 
@@ -248,7 +291,7 @@ class CountGridCell : public CountingCellBase<CountGridCell> {
 // EMACountGridCell (6.8): the counters follow an exponential moving average,
 // c_t = α·c_update + (1 − α)·c_{t−1}; an update of one counter feeds 0 into the other.
 // Experimental in the thesis (one α cannot both update fast and forget slowly); kept for
-// comparison. Aging and occupancy are those of CountGridCell (CountingCellBase, 6.2, 6.3).
+// comparison, with the thesis' occupancy (6.3, no prior). Aging: CountingCellBase (6.2).
 class EMACountGridCell : public CountingCellBase<EMACountGridCell> {
  public:
   static constexpr float kDefaultAlpha = 0.3F;
@@ -258,13 +301,15 @@ class EMACountGridCell : public CountingCellBase<EMACountGridCell> {
 
   void setValue(float value) {
     const float p = std::clamp(value, 0.0F, 1.0F);
-    setCounts(1.0F - p, p);
+    setCountsForValue(1.0F - p, p, p);
   }
   void updateFree(float count) {
-    setCounts(alpha_ * count + (1.0F - alpha_) * freeCount(), (1.0F - alpha_) * occupiedCount());
+    setCounts(alpha_ * count + (1.0F - alpha_) * freeCount(), (1.0F - alpha_) * occupiedCount(),
+              count);
   }
   void updateOccupied(float count) {
-    setCounts((1.0F - alpha_) * freeCount(), alpha_ * count + (1.0F - alpha_) * occupiedCount());
+    setCounts((1.0F - alpha_) * freeCount(), alpha_ * count + (1.0F - alpha_) * occupiedCount(),
+              count);
   }
 
  private:
@@ -307,5 +352,7 @@ static_assert(GridCell<LogOddsGridCell>);
 static_assert(GridCell<CountGridCell>);
 static_assert(GridCell<EMACountGridCell>);
 static_assert(GridCell<WrapperCell<float>>);
+// The prior costs one float per cell: seven 4-byte fields, as small as the thesis' cell plus a.
+static_assert(sizeof(CountGridCell) == 7 * sizeof(float));
 
 }  // namespace grid

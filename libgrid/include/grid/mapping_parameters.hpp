@@ -68,6 +68,13 @@ struct MappingParameters {
   double resolution = 0.05;  // m
   // max-count: c_max of CountGridCell (6.5), whose default says why.
   double maxCount = CountGridCell::kDefaultMaxCount;
+  // thesis-occupancy: the CountGridCell of the thesis exactly, occupancy (6.3) the ratio of the
+  // counts and reliability back to 1 on any update, for reproducing its experiments. Off: the
+  // Beta-prior cell of prior-count (grid_cell.hpp), where one faint count is not certainty.
+  bool thesisOccupancy = false;
+  // prior-count: a, the pseudo-count a Beta-prior CountGridCell adds to each counter (counts, the
+  // unit of c_max and of free-count/occupied-count). PRIOR_REASON
+  double priorCount = CountGridCell::kDefaultPriorCount;
   // max-trusted-distance: d_max of the beam's linear measurement reliability (6.9). 5 m, beyond
   // the longest beam, so that a free cell at max-beam-length still counts 0.4.
   double maxTrustedDistance = 5.0;  // m
@@ -116,5 +123,13 @@ struct MappingParameters {
 // Binds every field of `parameters` to its thesis name and unit with the allowed range; the
 // table stores pointers into `parameters`, which must outlive it.
 ParameterTable mappingParameterTable(MappingParameters& parameters);
+
+// The prototype cell of an ObstacleGridMap for these parameters (c_max, and the prior unless
+// thesis-occupancy).
+inline CountGridCell obstacleCell(const MappingParameters& parameters) {
+  return CountGridCell(static_cast<float>(parameters.maxCount),
+                       parameters.thesisOccupancy ? 0.0F
+                                                  : static_cast<float>(parameters.priorCount));
+}
 
 }  // namespace grid

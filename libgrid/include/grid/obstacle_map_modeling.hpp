@@ -147,7 +147,7 @@ class ObstacleMapModeling {
   ParameterTable table_;
   // What the maps were built with, to notice when a parameter change needs a rebuild.
   double builtResolution_;
-  double builtMaxCount_;
+  CountGridCell builtCell_;  // the cell parameters (c_max, prior) the ObstacleGridMap was made with
   ObstacleGridMap obstacleMap_;
   OccupancyGridMap occupancyMap_;
   StaticMapObjectList staticObjects_;
