@@ -67,7 +67,9 @@ mapping:
   # - [0.01, 1000]; counts (the unit of max-count, free-count, occupied-count): the pseudo-count
   # the Beta prior adds to each counter, p = rel (c_occ + a)/(c_free + c_occ + 2a) + (1 - rel)/2,
   # with the reliability raised by each update's count w: rel' = rel + min(1, w)(1 - rel).
-  # PRIOR_REASON
+  # Default 1 (uniform prior): about one full-weight observation makes a cell read free (1/3) or
+  # occupied (2/3); a glimpse of count 0.05 leaves it at 0.4994; max-count bounds it to
+  # [1/12, 11/12].
   prior-count: 1
   # mm [1, 50000]; d_max of the beam's linear measurement reliability (6.9). Default 5000, so a
   # free cell at max-beam-length still counts 0.4.
@@ -89,9 +91,11 @@ mapping:
   # keeps the full count out to 2.4 m.
   reference-std-dev: 50
   # - [0, 100]; least Gaussian evidence (count, after scaling by the localization reliability) a
-  # cell takes as occupied. An unseen CountGridCell is fully occupied after any occupied count (6.3 is a
-  # ratio), so faint tails of a smeared percept would build walls. Default 0.2: a sharp Gaussian
-  # reaches out to 1.8 sigma; a percept with sigma1 sigma2 > 5 sigma_ref^2 draws no Gaussian.
+  # cell takes as occupied; a percept whose peak is below it draws no Gaussian. Default 0.2: a
+  # sharp Gaussian reaches out to 1.8 sigma; a percept with sigma1 sigma2 > 5 sigma_ref^2 draws
+  # none. The prior-count keeps one faint count from making a cell occupied, but faint tails of a
+  # pole seen at 30 Hz still add up over frames: at 0, table 7.5's occupied sigma grows
+  # 47 -> 56 mm (experiment 2) and the free-edge sigma by 17-31 mm, whatever the prior.
   min-occupied-count: 0.2
   # ms [0, 60000]; after a localization jump, map updates wait until the pose has been
   # consistent this long (6.2.1). Default 1000.

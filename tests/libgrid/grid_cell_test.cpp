@@ -94,7 +94,7 @@ TEST(GridCellBase, NeverConvergesToZeroOrOne) {
 }
 
 TEST(ThesisCountGridCell, CountsAndOccupancyOfEquations6_1To6_7ByHand) {
-  CountGridCell cell(10.0F, 0.0F);  // the thesis' cell (6.3)
+  CountGridCell cell(10.0F, 0.0F);         // the thesis' cell (6.3)
   EXPECT_FLOAT_EQ(cell.getValue(), 0.5F);  // 6.3, no counts
   cell.updateOccupied(1.0F);
   EXPECT_FLOAT_EQ(cell.occupiedCount(), 1.0F);
@@ -152,7 +152,7 @@ TEST(ThesisCountGridCell, UpdateRestoresFullReliability) {
 
 TEST(ThesisCountGridCell, UpdateValueMapsProbabilityToCounts) {
   CountGridCell cell(10.0F, 0.0F);  // the thesis' cell (6.3)
-  cell.updateValue(0.75F);  // occupied with weight 0.5
+  cell.updateValue(0.75F);          // occupied with weight 0.5
   EXPECT_FLOAT_EQ(cell.occupiedCount(), 0.5F);
   cell.updateValue(0.25F);  // free with weight 0.5
   EXPECT_FLOAT_EQ(cell.freeCount(), 0.5F);

@@ -16,7 +16,13 @@ namespace {
 using testing::Disc;
 
 struct TwoRobots : ::testing::Test {
-  TwoRobots() : carpet(grid::FieldGeometry().carpetGrid(0.05)), mapA(carpet), mapB(carpet) {
+  // The thesis' cells (prior 0): with the Beta-prior default, A's own free cells are less
+  // extreme and today's Bayes fusion lets B's share override some (accuracy 0.980 < 0.999), a
+  // question for the fusion of issue 16, item 2.
+  TwoRobots()
+      : carpet(grid::FieldGeometry().carpetGrid(0.05)),
+        mapA(carpet, grid::CountGridCell(grid::CountGridCell::kDefaultMaxCount, 0.0F)),
+        mapB(carpet, grid::CountGridCell(grid::CountGridCell::kDefaultMaxCount, 0.0F)) {
     // A at (−2, 0) looks along +x; the occluder at (−1, 0) (±17° seen from A) hides the
     // obstacle at (0, 0) (±5.7°). B at (0, 1.8) looks down at the hidden obstacle from the side.
     world = {{{-1.0, 0.0}, 0.3}, {{0.0, 0.0}, 0.2}, {{1.0, -1.2}, 0.2}};

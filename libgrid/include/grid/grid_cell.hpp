@@ -211,9 +211,8 @@ class CountingCellBase {
   void setCounts(float free, float occupied, float count) {
     free_ = free;
     occupied_ = occupied;
-    reliability_ = prior_ > 0.0F
-                       ? reliability_ + std::clamp(count, 0.0F, 1.0F) * (1.0F - reliability_)
-                       : 1.0F;
+    reliability_ =
+        prior_ > 0.0F ? reliability_ + std::clamp(count, 0.0F, 1.0F) * (1.0F - reliability_) : 1.0F;
     recompute();
   }
   // setValue: counters at full reliability whose occupancy is as near `value` as the model

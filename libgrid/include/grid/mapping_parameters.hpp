@@ -73,7 +73,10 @@ struct MappingParameters {
   // Beta-prior cell of prior-count (grid_cell.hpp), where one faint count is not certainty.
   bool thesisOccupancy = false;
   // prior-count: a, the pseudo-count a Beta-prior CountGridCell adds to each counter (counts, the
-  // unit of c_max and of free-count/occupied-count). PRIOR_REASON
+  // unit of c_max and of free-count/occupied-count). 1, the uniform (Laplace) prior: a cell needs
+  // about one full-weight observation (free-count, occupied-count) to read free (1/3) or occupied
+  // (2/3), a glimpse of count 0.05 leaves it at 0.4994, and c_max bounds it to [1/12, 11/12].
+  // 0 would be (6.3) again; thesis-occupancy is that cell.
   double priorCount = CountGridCell::kDefaultPriorCount;
   // max-trusted-distance: d_max of the beam's linear measurement reliability (6.9). 5 m, beyond
   // the longest beam, so that a free cell at max-beam-length still counts 0.4.
@@ -95,13 +98,16 @@ struct MappingParameters {
   // head at rest out to 2.4 m keeps the full count.
   double referenceStdDev = 0.05;  // m
   // min-occupied-count: a cell takes occupied evidence from a Gaussian only when it reaches this
-  // count (after ValueScaling, so a poorly localized robot marks less or nothing). An unseen
-  // CountGridCell becomes fully occupied on any occupied count, however small (6.3 is a ratio), so
-  // the faint tails of a smeared percept would still build the walls 6.1.6 says the Gaussian
-  // avoids. 0.2 keeps a sharp Gaussian out to 1.8 σ and drops a percept whose σ₁σ₂ exceeds five
-  // times σ_ref² (e.g. 0.25 m laterally by 0.05 m radially, a base point at 2.4 m while the head
-  // pans at 2.8 rad/s). Chosen on the figure 7.2 scenario: with 0.1 objects stay mapped as well but
-  // smeared tails come closer to walls.
+  // count (after ValueScaling, so a poorly localized robot marks less or nothing); a percept whose
+  // peak is below it draws no Gaussian. 0.2 keeps a sharp Gaussian out to 1.8 σ and drops a
+  // percept whose σ₁σ₂ exceeds five times σ_ref² (e.g. 0.25 m laterally by 0.05 m radially, a
+  // base point at 2.4 m while the head pans at 2.8 rad/s). With the thesis' cell one faint count
+  // made a cell occupied (6.3 is a ratio); the Beta prior stops that, but not the faint tails of
+  // a pole seen at 30 Hz adding up over frames into a wider occupied blob: at 0 (no cut), 7.3's
+  // occupied σ grows 47 -> 56 mm (experiment 2) and the free-edge σ 71 -> 88 / 87 -> 116 /
+  // 60 -> 91 mm (experiments 1-3), whatever the prior (0.25-2 counts), and the sensor model
+  // draws 3-6 times the cells (gridgaze-eval --quick). So it stays. Chosen on the figure 7.2
+  // scenario: with 0.1 objects stay mapped as well but smeared tails come closer to walls.
   double minOccupiedCount = 0.2;
   // pose-settle-time: after a localization jump (6.2.1) map updates stay suspended until the
   // pose has been consistent (no frame-to-frame step beyond pose-jump-distance/-angle) this
@@ -127,9 +133,9 @@ ParameterTable mappingParameterTable(MappingParameters& parameters);
 // The prototype cell of an ObstacleGridMap for these parameters (c_max, and the prior unless
 // thesis-occupancy).
 inline CountGridCell obstacleCell(const MappingParameters& parameters) {
-  return CountGridCell(static_cast<float>(parameters.maxCount),
-                       parameters.thesisOccupancy ? 0.0F
-                                                  : static_cast<float>(parameters.priorCount));
+  return CountGridCell(
+      static_cast<float>(parameters.maxCount),
+      parameters.thesisOccupancy ? 0.0F : static_cast<float>(parameters.priorCount));
 }
 
 }  // namespace grid
