@@ -76,7 +76,10 @@ struct MappingParameters {
   // unit of c_max and of free-count/occupied-count). 1, the uniform (Laplace) prior: a cell needs
   // about one full-weight observation (free-count, occupied-count) to read free (1/3) or occupied
   // (2/3), a glimpse of count 0.05 leaves it at 0.4994, and c_max bounds it to [1/12, 11/12].
-  // 0 would be (6.3) again; thesis-occupancy is that cell.
+  // 0 would be (6.3) again; thesis-occupancy is that cell. Measured against the thesis' cell
+  // (gridgaze-eval, 5 seeds): no phantom (7.2), 7.3's σ within 1.5 mm, ball validity +1.2/+1.6
+  // points, field observed −1.3 (table 7.6) and −1.9 (7.7) points: a well-known free cell keeps
+  // 0.41 bit, so the gaze weighs known ground more. 0.5 (Jeffreys) was closer on one seed.
   double priorCount = CountGridCell::kDefaultPriorCount;
   // max-trusted-distance: d_max of the beam's linear measurement reliability (6.9). 5 m, beyond
   // the longest beam, so that a free cell at max-beam-length still counts 0.4.
