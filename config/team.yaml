@@ -23,11 +23,18 @@ team-coverage-weight: 0.5          # [0;1], entropy x (1 - w s c) where teammate
 opponent-min-occupancy: 0.7        # [0;1], cells above this are opponent evidence
 opponent-min-area: 7500            # mm², three 5 cm cells
 opponent-max-area: 500000          # mm², larger clusters are walls, not robots
-opponent-explained-margin: 150     # mm around teammates, the robot and static objects
-opponent-gate-distance: 500        # mm between a track's prediction and its detection
-opponent-confirm-hits: 3           # detections before a track becomes a map object
+opponent-explained-margin: 150     # mm around the robot itself and static objects
+opponent-measurement-std-dev: 100  # mm, sigma0 of a centroid's noise sigma0 + k d
+opponent-measurement-std-dev-per-metre: 50  # mm/m, k of sigma0 + k d
+opponent-gate-chi-square: 9.21     # squared Mahalanobis gate, chi-square 2 dof at 99 %
+opponent-confirm-hits: 3           # detections in opponent-confirm-frames confirm a track
+opponent-confirm-frames: 5         # tracking frames (every opponentTrackingInterval frames)
+opponent-delete-misses: 2          # tracking frames in a row seen free in view: deleted
 opponent-track-max-age: 2000       # ms without detection before a track is dropped
-opponent-measurement-std-dev: 100  # mm, sigma of a cluster centroid
+opponent-merge-distance: 250       # mm, tracks closer than this are merged
+opponent-teammate-std-dev: 150     # mm, sigma of a fresh shared teammate pose
+opponent-teammate-speed: 250       # mm/s, growth of that sigma with the pose's age
+opponent-teammate-max-std-dev: 300 # mm, less certain teammate poses explain nothing
 opponent-acceleration-std-dev: 500 # mm/s², white acceleration of the opponent model
 opponent-diameter: 400             # mm, footprint of an opponent object
 

@@ -5,6 +5,7 @@ add_library(gridgaze_eval
   src/mapped_robot.cpp
   src/mapping_experiments.cpp
   src/coverage.cpp
+  src/opponent_score.cpp
   src/team_experiment.cpp
   src/world_pipeline.cpp
   src/octomap_comparison.cpp

@@ -37,15 +37,29 @@ grid::ParameterTable teamParameterTable(TeamParameters& p) {
   t.addNumber("opponent-max-area", &p.opponentMaxArea, "mm2", kMm2, 1.0, 1e8,
               "largest unexplained cluster that is an opponent");
   t.addNumber("opponent-explained-margin", &p.opponentExplainedMargin, "mm", kMm, 0.0, 2000.0,
-              "margin around teammates and static objects that explains obstacles");
-  t.addNumber("opponent-gate-distance", &p.opponentGateDistance, "mm", kMm, 10.0, 5000.0,
-              "largest distance between a track's prediction and its detection");
-  t.addInteger("opponent-confirm-hits", &p.opponentConfirmHits, 1, 100,
-               "detections before a track becomes a map object");
+              "margin around the robot itself and static objects that explains obstacles");
+  t.addNumber("opponent-measurement-std-dev", &p.opponentMeasurementStdDev, "mm", kMm, 1.0, 2000.0,
+              "sigma0 of a cluster centroid's measurement noise sigma0 + k d");
+  t.addNumber("opponent-measurement-std-dev-per-metre", &p.opponentMeasurementStdDevPerMetre,
+              "mm/m", kMm, 0.0, 1000.0, "k of the measurement noise sigma0 + k d");
+  t.addNumber("opponent-gate-chi-square", &p.opponentGateChiSquare, "1", 1.0, 0.1, 100.0,
+              "largest squared Mahalanobis distance of an associated detection");
+  t.addInteger("opponent-confirm-hits", &p.opponentConfirmHits, 1, 31,
+               "detections within opponent-confirm-frames that confirm a track");
+  t.addInteger("opponent-confirm-frames", &p.opponentConfirmFrames, 1, 31,
+               "tracking frames in which opponent-confirm-hits detections confirm a track");
+  t.addInteger("opponent-delete-misses", &p.opponentDeleteMisses, 1, 100,
+               "tracking frames in a row a track is seen free before it is deleted");
   t.addNumber("opponent-track-max-age", &p.opponentTrackMaxAge, "ms", kMs, 1.0, 600000.0,
               "a track not detected for this long is dropped");
-  t.addNumber("opponent-measurement-std-dev", &p.opponentMeasurementStdDev, "mm", kMm, 1.0, 2000.0,
-              "standard deviation of a cluster's centroid");
+  t.addNumber("opponent-merge-distance", &p.opponentMergeDistance, "mm", kMm, 0.0, 5000.0,
+              "tracks whose means come this close are merged");
+  t.addNumber("opponent-teammate-std-dev", &p.opponentTeammateStdDev, "mm", kMm, 1.0, 5000.0,
+              "sigma of a fresh shared teammate pose as a detection's position");
+  t.addNumber("opponent-teammate-speed", &p.opponentTeammateSpeed, "mm/s", kMm, 0.0, 10000.0,
+              "growth of a shared teammate pose's sigma with its age");
+  t.addNumber("opponent-teammate-max-std-dev", &p.opponentTeammateMaxStdDev, "mm", kMm, 1.0,
+              10000.0, "a teammate pose less certain than this explains no detection");
   t.addNumber("opponent-acceleration-std-dev", &p.opponentAccelerationStdDev, "mm/s2", kMm, 1.0,
               100000.0, "white acceleration of the opponents' constant-velocity model");
   t.addNumber("opponent-diameter", &p.opponentDiameter, "mm", kMm, 10.0, 2000.0,

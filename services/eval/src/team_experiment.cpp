@@ -6,6 +6,7 @@
 #include <memory>
 #include <numbers>
 #include <optional>
+#include <vector>
 
 #include "eval/world_pipeline.hpp"
 
@@ -96,6 +97,26 @@ void sampleBallReach(const world::World& w, const world::RobotFrame& f,
   r.ballDistance += toBall.norm();
 }
 
+// The robot's confirmed opponent tracks at the sample's time against the other team's robots.
+void sampleOpponents(const pipeline::MappingStage& mapping, const world::World& w,
+                     TeamRobotResult& r) {
+  std::vector<Eigen::Vector2d> tracks;
+  if (const team::OpponentTracker* tracker = mapping.opponentTracker()) {
+    for (const team::OpponentTracker::Track& t : tracker->tracks()) {
+      if (tracker->confirmed(t)) {
+        tracks.push_back(t.filter.predicted(w.time()).position());
+      }
+    }
+  }
+  std::vector<Eigen::Vector2d> opponents;
+  for (const world::WorldObject& o : w.objects()) {
+    if (o.kind == world::ObjectKind::Robot && o.obstacle && o.team != r.team) {
+      opponents.push_back(o.footprint.centre);
+    }
+  }
+  r.opponents += scoreOpponents(tracks, opponents);
+}
+
 void sampleRobot(PipelineTeam& team, std::size_t k, const world::World& w,
                  const world::TruthGrid& truth, TeamRobotResult& r) {
   pipeline::MappingStage& mapping = team.pipeline(k).mapping();
@@ -110,6 +131,7 @@ void sampleRobot(PipelineTeam& team, std::size_t k, const world::World& w,
   const grid::OccupancyGridMap& fused = mapping.composeOccupancyMap();
   r.fusedObserved += observed(fused, w.field(), f.truth.pose).fieldObserved;
   r.fusedAccuracy += mapAccuracy(fused, w, truth, self);
+  sampleOpponents(mapping, w, r);
 }
 
 }  // namespace

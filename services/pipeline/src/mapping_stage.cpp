@@ -160,6 +160,7 @@ void MappingStage::applyTeamParameters() {
   opponents_.emplace(params_.team);
   opponentObjects_.clear();
   framesSinceTracking_ = 0;
+  opponentSeenSince_ = map.currentUpdateIndex();
   coverage_.emplace(map, params_.team.teamCoverageWeight);
   coverageTime_.reset();
   if (!explanations_.mask().sameGeometry(map)) {
@@ -261,24 +262,36 @@ void MappingStage::shareOwnMap(const grid::RobotState& robot) {
   lastShareFactor_ = plan.factor;
 }
 
-// Opponents (8.1) are clusters of occupied cells that neither the robot itself, its teammates
-// nor the static objects explain, in the ObstacleGridMap with the teammates' shares drawn into a
-// scratch copy: never in the OccupancyGridMap, and the tracks never go back into either.
+// Opponents (8.1) are clusters of occupied cells that neither the robot itself nor the static
+// objects explain, in the ObstacleGridMap with the teammates' shares drawn into a scratch copy
+// (never the OccupancyGridMap, and the tracks never go back into either), that the tracker does
+// not tell to be a teammate by its shared pose. A track is missed in view where the robot's own
+// map has seen free cells since the last tracking frame.
 void MappingStage::trackOpponents(const grid::RobotState& robot) {
   const double now = robot.time;
-  opponentScratch_.copyValuesFrom(modeling_.obstacleMap());
+  const grid::ObstacleGridMap& own = modeling_.obstacleMap();
+  opponentScratch_.copyValuesFrom(own);
   fusion_->drawSharesInto(opponentScratch_, now);
   const double radius =
       0.5 * modeling_.parameters().teammateDiameter + params_.team.opponentExplainedMargin;
   explanations_.clear();
   explanations_.addDisc(robot.pose.position(), radius);
+  explanations_.addObjects(modeling_.staticObjects(), params_.team.opponentExplainedMargin);
+  team::OpponentFrame frame;
+  frame.time = now;
+  frame.observer = robot.pose.position();
   for (const team::TeamFusion::TeammateView& mate : fusion_->teammates()) {
     if (mate.hasPose) {
-      explanations_.addDisc(mate.pose.position(), radius);
+      frame.teammates.push_back({mate.pose.position(), now - mate.poseTime});
     }
   }
-  explanations_.addObjects(modeling_.staticObjects(), params_.team.opponentExplainedMargin);
-  opponents_->update(opponentScratch_, explanations_, now);
+  const int since = opponentSeenSince_;
+  const double freeRadius = 0.25 * params_.team.opponentDiameter;
+  frame.seenFree = [&own, since, freeRadius](const Eigen::Vector2d& p) {
+    return team::seenFreeAround(own, p, freeRadius, since);
+  };
+  opponents_->update(opponentScratch_, explanations_, frame);
+  opponentSeenSince_ = own.currentUpdateIndex();
   opponents_->writeTo(opponentObjects_, now);
 }
 
@@ -365,6 +378,11 @@ std::vector<Statistic> MappingStage::statistics() const {
     stats.push_back({"teammates_alive", static_cast<std::uint64_t>(teammatesAlive())});
     stats.push_back({"teammate_losses", teammateLosses_});
     stats.push_back({"opponent_tracks", confirmed});
+    const team::OpponentCounters& o = opponents_->counters();
+    stats.push_back({"opponent_teammate_detections", o.teammateDetections});
+    stats.push_back({"opponent_deleted_in_view", o.deletedInView});
+    stats.push_back({"opponent_deleted_by_age", o.deletedByAge});
+    stats.push_back({"opponent_merged", o.merged});
   }
   return stats;
 }

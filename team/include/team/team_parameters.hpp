@@ -61,20 +61,45 @@ struct TeamParameters {
   // 0.5 m² is twice a blurred 0.4 m footprint, larger blobs are walls, not robots.
   double opponentMinArea = 0.0075;  // m²
   double opponentMaxArea = 0.5;     // m²
-  // opponent-explained-margin: occupied cells within this of a teammate's footprint, the robot
-  // itself or a static object are explained by them. 150 mm: pose error plus percept blur.
+  // opponent-explained-margin: occupied cells within this of the robot itself or a static
+  // object are explained by them (teammates are told apart by their poses, below). 150 mm: pose
+  // error plus percept blur.
   double opponentExplainedMargin = 0.15;  // m
-  // opponent-gate-distance: a detection farther than this from a track's prediction starts a
-  // new track. 0.5 m: more than a robot moves between frames, less than two robots' spacing.
-  double opponentGateDistance = 0.5;  // m
-  // opponent-confirm-hits: detections before a track becomes a map object (filters blips).
+  // opponent-measurement-std-dev σ0 and opponent-measurement-std-dev-per-metre k: a cluster
+  // centroid at distance d from the robot has R = (σ0 + k·d)²·I. σ0 = 100 mm: the centroid of
+  // the visible arc lies 2r/π ≈ 0.13 m before the centre of an r = 0.2 m robot; k = 50 mm/m:
+  // percept and pose errors grow with distance (6.1.6's head-angle errors project further).
+  double opponentMeasurementStdDev = 0.1;           // m
+  double opponentMeasurementStdDevPerMetre = 0.05;  // m/m
+  // opponent-gate-chi-square: a detection is associated with a track only if its squared
+  // Mahalanobis distance νᵀ·S⁻¹·ν (S = P + R) is at most this. 9.21: χ² with 2 degrees of
+  // freedom at 99 %.
+  double opponentGateChiSquare = 9.21;
+  // opponent-confirm-hits N of opponent-confirm-frames M: a track becomes a map object once it
+  // was detected in N of its last M tracking frames (filters blips; a tentative track that can
+  // no longer reach N hits is deleted). 3 of 5 at the 10 Hz tracking rate: 0.3-0.5 s.
   int opponentConfirmHits = 3;
-  // opponent-track-max-age: a track not seen for this long is dropped. 2 s, below the 3 s
-  // max-teammodel-age, because an opponent keeps walking.
+  int opponentConfirmFrames = 5;
+  // opponent-delete-misses: a track whose predicted position the robot has just seen free
+  // (cells of its own ObstacleGridMap updated since the last tracking frame, all free) this many
+  // tracking frames in a row is deleted: in view, it should have been seen and was not.
+  int opponentDeleteMisses = 2;
+  // opponent-track-max-age: a track out of view is dropped this long after its last detection.
+  // 2 s, below the 3 s max-teammodel-age, because an opponent keeps walking.
   double opponentTrackMaxAge = 2.0;  // s
-  // opponent-measurement-std-dev: σ of a cluster centroid. 100 mm: the centroid of the visible
-  // arc lies up to a radius (0.2 m) before the robot's centre.
-  double opponentMeasurementStdDev = 0.1;  // m
+  // opponent-merge-distance: two tracks whose means come this close are one robot (two robots'
+  // centres are at least 0.4 m apart); the one with more evidence is kept.
+  double opponentMergeDistance = 0.25;  // m
+  // opponent-teammate-std-dev σt, opponent-teammate-speed v and opponent-teammate-max-std-dev:
+  // a detection is a teammate when its Mahalanobis distance to a teammate's shared pose is
+  // within the gate, with the pose's covariance σ²·I, σ² = σt² + (v·age)², grown with the
+  // pose's age. σt = 150 mm: the arc centroid's offset from the centre plus pose error; v =
+  // 0.25 m/s, a KidSize robot's walking speed. A pose with σ above the maximum (300 mm: a pose
+  // 1.04 s old, two share periods of 0.5 s) no longer tells where the teammate is and explains
+  // nothing.
+  double opponentTeammateStdDev = 0.15;    // m
+  double opponentTeammateSpeed = 0.25;     // m/s
+  double opponentTeammateMaxStdDev = 0.3;  // m
   // opponent-acceleration-std-dev: white acceleration of the constant-velocity model (a KidSize
   // robot starts and stops within about a second at 0.3 m/s).
   double opponentAccelerationStdDev = 0.5;  // m/s²

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "eval/coverage.hpp"
+#include "eval/opponent_score.hpp"
 #include "gaze/gaze_parameters.hpp"
 #include "grid/mapping_parameters.hpp"
 #include "world/scenario.hpp"
@@ -46,6 +47,8 @@ struct TeamRobotResult {
   // the mean distance to the ball (m). Occlusion by other robots is not counted.
   double ballInReach = 0.0;
   double ballDistance = 0.0;
+  // Confirmed opponent tracks, predicted to the sample, against the other team's robots.
+  OpponentScore opponents;
 };
 
 struct TeamResult {

@@ -67,6 +67,44 @@ void recordTeamRobot(Report& report, const TeamRobotResult& r) {
                  {"fused_field_observed", 100.0 * r.fusedObserved}});
 }
 
+// Opponent tracks against the truth (issue 16): team.robotN.opponent_* and team.opponents.*.
+void recordOpponents(Report& report, const TeamResult& t) {
+  OpponentScore pooled;
+  for (const TeamRobotResult& r : t.robots) {
+    const std::string n = std::to_string(r.id);
+    const std::string p = "team.robot" + n + ".";
+    defineMetrics(
+        report, p,
+        {{"opponent_precision", "%",
+          "Share of team robot " + n +
+              "'s confirmed opponent tracks (500 ms samples) within 0.3 m of an "
+              "opponent, paired one to one, nearest first."},
+         {"opponent_recall", "%",
+          "Share of the opponents on the field (all of them, in every sample) that "
+          "have one of team robot " +
+              n + "'s confirmed tracks within 0.3 m."},
+         {"opponent_error", "m",
+          "Mean distance between team robot " + n + "'s matched tracks and their opponents."}});
+    recordMetrics(report, p,
+                  {{"opponent_precision", 100.0 * r.opponents.precision()},
+                   {"opponent_recall", 100.0 * r.opponents.recall()},
+                   {"opponent_error", r.opponents.meanError()}});
+    pooled += r.opponents;
+  }
+  defineMetrics(report, "team.opponents.",
+                {{"precision", "%", "Opponent track precision pooled over the team's robots."},
+                 {"recall", "%", "Opponent recall pooled over the team's robots."},
+                 {"error", "m", "Mean position error of the matched tracks, all robots."},
+                 {"tracks", "tracks", "Mean number of confirmed tracks per robot and sample."}});
+  const double perRobotSample =
+      t.samples > 0 && !t.robots.empty() ? static_cast<double>(t.samples * t.robots.size()) : 1.0;
+  recordMetrics(report, "team.opponents.",
+                {{"precision", 100.0 * pooled.precision()},
+                 {"recall", 100.0 * pooled.recall()},
+                 {"error", pooled.meanError()},
+                 {"tracks", pooled.tracks / perRobotSample}});
+}
+
 // Mean over the team's robots of `of`, summed robot by robot as of(r) / robots.
 template <class Of>
 double meanOverRobots(const TeamResult& t, Of of) {
@@ -100,6 +138,7 @@ void runTeamExperiment(const ExperimentContext& context, const world::Scenario& 
     for (const TeamRobotResult& r : t.robots) {
       recordTeamRobot(context.report, r);
     }
+    recordOpponents(context.report, t);
     using R = const TeamRobotResult&;
     const double soloField = meanOverRobots(t, [](R r) { return r.own.fieldObserved; });
     const double fusedField = meanOverRobots(t, [](R r) { return r.fusedObserved; });
@@ -142,6 +181,34 @@ void writeRobotTable(std::ostream& md, const Report& report) {
   }
 }
 
+// Opponent tracking (8.1) against the truth.
+void writeOpponentSection(std::ostream& md, const Report& report) {
+  md << "\n### Opponents\n\n"
+     << "Each robot tracks opponents (team::OpponentTracker) in its ObstacleGridMap with its "
+        "teammates' shares drawn into a scratch copy: clusters no static object or the robot "
+        "itself explains and no teammate's fresh shared pose claims (Mahalanobis gate, pose σ "
+        "grown with its age), associated by global nearest neighbour in a χ² gate with noise "
+        "growing with distance, confirmed after 3 hits in 5 tracking frames, deleted after 2 "
+        "misses in view or 2 s out of view. A confirmed track, predicted to the sample, counts "
+        "when it lies within 0.3 m of one of the three opponents (one to one); recall counts all "
+        "three, wherever they are.\n\n";
+  tableHeader(md, {"robot", "precision [%]", "recall [%]", "mean error [m]"});
+  for (int id = 1; id <= 3; ++id) {
+    const std::string p = "team.robot" + std::to_string(id) + ".";
+    if (report.find(p + "opponent_precision") != nullptr) {
+      tableRow(md, {std::to_string(id), cell(report, p + "opponent_precision", 1),
+                    cell(report, p + "opponent_recall", 1), cell(report, p + "opponent_error", 2)});
+    }
+  }
+  if (report.find("team.opponents.precision") != nullptr) {
+    tableRow(md,
+             {"team", cell(report, "team.opponents.precision", 1),
+              cell(report, "team.opponents.recall", 1), cell(report, "team.opponents.error", 2)});
+    md << "\nConfirmed tracks per robot and sample: " << cell(report, "team.opponents.tracks", 2)
+       << ".\n";
+  }
+}
+
 }  // namespace
 
 void writeTeamSection(std::ostream& md, const Report& report) {
@@ -174,6 +241,7 @@ void writeTeamSection(std::ostream& md, const Report& report) {
         "per-robot 90 % target asks of them what their camera cannot give. Only the striker "
         "(robot 2) has the ball within reach nearly always; its validity is what its gaze makes "
         "of the trade-off between ball and map (7.4).\n";
+  writeOpponentSection(md, report);
 }
 
 }  // namespace eval

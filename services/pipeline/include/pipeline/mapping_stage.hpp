@@ -8,6 +8,8 @@
 // drawn into a scratch copy, and their tracks are kept beside the DynamicMapObjectList, never in
 // it, so that no opponent is ever drawn back into the evidence it was found in (the
 // OccupancyGridMap is composed from the ObstacleGridMap and the DynamicMapObjectList only).
+// Teammates are told apart by their shared poses, and tracks are missed in view on the own
+// map's free cells (team::OpponentTracker).
 #pragma once
 
 #include <cstdint>
@@ -145,6 +147,7 @@ class MappingStage {
   grid::OccupancyGridMap opponentScratch_;  // ObstacleGridMap with the shares drawn in
   grid::DynamicMapObjectList opponentObjects_;
   int framesSinceTracking_ = 0;
+  int opponentSeenSince_ = 0;  // UpdateIndex of the last tracking frame: cells seen since
 
   team::BallPredictor ballPredictor_;
   double lastBallTime_ = -1e300;
