@@ -76,8 +76,14 @@ void feedShares(MappingStage& stage, int frames, double start = 1.0) {
 }
 
 TEST(MappingStage, OpponentsFoundInTheMapAreNeverDrawnBackIntoIt) {
-  MappingStage tracking(MappingStageParameters{}, {1, 1});
-  MappingStageParameters blind;
+  // The obstacle at (1, 1) is 0.71 m from the teammate's pose and 3.2 m from the robot: with
+  // the default noise growth (σ = 0.1 + 0.05·3.2 = 0.26 m) it would lie within the teammate's
+  // Mahalanobis gate (m² = 0.5 / (0.0225 + 0.067) = 5.6 ≤ 9.21). Constant noise (σ = 0.1 m:
+  // m² = 0.5 / 0.0325 = 15.4) tells them apart.
+  MappingStageParameters params;
+  params.team.opponentMeasurementStdDevPerMetre = 0.0;
+  MappingStage tracking(params, {1, 1});
+  MappingStageParameters blind = params;
   blind.team.opponentMinOccupancy = 1.0;  // no cell is above it: no opponent is ever found
   MappingStage notTracking(blind, {1, 1});
   feedShares(tracking, 12);
