@@ -14,10 +14,14 @@ share-max-clock-skew: 100          # ms a share may be stamped in the receiver's
 
 # --- Fusion --------------------------------------------------------------------------------
 share-min-reliability: 0.3         # [0;1], senders below this: pose shown, grid not fused
-share-own-evidence-exponent: 2     # k of (1 - c)^k: the own map wins where it is confident
+share-evidence-fraction: 0.5       # [0;1], a teammate's log-odds count as f of an own
+share-cell-max-probability: 0.95   # a teammate's cell is bounded to [0.05, 0.95]
+team-evidence-max-probability: 0.99 # the teammates' summed log-odds are clamped once to it
 
 # --- Team-aware gaze -----------------------------------------------------------------------
-team-coverage-weight: 0.5          # [0;1], entropy x (1 - w s c) where teammates observe
+team-gaze-weight: 1.0              # entropy of sigma(logit p_own + w g L_team); 0: solo gaze
+team-gaze-own-radius: 1000         # mm, own evidence alone within it (front, next 3 s of walk)
+team-gaze-own-ramp: 500            # mm over which the team evidence fades in beyond it
 
 # --- Opponents -----------------------------------------------------------------------------
 opponent-min-occupancy: 0.7        # [0;1], cells above this are opponent evidence

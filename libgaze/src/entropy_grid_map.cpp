@@ -1,6 +1,7 @@
 #include "gaze/entropy_grid_map.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -13,6 +14,65 @@ namespace {
 // The quantile of an inhibition mark's Gaussian: Δ ≤ 2 (χ²₂ = 4 ⇒ p = 1 − e⁻²). Beyond two σ
 // a mark removes less than 14 % of its peak; cutting there halves the cells it touches.
 constexpr double kInhibitionQuantile = 0.8646647167633873;
+
+// Team-aware gaze's fusion of a cell, H(σ(logit p_own + logit p_team)), exactly or by tables:
+// logit over p (4096 intervals, interpolated; p bounded to [1/8192, 1 − 1/8192], |l| ≤ 9.01, in
+// both ways, where the cell alone holds less than 0.002 bit anyway) and H(σ(l)) over l ∈
+// [−kMaxLogOdds, kMaxLogOdds] (4096 intervals of 1/128, interpolated; H(σ(l)) changes by at most
+// 0.0028 bit per interval, and the interpolation error is below 1e-5 bit). So the pass costs three
+// table reads per cell a teammate knows instead of two logs, an exp and two log2s.
+constexpr float kFusedMinProbability = 1.0F / 8192.0F;
+
+float fusedCellEntropy(float own, float team) {
+  constexpr float kEps = kFusedMinProbability;
+  const float a = std::clamp(own, kEps, 1.0F - kEps);
+  const float b = std::clamp(team, kEps, 1.0F - kEps);
+  const float l = std::log(a / (1.0F - a)) + std::log(b / (1.0F - b));
+  return grid::cellEntropy(1.0F / (1.0F + std::exp(-l)));
+}
+
+class FusedEntropyLookupTable {
+ public:
+  static constexpr std::size_t kIntervals = 4096;
+  static constexpr float kMaxLogOdds = 16.0F;
+
+  FusedEntropyLookupTable() {
+    for (std::size_t i = 0; i <= kIntervals; ++i) {
+      const double p =
+          std::clamp(static_cast<double>(i) / kIntervals, 0.5 / kIntervals, 1.0 - 0.5 / kIntervals);
+      logit_[i] = static_cast<float>(std::log(p / (1.0 - p)));
+      const double l = kMaxLogOdds * (2.0 * static_cast<double>(i) / kIntervals - 1.0);
+      entropy_[i] = grid::cellEntropy(static_cast<float>(1.0 / (1.0 + std::exp(-l))));
+    }
+    logit_[kIntervals + 1] = logit_[kIntervals];  // p = 1 interpolates without a branch
+    entropy_[kIntervals + 1] = entropy_[kIntervals];
+  }
+
+  float operator()(float own, float team) const {
+    const float l = logit(own) + logit(team);
+    const float x = (std::clamp(l, -kMaxLogOdds, kMaxLogOdds) + kMaxLogOdds) *
+                    (static_cast<float>(kIntervals) / (2.0F * kMaxLogOdds));
+    const auto i = static_cast<std::size_t>(x);
+    const float t = x - static_cast<float>(i);
+    return entropy_[i] + t * (entropy_[i + 1] - entropy_[i]);
+  }
+
+  static const FusedEntropyLookupTable& instance() {
+    static const FusedEntropyLookupTable table;
+    return table;
+  }
+
+ private:
+  float logit(float p) const {
+    const float x = std::clamp(p, 0.0F, 1.0F) * static_cast<float>(kIntervals);
+    const auto i = static_cast<std::size_t>(x);
+    const float t = x - static_cast<float>(i);
+    return logit_[i] + t * (logit_[i + 1] - logit_[i]);
+  }
+
+  std::array<float, kIntervals + 2> logit_{};
+  std::array<float, kIntervals + 2> entropy_{};
+};
 
 }  // namespace
 
@@ -219,10 +279,12 @@ void EntropyGridMap::drawIsotropic(const ObjectEntropy& o, const MergeAddThisFra
   }
 }
 
-// The value of an EntropyGridMap cell (6.3.1): max(0, coverage·H(p) + the object entropy drawn
-// into it this frame), H of the ObstacleGridMap cell's p through the LUT of 7.1 or exactly by
-// 2.20. The one formula for the pass and for the particles placed before it; the switches are
-// template parameters so that the pass's loop has no test for them.
+// The value of an EntropyGridMap cell (6.3.1): max(0, H + the object entropy drawn into it this
+// frame), H the entropy of the ObstacleGridMap cell's p (2.20, through the LUT of 7.1 or exactly)
+// or, where a teammate's evidence p_team ≠ 0.5 is given, of the fused cell
+// σ(logit p + logit p_team) (team-aware gaze, team/team_coverage.hpp). The one formula for the pass
+// and for the particles placed before it; the switches are template parameters so that the pass's
+// loop has no test for them.
 template <bool kLookup, bool kObstacles>
 struct EntropyGridMap::CellValue {
   const grid::CountGridCell* obstacles = nullptr;  // the ObstacleGridMap's cells (kObstacles)
@@ -230,18 +292,22 @@ struct EntropyGridMap::CellValue {
   const grid::EntropyCell* objects = nullptr;      // this map's cells: the objects' entropy
   int frame = 0;                                   // cells stamped with it hold this frame's
   const grid::EntropyLookupTable* lut = &grid::EntropyLookupTable::instance();
+  const FusedEntropyLookupTable* fusedLut = &FusedEntropyLookupTable::instance();
 
   float operator()(std::size_t i) const {
     float h = 0.0F;
     if constexpr (kObstacles) {
       const float p = obstacles[i].getValue();
-      if constexpr (kLookup) {
+      if (coverage != nullptr && coverage[i] != grid::kUnknown) {
+        if constexpr (kLookup) {
+          h = (*fusedLut)(p, coverage[i]);
+        } else {
+          h = fusedCellEntropy(p, coverage[i]);
+        }
+      } else if constexpr (kLookup) {
         h = (*lut)(p);
       } else {
         h = grid::cellEntropy(p);
-      }
-      if (coverage != nullptr) {
-        h *= coverage[i];
       }
     }
     if (objects[i].getUpdateIndex() == frame) {

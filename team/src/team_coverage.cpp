@@ -5,36 +5,46 @@
 
 namespace team {
 
-TeamCoverage::TeamCoverage(const grid::GridMapBase& map, double weight)
-    : geometry_(map),
-      weight_(std::clamp(weight, 0.0, 1.0)),
-      coverage_(map.cellCount(), 0.0F),
-      factors_(map.cellCount(), 1.0F) {}
-
-void TeamCoverage::setWeight(double weight) {
-  weight_ = std::clamp(weight, 0.0, 1.0);
+TeamCoverage::Settings TeamCoverage::Settings::from(const TeamParameters& p) {
+  return {p.teamGazeWeight, p.teamGazeOwnRadius, p.teamGazeOwnRamp};
 }
 
-void TeamCoverage::update(const TeamFusion& fusion, double now) {
-  std::fill(coverage_.begin(), coverage_.end(), 0.0F);
-  if (fusion.mapGeometry().sameGeometry(geometry_)) {
-    fusion.forEachGrid(
-        now, [&](const TeamFusion::TeammateView&, float s, const MapObjectDrawingGrid& grid) {
-          if (!(s > 0.0F) || !grid.geometry().sameGeometry(geometry_)) {
-            return;
-          }
-          const auto indices = grid.knownIndices();
-          const auto values = grid.knownValues();
-          for (std::size_t k = 0; k < indices.size(); ++k) {
-            const float c = std::abs(2.0F * values[k] - 1.0F);
-            float& covered = coverage_[indices[k]];
-            covered = std::max(covered, s * c);
-          }
-        });
+TeamCoverage::TeamCoverage(const grid::GridMapBase& map, const Settings& settings)
+    : geometry_(map), settings_(settings), values_(map.cellCount(), grid::kUnknown) {}
+
+double TeamCoverage::ownPriority(double distance) const {
+  if (!(settings_.ownRamp > 0.0)) {
+    return distance >= settings_.ownRadius ? 1.0 : 0.0;
   }
-  const auto w = static_cast<float>(weight_);
-  for (std::size_t i = 0; i < factors_.size(); ++i) {
-    factors_[i] = 1.0F - w * coverage_[i];
+  return std::clamp((distance - settings_.ownRadius) / settings_.ownRamp, 0.0, 1.0);
+}
+
+void TeamCoverage::update(const TeamFusion& fusion, double now, const Eigen::Vector2d& robot) {
+  std::fill(values_.begin(), values_.end(), grid::kUnknown);
+  const double w = std::max(0.0, settings_.weight);
+  if (!fusion.mapGeometry().sameGeometry(geometry_) || !(w > 0.0) ||
+      fusion.teamEvidence(now, evidence_) == 0) {
+    return;
+  }
+  // g is 1 beyond r0 + Δr; only the cells within that disc need their distance.
+  const double full = settings_.ownRadius + std::max(0.0, settings_.ownRamp);
+  const bool robotKnown = robot.allFinite();
+  for (int y = 0; y < geometry_.sizeY(); ++y) {
+    for (int x = 0; x < geometry_.sizeX(); ++x) {
+      const std::size_t i = geometry_.linearIndex(x, y);
+      const float l = evidence_[i];
+      if (l == 0.0F) {
+        continue;
+      }
+      double g = 1.0;
+      if (robotKnown) {
+        const double d = (geometry_.cellCentreToWorld({x, y}) - robot).norm();
+        g = d >= full ? 1.0 : ownPriority(d);
+      }
+      if (g > 0.0) {
+        values_[i] = grid::probabilityFromLogOdds(static_cast<float>(w * g) * l);
+      }
+    }
   }
 }
 

@@ -8,13 +8,18 @@
 namespace team {
 namespace {
 
-template <class Merge>
-int drawValues(grid::OccupancyGridMap& map, std::span<const std::uint32_t> indices,
-               std::span<const float> values, float weight, int exponent, const Merge& merge,
-               const grid::DrawOptions& options) {
-  // IgnoreValue: the share's unknown cells are not in `indices` at all, and a cell whose own
-  // confidence is 1 gets weight 0, i.e. the value 0.5, which IgnoreValue skips.
-  const grid::MergeOptions mergeOptions{grid::kUnknown, options.updateIndex};
+// Bayes in log-odds (2.13): the own value, bounded like every OccupancyGridMap cell, plus the
+// evidence; the result bounded again.
+float addLogOdds(float own, float evidence) {
+  return grid::clampProbability(
+      grid::probabilityFromLogOdds(grid::logOdds(grid::clampProbability(own)) + evidence));
+}
+
+// Draws log-odds `evidence[k]` · scaling into cell indices[k]: added to the cell's (Bayes) or
+// written as σ (overwrite). Cells already updated this frame are left alone (DrawOptions).
+int drawLogOdds(grid::OccupancyGridMap& map, std::span<const std::uint32_t> indices,
+                std::span<const float> evidence, float scaling, grid::ListMerge merge,
+                const grid::DrawOptions& options) {
   auto cells = map.cells();
   int merged = 0;
   for (std::size_t k = 0; k < indices.size(); ++k) {
@@ -22,37 +27,36 @@ int drawValues(grid::OccupancyGridMap& map, std::span<const std::uint32_t> indic
     if (options.alreadyUpdated(cell.getUpdateIndex())) {
       continue;
     }
-    float scaling = weight;
-    if (exponent > 0) {
-      const float own = 1.0F - std::abs(2.0F * cell.getValue() - 1.0F);
-      for (int i = 0; i < exponent; ++i) {
-        scaling *= own;
-      }
+    const float l = scaling * evidence[k];
+    cell.setValue(merge == grid::ListMerge::Bayes
+                      ? addLogOdds(cell.getValue(), l)
+                      : grid::clampProbability(grid::probabilityFromLogOdds(l)));
+    if (options.updateIndex) {
+      cell.setUpdateIndex(*options.updateIndex);
     }
-    merged += grid::mergeCell(cell, merge.scale(values[k], scaling), merge, mergeOptions) ? 1 : 0;
+    ++merged;
   }
   return merged;
 }
 
-// Overwriting with probabilities, scaled towards unknown (a static list of shares is not a use
-// gridgaze has, but the drawing should not write nonsense into one).
-struct OverwriteTowardsUnknown {
-  static float scale(float value, float scaling) {
-    return grid::scaleTowardsUnknown(value, scaling);
-  }
-  template <grid::GridCell Cell>
-  void operator()(Cell& to, float value) const {
-    to.setValue(value);
-  }
-};
+float maxLogOdds(double maxProbability) {
+  const double p = std::clamp(maxProbability, 0.5, 0.999999);
+  return static_cast<float>(std::log(p / (1.0 - p)));
+}
 
 }  // namespace
+
+float boundedLogOdds(float p, float maxProbability) {
+  const float hi = std::clamp(maxProbability, 0.5F, 0.999999F);
+  const float q = std::clamp(p, 1.0F - hi, hi);
+  return std::log(q / (1.0F - q));
+}
 
 // --- MapObjectDrawingGrid -------------------------------------------------------------------
 
 MapObjectDrawingGrid::MapObjectDrawingGrid(const grid::GridMapBase& geometry,
-                                           std::vector<float> values, int ownEvidenceExponent)
-    : geometry_(geometry), exponent_(ownEvidenceExponent) {
+                                           std::vector<float> values, double maxProbability)
+    : geometry_(geometry) {
   if (values.size() != geometry_.cellCount()) {
     throw std::invalid_argument("MapObjectDrawingGrid: values do not match the geometry");
   }
@@ -66,19 +70,25 @@ MapObjectDrawingGrid::MapObjectDrawingGrid(const grid::GridMapBase& geometry,
       values_.push_back(values[i]);
     }
   }
+  computeLogOdds(maxProbability);
 }
 
 MapObjectDrawingGrid::MapObjectDrawingGrid(const grid::GridMapBase& geometry,
                                            std::vector<std::uint32_t> indices,
-                                           std::vector<float> values, int ownEvidenceExponent)
-    : geometry_(geometry),
-      indices_(std::move(indices)),
-      values_(std::move(values)),
-      exponent_(ownEvidenceExponent) {
+                                           std::vector<float> values, double maxProbability)
+    : geometry_(geometry), indices_(std::move(indices)), values_(std::move(values)) {
   if (indices_.size() != values_.size() ||
       std::any_of(indices_.begin(), indices_.end(),
                   [&](std::uint32_t i) { return i >= geometry_.cellCount(); })) {
     throw std::invalid_argument("MapObjectDrawingGrid: indices do not match the geometry");
+  }
+  computeLogOdds(maxProbability);
+}
+
+void MapObjectDrawingGrid::computeLogOdds(double maxProbability) {
+  logOdds_.resize(values_.size());
+  for (std::size_t k = 0; k < values_.size(); ++k) {
+    logOdds_[k] = boundedLogOdds(values_[k], static_cast<float>(maxProbability));
   }
 }
 
@@ -87,15 +97,40 @@ int MapObjectDrawingGrid::draw(grid::OccupancyGridMap& map, const grid::MapObjec
   if (!map.sameGeometry(geometry_)) {
     return 0;
   }
-  const float weight =
+  const float scaling =
       options.valueScaling * static_cast<float>(std::clamp(model.confidence, 0.0, 1.0));
-  if (!(weight > 0.0F)) {
+  if (!(scaling > 0.0F)) {
     return 0;
   }
-  if (merge == grid::ListMerge::Bayes) {
-    return drawValues(map, indices_, values_, weight, exponent_, grid::MergeBayes{}, options);
+  return drawLogOdds(map, indices_, logOdds_, scaling, merge, options);
+}
+
+// --- MapObjectDrawingTeamEvidence -----------------------------------------------------------
+
+MapObjectDrawingTeamEvidence::MapObjectDrawingTeamEvidence(const grid::GridMapBase& geometry,
+                                                           std::vector<std::uint32_t> indices,
+                                                           std::vector<float> logOdds)
+    : geometry_(geometry), indices_(std::move(indices)), logOdds_(std::move(logOdds)) {
+  if (indices_.size() != logOdds_.size() ||
+      std::any_of(indices_.begin(), indices_.end(),
+                  [&](std::uint32_t i) { return i >= geometry_.cellCount(); }) ||
+      std::any_of(logOdds_.begin(), logOdds_.end(), [](float l) { return !std::isfinite(l); })) {
+    throw std::invalid_argument("MapObjectDrawingTeamEvidence: cells do not match the geometry");
   }
-  return drawValues(map, indices_, values_, weight, exponent_, OverwriteTowardsUnknown{}, options);
+}
+
+int MapObjectDrawingTeamEvidence::draw(grid::OccupancyGridMap& map,
+                                       const grid::MapObjectModel& model, grid::ListMerge merge,
+                                       const grid::DrawOptions& options) const {
+  if (!map.sameGeometry(geometry_)) {
+    return 0;
+  }
+  const float scaling =
+      options.valueScaling * static_cast<float>(std::clamp(model.confidence, 0.0, 1.0));
+  if (!(scaling > 0.0F)) {
+    return 0;
+  }
+  return drawLogOdds(map, indices_, logOdds_, scaling, merge, options);
 }
 
 // --- TeamFusion -----------------------------------------------------------------------------
@@ -110,7 +145,9 @@ FusionSettings FusionSettings::from(const TeamParameters& team,
   s.teammateDiameter = mapping.teammateDiameter;
   s.maxClockSkew = team.shareMaxClockSkew;
   s.minReliability = team.shareMinReliability;
-  s.ownEvidenceExponent = team.shareOwnEvidenceExponent;
+  s.evidenceFraction = team.shareEvidenceFraction;
+  s.cellMaxProbability = team.shareCellMaxProbability;
+  s.teamMaxProbability = team.teamEvidenceMaxProbability;
   return s;
 }
 
@@ -121,8 +158,9 @@ TeamFusion::TeamFusion(const FusionSettings& settings, const grid::GridMapBase& 
       gaussian_(std::make_shared<grid::MapObjectEntropyEstimatorGaussian>()),
       none_(std::make_shared<grid::MapObjectEntropyEstimatorNone>()) {}
 
-grid::Guid TeamFusion::shareGuid(std::uint16_t robot) {
-  return grid::makeGuid(grid::MapObjectKind::TeamShare, robot);
+// Robot 0 is no robot (a share from it is an InvalidHeader), so id 0 names the team's evidence.
+grid::Guid TeamFusion::teamEvidenceGuid() {
+  return grid::makeGuid(grid::MapObjectKind::TeamShare, 0);
 }
 
 grid::Guid TeamFusion::teammateGuid(std::uint16_t robot) {
@@ -135,6 +173,10 @@ double TeamFusion::weight(double age, double reliability) const {
   }
   const double fresh = 1.0 - std::max(0.0, age) / settings_.maxTeammodelAge;
   return std::clamp(reliability, 0.0, 1.0) * std::clamp(fresh, 0.0, 1.0);
+}
+
+double TeamFusion::tempering(double age, double reliability) const {
+  return std::clamp(settings_.evidenceFraction, 0.0, 1.0) * weight(age, reliability);
 }
 
 FusionResult TeamFusion::done(RejectReason reason, std::string detail) {
@@ -170,6 +212,11 @@ FusionResult TeamFusion::fuse(const DecodedShare& share, double now,
     return done(h.team != settings_.team ? RejectReason::ForeignTeam : RejectReason::OwnShare,
                 "robot " + std::to_string(h.robot) + " of team " + std::to_string(h.team));
   }
+  if (const auto last = lastSequence_.find(h.robot);
+      last != lastSequence_.end() && !(h.sequenceNumber > last->second)) {
+    return done(RejectReason::OutOfOrder, "sequence number " + std::to_string(h.sequenceNumber) +
+                                              ", fused up to " + std::to_string(last->second));
+  }
   auto it = mates_.find(h.robot);
   if (it != mates_.end()) {
     const TeammateView& v = it->second.view;
@@ -183,6 +230,8 @@ FusionResult TeamFusion::fuse(const DecodedShare& share, double now,
                                                 " s");
     }
   }
+  lastSequence_[h.robot] = h.sequenceNumber;
+  now_ = now;
   Teammate& mate = mates_[h.robot];
   TeammateView& v = mate.view;
   v.robot = h.robot;
@@ -201,12 +250,13 @@ FusionResult TeamFusion::fuse(const DecodedShare& share, double now,
     std::vector<float> values;
     upsampleKnown(share.grid, map_, indices, values);
     mate.grid = std::make_shared<const MapObjectDrawingGrid>(
-        map_, std::move(indices), std::move(values), settings_.ownEvidenceExponent);
+        map_, std::move(indices), std::move(values), settings_.cellMaxProbability);
     v.hasGrid = true;
     v.gridTime = h.sourceTime;
     v.gridReliability = h.localizationReliability;
   }
   write(mate, now, list);
+  writeEvidence(now, list);
   return done(reason, std::move(detail));
 }
 
@@ -223,14 +273,29 @@ void TeamFusion::write(const Teammate& mate, double now, grid::DynamicMapObjectL
     list.upsert(teammateGuid(v.robot),
                 {grid::MapObjectKind::Teammate, "teammate-" + robot, model, circle_, gaussian_});
   }
-  if (v.hasGrid && mate.grid) {
-    grid::MapObjectModel model;
-    model.position = v.pose.position();
-    model.confidence = weight(now - v.gridTime, v.gridReliability);
-    model.time = v.gridTime;
-    list.upsert(shareGuid(v.robot),
-                {grid::MapObjectKind::TeamShare, "team-share-" + robot, model, mate.grid, none_});
+}
+
+void TeamFusion::writeEvidence(double now, grid::DynamicMapObjectList& list) {
+  std::vector<float>& sum = evidence_;
+  if (teamEvidence(now, sum) == 0) {
+    list.remove(teamEvidenceGuid());
+    return;
   }
+  std::vector<std::uint32_t> indices;
+  std::vector<float> logOdds;
+  for (std::size_t i = 0; i < sum.size(); ++i) {
+    if (sum[i] != 0.0F) {
+      indices.push_back(static_cast<std::uint32_t>(i));
+      logOdds.push_back(sum[i]);
+    }
+  }
+  grid::MapObjectModel model;
+  model.confidence = 1.0;  // the tempering is in the log-odds already
+  model.time = now;
+  list.upsert(teamEvidenceGuid(), {grid::MapObjectKind::TeamShare, "team-evidence", model,
+                                   std::make_shared<const MapObjectDrawingTeamEvidence>(
+                                       map_, std::move(indices), std::move(logOdds)),
+                                   none_});
 }
 
 void TeamFusion::livelinessLost(std::uint16_t robot) {
@@ -241,16 +306,18 @@ void TeamFusion::livelinessLost(std::uint16_t robot) {
 
 void TeamFusion::livelinessRegained(std::uint16_t robot) {
   if (auto it = mates_.find(robot); it != mates_.end()) {
+    if (!it->second.view.alive) {
+      lastSequence_.erase(robot);  // a new writer counts its shares from 0 again
+    }
     it->second.view.alive = true;
   }
 }
 
 bool TeamFusion::forget(std::uint16_t robot, grid::DynamicMapObjectList& list) {
   const bool pose = list.remove(teammateGuid(robot));
-  const bool share = list.remove(shareGuid(robot));
   auto it = mates_.find(robot);
   if (it == mates_.end()) {
-    return pose || share;
+    return pose;
   }
   if (it->second.view.alive) {
     mates_.erase(it);
@@ -261,10 +328,12 @@ bool TeamFusion::forget(std::uint16_t robot, grid::DynamicMapObjectList& list) {
     it->second.view.robot = old.robot;
     it->second.view.alive = false;
   }
+  writeEvidence(now_, list);  // the sum no longer holds the teammate
   return true;
 }
 
 int TeamFusion::refresh(double now, grid::DynamicMapObjectList& list) {
+  now_ = now;
   int removed = 0;
   const double maxAge = settings_.maxTeammodelAge;
   for (auto it = mates_.begin(); it != mates_.end();) {
@@ -275,7 +344,7 @@ int TeamFusion::refresh(double now, grid::DynamicMapObjectList& list) {
       v.hasPose = false;
     }
     if (v.hasGrid && now - v.gridTime > maxAge) {
-      removed += list.remove(shareGuid(v.robot)) ? 1 : 0;
+      ++removed;
       v.hasGrid = false;
       mate.grid.reset();
     }
@@ -286,19 +355,57 @@ int TeamFusion::refresh(double now, grid::DynamicMapObjectList& list) {
     write(mate, now, list);
     ++it;
   }
+  writeEvidence(now, list);
   return removed;
 }
 
 int TeamFusion::drawSharesInto(grid::OccupancyGridMap& map, double now) const {
+  if (!map.sameGeometry(map_)) {
+    return 0;
+  }
+  std::vector<float>& sum = evidence_;
+  teamEvidence(now, sum);
+  auto cells = map.cells();
   int merged = 0;
-  for (const auto& [robot, mate] : mates_) {
-    if (mate.view.hasGrid && mate.grid) {
-      grid::MapObjectModel model;
-      model.confidence = weight(now - mate.view.gridTime, mate.view.gridReliability);
-      merged += mate.grid->draw(map, model, grid::ListMerge::Bayes, {});
+  for (std::size_t i = 0; i < sum.size(); ++i) {
+    if (sum[i] != 0.0F) {
+      cells[i].setValue(addLogOdds(cells[i].getValue(), sum[i]));
+      ++merged;
     }
   }
   return merged;
+}
+
+std::size_t TeamFusion::teamEvidence(double now, std::vector<float>& out) const {
+  out.assign(map_.cellCount(), 0.0F);
+  std::size_t known = 0;
+  for (const auto& [robot, mate] : mates_) {
+    if (!mate.view.hasGrid || !mate.grid || !mate.grid->geometry().sameGeometry(map_)) {
+      continue;
+    }
+    const auto tau =
+        static_cast<float>(tempering(now - mate.view.gridTime, mate.view.gridReliability));
+    if (!(tau > 0.0F)) {
+      continue;
+    }
+    const auto indices = mate.grid->knownIndices();
+    const auto logOdds = mate.grid->knownLogOdds();
+    for (std::size_t k = 0; k < indices.size(); ++k) {
+      out[indices[k]] += tau * logOdds[k];
+    }
+    known += indices.size();
+  }
+  if (known == 0) {
+    return 0;
+  }
+  // Clamped once, after the sum: the order of the teammates cannot matter.
+  const float bound = maxLogOdds(settings_.teamMaxProbability);
+  known = 0;
+  for (float& l : out) {
+    l = std::clamp(l, -bound, bound);
+    known += l != 0.0F ? 1 : 0;
+  }
+  return known;
 }
 
 std::vector<TeamFusion::TeammateView> TeamFusion::teammates() const {

@@ -24,11 +24,19 @@ grid::ParameterTable teamParameterTable(TeamParameters& p) {
   // Fusion.
   t.addNumber("share-min-reliability", &p.shareMinReliability, "[0;1]", 1.0, 0.0, 1.0,
               "localization reliability a sender needs for its grid to be fused");
-  t.addInteger("share-own-evidence-exponent", &p.shareOwnEvidenceExponent, 0, 8,
-               "k of the (1 - c)^k weight that lets the own map win where it is confident");
+  t.addNumber("share-evidence-fraction", &p.shareEvidenceFraction, "[0;1]", 1.0, 0.0, 1.0,
+              "a teammate's evidence counts as this fraction of an own observation");
+  t.addNumber("share-cell-max-probability", &p.shareCellMaxProbability, "(0.5;1)", 1.0, 0.51,
+              0.9999, "a teammate's cell value is bounded to [1 - this, this]");
+  t.addNumber("team-evidence-max-probability", &p.teamEvidenceMaxProbability, "(0.5;1)", 1.0, 0.51,
+              0.9999, "bound of the teammates' summed evidence, as a probability");
   // Team-aware gaze.
-  t.addNumber("team-coverage-weight", &p.teamCoverageWeight, "[0;1]", 1.0, 0.0, 1.0,
-              "entropy reduction of cells teammates observe");
+  t.addNumber("team-gaze-weight", &p.teamGazeWeight, "[0;4]", 1.0, 0.0, 4.0,
+              "factor of the team evidence in the gaze's cell entropy (0: solo gaze)");
+  t.addNumber("team-gaze-own-radius", &p.teamGazeOwnRadius, "mm", kMm, 0.0, 20000.0,
+              "within this of the robot its own evidence alone sets the gaze's entropy");
+  t.addNumber("team-gaze-own-ramp", &p.teamGazeOwnRamp, "mm", kMm, 1.0, 20000.0,
+              "distance beyond team-gaze-own-radius over which team evidence fades in");
   // Opponents.
   t.addNumber("opponent-min-occupancy", &p.opponentMinOccupancy, "[0;1]", 1.0, 0.5, 1.0,
               "occupancy a cell needs to count as opponent evidence");

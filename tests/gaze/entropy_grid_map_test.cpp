@@ -51,15 +51,26 @@ TEST(EntropyGridMap, CellsFollowEquation220) {
   }
 }
 
-TEST(EntropyGridMap, TeamCoverageScalesOnlyTheMapEntropy) {
-  // Team-aware gaze: H'(i) = H(p_i) · factor(i), objects added afterwards. Cell (10, 10) at
-  // p = 0.25 (0.811278 bit) under factor 0.5 holds 0.405639 bit; a factor-1 cell keeps 1 bit
-  // (p = 0.5); a factor-0.6 cell at p = 0.5 holds 0.6 bit.
+TEST(EntropyGridMap, TeamEvidenceGivesTheEntropyOfTheFusedCell) {
+  // Team-aware gaze: H(σ(logit p_own + logit p_team)), objects added afterwards. By hand
+  // (H(p) = −p log2 p − (1 − p) log2(1 − p)):
+  // - conflict, own 0.9 against the team's 0.1: ln 9 − ln 9 = 0, p = 0.5, 1 bit (the old factor
+  //   1 − w·s·|2p − 1| gave 0.469 · (1 − 0.5 · 0.8) = 0.28 bit: a conflict repelled the gaze);
+  // - own unknown, the team 0.9: p = 0.9, 0.468996 bit (the old factor left 1 · (1 − 0.5 · 0.8)
+  //   = 0.6 bit even for a teammate that is sure);
+  // - agreement, 0.9 and 0.9: 2 ln 9 = 4.394449, p = 81/82 = 0.987805, 0.095017 bit (below the
+  //   own 0.468996);
+  // - no team evidence (0.5): the own H, 0.25 → 0.811278 bit.
   grid::ObstacleGridMap obstacles = uniformMap(0.5F);
-  obstacles.cell(10, 10).setValue(0.25F);
-  std::vector<float> coverage(obstacles.cellCount(), 1.0F);
-  coverage[obstacles.linearIndex(10, 10)] = 0.5F;
-  coverage[obstacles.linearIndex(11, 10)] = 0.6F;
+  std::vector<float> coverage(obstacles.cellCount(), 0.5F);
+  const auto set = [&](int x, float own, float team) {
+    obstacles.cell(x, 10).setValue(own);
+    coverage[obstacles.linearIndex(x, 10)] = team;
+  };
+  set(10, 0.9F, 0.1F);
+  set(11, 0.5F, 0.9F);
+  set(12, 0.9F, 0.9F);
+  set(13, 0.25F, 0.5F);
   for (const bool lut : {false, true}) {
     EntropyGridMap map(obstacles);
     EntropyMapOptions options = noObjects();
@@ -68,16 +79,20 @@ TEST(EntropyGridMap, TeamCoverageScalesOnlyTheMapEntropy) {
     sources.obstacles = &obstacles;
     sources.teamCoverage = coverage;
     map.build(sources, options);
-    const float tolerance = lut ? grid::EntropyLookupTable::kMaxError : 1e-6F;
-    EXPECT_NEAR(map.cell(10, 10).getValue(), 0.405639F, tolerance);
-    EXPECT_NEAR(map.cell(11, 10).getValue(), 0.6F, tolerance);
-    EXPECT_NEAR(map.cell(12, 10).getValue(), 1.0F, tolerance);
+    const float tolerance = lut ? 1e-4F : 1e-5F;
+    EXPECT_NEAR(map.cell(10, 10).getValue(), 1.0F, tolerance) << lut;
+    EXPECT_NEAR(map.cell(11, 10).getValue(), 0.468996F, tolerance) << lut;
+    EXPECT_NEAR(map.cell(12, 10).getValue(), 0.095017F, tolerance) << lut;
+    EXPECT_NEAR(map.cell(13, 10).getValue(), 0.811278F,
+                lut ? grid::EntropyLookupTable::kMaxError : 1e-6F)
+        << lut;
+    EXPECT_NEAR(map.cell(14, 10).getValue(), 1.0F, 1e-4F) << lut;  // unknown, team 0.5
   }
   // A coverage of another size is refused before anything is written.
   EntropyGridMap map(obstacles);
   EntropySources sources;
   sources.obstacles = &obstacles;
-  std::vector<float> wrong(7, 1.0F);
+  std::vector<float> wrong(7, 0.5F);
   sources.teamCoverage = wrong;
   EXPECT_THROW(map.build(sources, noObjects()), std::invalid_argument);
 }

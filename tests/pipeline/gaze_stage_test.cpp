@@ -84,12 +84,12 @@ TEST(GazeStage, ATeamCoverageOfAnotherSizeIsRefused) {
 TEST(GazeStage, TheCoverageLowersTheEntropyOfTheCellsItCovers) {
   const MapInput map(kCarpet);
   GazeFeed feed = feedAt(1.0);
-  feed.teamCoverage.assign(kCarpet.cellCount(), 1.0F);
+  feed.teamCoverage.assign(kCarpet.cellCount(), 0.5F);
   const grid::CellIndex covered = kCarpet.worldToCell({0.525, -1.175});
-  feed.teamCoverage[kCarpet.linearIndex(covered.x(), covered.y())] = 0.25F;
+  feed.teamCoverage[kCarpet.linearIndex(covered.x(), covered.y())] = 0.9F;
   GazeStage stage(GazeStageParameters{}, {1, 1});
   stage.step(map.with(feed));
-  EXPECT_NEAR(entropyAt(stage, {0.525, -1.175}), 0.25F, 1e-3F);  // 1 bit × 0.25
+  EXPECT_NEAR(entropyAt(stage, {0.525, -1.175}), 0.468996F, 1e-3F);  // own 0.5, team 0.9: H(0.9)
 }
 
 TEST(GazeStage, TheControlFollowsTheGeometryOfTheMapItIsGiven) {

@@ -164,7 +164,7 @@ TEST(MappingStage, TheOwnShareAndLostTeammatesAreHandled) {
 TEST(MappingStage, TheGazeFeedCarriesTeammatesAndTheCoverageOnlyWhenItActs) {
   MappingStage aware(MappingStageParameters{}, {1, 1});
   MappingStageParameters soloGaze;
-  soloGaze.team.teamCoverageWeight = 0.0;
+  soloGaze.team.teamGazeWeight = 0.0;
   MappingStage solo(soloGaze, {1, 1});
   const MappingOutputs before = stepWith(aware, 0.9);
   EXPECT_TRUE(before.gaze->teamCoverage.empty());  // no teammate yet
@@ -174,9 +174,9 @@ TEST(MappingStage, TheGazeFeedCarriesTeammatesAndTheCoverageOnlyWhenItActs) {
   const MappingOutputs s = stepWith(solo, 1.0 + 2 * kFrame);
   EXPECT_EQ(a.gaze->teamCoverage.size(), a.obstacleMap->cellCount());
   EXPECT_TRUE(s.gaze->teamCoverage.empty());
-  // Where the teammate saw free space, a cell is worth less to look at (factor 1 − w·s·c).
+  // Where the teammate saw free space, its evidence says free (p_team < 0.5).
   const grid::CellIndex free = a.obstacleMap->worldToCell(kObstacle + Eigen::Vector2d(0.3, 0.0));
-  EXPECT_LT(a.gaze->teamCoverage[a.obstacleMap->linearIndex(free.x(), free.y())], 0.8F);
+  EXPECT_LT(a.gaze->teamCoverage[a.obstacleMap->linearIndex(free.x(), free.y())], 0.45F);
   // The teammate's pose is in both feeds, as a Teammate object at the share's pose.
   for (const MappingOutputs* out : {&a, &s}) {
     ASSERT_EQ(out->gaze->objects.size(), 1U);

@@ -125,10 +125,10 @@ void report() {
   std::printf(
       "\nAccuracy of robot 1's OccupancyGridMap (class right / cells; ground truth = "
       "cell centre inside an obstacle):\n");
-  for (const int exponent : {0, 2}) {
+  for (const double fraction : {0.5, 1.0}) {
     for (const int factor : {2, 4, 8}) {
       team::FusionSettings settings = settingsOf(1);
-      settings.ownEvidenceExponent = exponent;
+      settings.evidenceFraction = fraction;
       team::TeamFusion fusion(settings, carpet());
       grid::DynamicMapObjectList list;
       for (std::size_t i = 1; i < maps.size(); ++i) {
@@ -159,10 +159,10 @@ void report() {
         nOthers += seenByOthersOnly[c];
       }
       std::printf(
-          "  factor %d, own-evidence exponent %d: own cells (%zu): alone %.4f, fused %.4f | "
+          "  factor %d, evidence fraction %.1f: own cells (%zu): alone %.4f, fused %.4f | "
           "cells only teammates see (%zu): alone %.4f, fused %.4f | all seen cells (%zu): "
           "alone %.4f, fused %.4f\n",
-          factor, exponent, nOwn, team::testing::accuracy(own, truth, seenByOwn),
+          factor, fraction, nOwn, team::testing::accuracy(own, truth, seenByOwn),
           team::testing::accuracy(fused, truth, seenByOwn), nOthers,
           team::testing::accuracy(own, truth, seenByOthersOnly),
           team::testing::accuracy(fused, truth, seenByOthersOnly), nAny,
@@ -226,7 +226,7 @@ void BM_DecodeAndFuse(benchmark::State& state) {
 }
 BENCHMARK(BM_DecodeAndFuse)->Unit(benchmark::kMicrosecond);
 
-// The per-frame cost of a fused share: its MapObjectDrawingGrid Bayes-merged into the
+// The per-frame cost of a fused share: the team evidence added in log-odds to the
 // OccupancyGridMap (drawInto of the list holding it and the teammate's pose).
 void BM_DrawShareIntoOccupancyMap(benchmark::State& state) {
   team::ShareEncoder encoder;

@@ -35,7 +35,7 @@ struct GazeInput {
   grid::RobotState robot;
   grid::BallModel ball;
   grid::HeadState head;  // the head angles read with the image
-  // Team-aware gaze: team::TeamCoverage::factors() for the obstacle map's cells, or empty.
+  // Team-aware gaze: team::TeamCoverage::values() (p_team) for the obstacle map's cells, or empty.
   std::span<const float> teamCoverage;
 };
 

@@ -29,9 +29,10 @@ struct EntropySources {
   double localizationReliability = 1.0;  // [0, 1]
   const InhibitionOfReturn* inhibition = nullptr;
   double time = 0.0;  // s, for the inhibition marks' age
-  // Team-aware gaze (beyond the thesis, team/team_coverage.hpp): per cell of the obstacle map a
-  // factor in [0, 1] the cell's map entropy H(p) is multiplied by before the objects are added,
-  // lower where teammates observe. Empty: no teammates, factor 1 everywhere.
+  // Team-aware gaze (beyond the thesis, team/team_coverage.hpp): per cell of the obstacle map the
+  // teammates' evidence as a probability p_team in [0, 1]; the cell's map entropy is then that of
+  // the fused cell, H(σ(logit p + logit p_team)), before the objects are added: agreement lowers
+  // it, disagreement raises it, 0.5 leaves H(p). Empty: no teammates.
   std::span<const float> teamCoverage;
 };
 
@@ -98,7 +99,8 @@ inline double ballConfidence(double validity, bool simulatorMode) {
 inline constexpr double kBallMinStdDev = 0.1;
 
 // Every cell holds max(0, H(p) + Σ objects): the entropy 2.20 of the ObstacleGridMap cell's
-// probability (through the look-up table of 7.1, or exactly), plus the Gaussians of the
+// probability (through the look-up table of 7.1, or exactly; fused with the team's evidence
+// where EntropySources::teamCoverage gives one), plus the Gaussians of the
 // StaticMapObjectList's landmarks (coupled to the localization reliability), the
 // DynamicMapObjectList's teammates and opponents, the ball model (coupled to its validity), each
 // times its class priority, and the negative inhibition marks (6.3.1). The objects are drawn

@@ -121,7 +121,7 @@ TeamResult runTeam(const world::Scenario& scenario, const TeamOptions& options) 
   mapping.mapping = options.mapping;
   mapping.shareWithTeam = options.share;
   if (!options.teamAware) {
-    mapping.team.teamCoverageWeight = 0.0;  // each robot's gaze works from its own map
+    mapping.team.teamGazeWeight = 0.0;  // each robot's gaze works from its own map
   }
   pipeline::GazeStageParameters gaze;
   gaze.gaze = options.gaze;

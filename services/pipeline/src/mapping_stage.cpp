@@ -160,7 +160,7 @@ void MappingStage::applyTeamParameters() {
   opponents_.emplace(params_.team);
   opponentObjects_.clear();
   framesSinceTracking_ = 0;
-  coverage_.emplace(map, params_.team.teamCoverageWeight);
+  coverage_.emplace(map, team::TeamCoverage::Settings::from(params_.team));
   coverageTime_.reset();
   if (!explanations_.mask().sameGeometry(map)) {
     explanations_ = team::Explanations(map);
@@ -282,20 +282,27 @@ void MappingStage::trackOpponents(const grid::RobotState& robot) {
   opponents_->writeTo(opponentObjects_, now);
 }
 
-// The factors follow the shares' age: recomputed with each new share and every
-// coverage-refresh-interval.
+// The team's evidence as the gaze counts it (team::TeamCoverage: p_team per cell, 0.5 where no
+// teammate knows or the own evidence has priority) follows the shares' age and the robot's
+// position: recomputed with each new share and every coverage-refresh-interval (0.1 s, in which
+// the robot walks 3 cm of its 1 m own-priority disc).
 void MappingStage::refreshCoverage(double now) {
-  if (!(params_.team.teamCoverageWeight > 0.0) || fusion_->teammates().empty()) {
+  if (!(params_.team.teamGazeWeight > 0.0) || !(params_.team.shareEvidenceFraction > 0.0) ||
+      fusion_->teammates().empty()) {
     feed_.teamCoverage.clear();
     coverageTime_.reset();
     return;
   }
   if (!coverageTime_ || now - *coverageTime_ >= params_.coverageRefreshInterval ||
       now < *coverageTime_) {
-    coverage_->update(*fusion_, now);
+    const grid::RobotState* robot = modeling_.lastRobotState();
+    const Eigen::Vector2d position =
+        robot != nullptr ? robot->pose.position()
+                         : Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN());
+    coverage_->update(*fusion_, now, position);
     coverageTime_ = now;
-    const std::span<const float> factors = coverage_->factors();
-    feed_.teamCoverage.assign(factors.begin(), factors.end());
+    const std::span<const float> values = coverage_->values();
+    feed_.teamCoverage.assign(values.begin(), values.end());
   }
 }
 

@@ -1,6 +1,6 @@
-// Team-aware gaze (beyond the thesis; 6.3.1's EntropyGridMap with B-Human's FieldCoverage idea):
-// a per-cell factor that lowers the entropy of cells teammates observe, so that robots spread
-// their attention instead of all watching the same region.
+// Team-aware gaze (beyond the thesis; 6.3.1's EntropyGridMap with the team fusion of 8.1): per
+// cell the teammates' evidence as the gaze should count it, so that the gaze's cell entropy is
+// the entropy of the fused cell: agreement lowers it, disagreement raises it.
 #pragma once
 
 #include <span>
@@ -11,34 +11,43 @@
 
 namespace team {
 
-// factor(i) = 1 − w · max over teammates t of (s_t · c_t,i), where
-// - w is team-coverage-weight,
-// - s_t the teammate's share weight at `now` (its age and localization reliability, TeamFusion),
-// - c_t,i = |2p − 1| the confidence of the teammate's value p in cell i.
-// The teammate's confidence already says how recently it saw the cell: a CountGridCell seen
-// free or occupied and then aged has |2p − 1| = its reliability, 1 − Δt/t_max (6.2, 6.3). So
-// no per-cell timestamps have to travel. Cells no teammate knows get factor 1.
-//
-// libgaze multiplies the entropy it derives from the ObstacleGridMap (2.20) by factor(i),
-// before it adds the map objects' entropy (6.3.1): H'(i) = H(p_i) · factor(i).
+// Per cell i, p_team,i = σ(w · g_i · L_i), where
+// - L_i is TeamFusion::teamEvidence, the teammates' tempered, summed, clamped log-odds (the same
+//   evidence the OccupancyGridMap composition adds to the own map),
+// - w is team-gaze-weight,
+// - g_i = clamp((d_i − r0)/Δr, 0, 1) the own priority: d_i the cell centre's distance from the
+//   robot, r0 team-gaze-own-radius, Δr team-gaze-own-ramp. Near the robot (its front and the
+//   ground it walks on in the next seconds) its own evidence alone sets the entropy, so a
+//   teammate's 20 cm, up to 3 s old view never makes the robot skip looking where it walks.
+// Cells no teammate knows (and those within r0) hold 0.5. The values are probabilities in [0, 1],
+// so they travel in gridgaze/gaze_feed's team_coverage as they are, and libgaze computes the
+// cell entropy H(σ(logit(p_own) + logit(p_team))) (entropy_grid_map.hpp).
 class TeamCoverage {
  public:
-  TeamCoverage(const grid::GridMapBase& map, double weight);
+  struct Settings {
+    double weight = TeamParameters{}.teamGazeWeight;
+    double ownRadius = TeamParameters{}.teamGazeOwnRadius;  // m
+    double ownRamp = TeamParameters{}.teamGazeOwnRamp;      // m
+    static Settings from(const TeamParameters& parameters);
+  };
 
-  // Recomputes every factor from the teammates' current shares.
-  void update(const TeamFusion& fusion, double now);
-  // Per cell of the map given to the constructor, row-major, x fastest, each in [1 − w, 1].
-  std::span<const float> factors() const { return factors_; }
-  float factor(int x, int y) const { return factors_[geometry_.linearIndex(x, y)]; }
+  TeamCoverage(const grid::GridMapBase& map, const Settings& settings);
+
+  // Recomputes every cell from the teammates' current shares, the robot at `robot`.
+  void update(const TeamFusion& fusion, double now, const Eigen::Vector2d& robot);
+  // Per cell of the map given to the constructor, row-major, x fastest, each in [0, 1].
+  std::span<const float> values() const { return values_; }
+  float value(int x, int y) const { return values_[geometry_.linearIndex(x, y)]; }
+  // The own-priority factor g at distance d from the robot.
+  double ownPriority(double distance) const;
   const grid::GridMapBase& geometry() const { return geometry_; }
-  void setWeight(double weight);
-  double weight() const { return weight_; }
+  const Settings& settings() const { return settings_; }
 
  private:
   grid::GridMapBase geometry_;
-  double weight_;
-  std::vector<float> coverage_;  // max of s·c per cell
-  std::vector<float> factors_;
+  Settings settings_;
+  std::vector<float> evidence_;  // L_i of the last update
+  std::vector<float> values_;
 };
 
 }  // namespace team

@@ -1,6 +1,7 @@
 // Fusion of teammates' shares into the DynamicMapObjectList (thesis 8.1 with 6.1.3, 6.1.5, 6.2):
-// each teammate's grid becomes a MapObject whose drawing Bayes-merges it into the
-// OccupancyGridMap, and its pose a robot-sized object (figure 6.7c); both age out.
+// the teammates' grids are summed, tempered, in log-odds into one MapObject (the team evidence)
+// that the OccupancyGridMap composition adds to the own evidence; each teammate's pose becomes a
+// robot-sized object (figure 6.7c); both age out.
 #pragma once
 
 #include <cstdint>
@@ -18,37 +19,65 @@
 
 namespace team {
 
-// MapObjectDrawingGrid: draws a teammate's grid, already up-sampled to the receiver's map, with
-// the Bayes merge of the dynamic list (2.10). Unknown share cells are skipped (IgnoreValue 0.5,
-// 6.1.3: a Bayes update with 0.5 changes nothing, 2.15-2.18). The weight of a cell is
-// ValueScaling · confidence (the share's age and its sender's reliability, set by TeamFusion)
-// · (1 − c)^k with c = |2p − 1| the confidence of the receiver's own value p in that cell, so
-// that the robot's own fine observation wins where it has one (share-own-evidence-exponent).
+// Log-odds of a share cell, bounded: |l| ≤ logit(maxProbability), so that a teammate's 0 or 1
+// (11 levels cannot tell 0 from "below 0.05") is strong evidence, never an absorbing certainty.
+float boundedLogOdds(float p, float maxProbability);
+
+// MapObjectDrawingGrid: one teammate's grid, already up-sampled to the receiver's map, kept as
+// the log-odds l_t,i = logit(p_t,i) of its known cells (bounded by share-cell-max-probability).
+// Unknown share cells are skipped (6.1.3: 0.5 carries no evidence, 2.15-2.18). TeamFusion sums
+// these over teammates (MapObjectDrawingTeamEvidence); drawn on its own, a grid adds
+// confidence · l_t,i to the cell's log-odds (2.13), i.e. the same fusion for a team of one.
 // A map of another geometry is not drawn into (0 cells).
 class MapObjectDrawingGrid final : public grid::MapObjectDrawing {
  public:
   // From a dense grid of the map's geometry (row-major values, unknown = 0.5).
   MapObjectDrawingGrid(const grid::GridMapBase& geometry, std::vector<float> values,
-                       int ownEvidenceExponent);
+                       double maxProbability = TeamParameters{}.shareCellMaxProbability);
   // From the known cells only (upsampleKnown): ascending linear indices and their values.
   MapObjectDrawingGrid(const grid::GridMapBase& geometry, std::vector<std::uint32_t> indices,
-                       std::vector<float> values, int ownEvidenceExponent);
+                       std::vector<float> values,
+                       double maxProbability = TeamParameters{}.shareCellMaxProbability);
   int draw(grid::OccupancyGridMap& map, const grid::MapObjectModel& model, grid::ListMerge merge,
            const grid::DrawOptions& options) const override;
   const char* name() const override { return "Grid"; }
 
   const grid::GridMapBase& geometry() const { return geometry_; }
-  // The known (not unknown) cells only, as linear indices and values: unknown cells are skipped
-  // once here rather than compared with IgnoreValue every frame.
+  // The known (not unknown) cells only, as linear indices, values and bounded log-odds: unknown
+  // cells are skipped once here rather than compared with IgnoreValue every frame.
   std::span<const std::uint32_t> knownIndices() const { return indices_; }
   std::span<const float> knownValues() const { return values_; }
+  std::span<const float> knownLogOdds() const { return logOdds_; }
   std::size_t knownCells() const { return indices_.size(); }
+
+ private:
+  void computeLogOdds(double maxProbability);
+
+  grid::GridMapBase geometry_;
+  std::vector<std::uint32_t> indices_;
+  std::vector<float> values_;
+  std::vector<float> logOdds_;
+};
+
+// MapObjectDrawingTeamEvidence: the team's evidence L_i = clamp(Σ_t τ_t · l_t,i, ±L_max) per
+// cell (TeamFusion::teamEvidence), drawn once per composition. Bayes (the dynamic list): the
+// cell's log-odds become logit(p_own) + L_i (2.13), the own value bounded by the map's
+// clampProbability so that no own 0 or 1 absorbs the team's evidence; overwrite (a static list):
+// the cell becomes σ(L_i).
+class MapObjectDrawingTeamEvidence final : public grid::MapObjectDrawing {
+ public:
+  MapObjectDrawingTeamEvidence(const grid::GridMapBase& geometry,
+                               std::vector<std::uint32_t> indices, std::vector<float> logOdds);
+  int draw(grid::OccupancyGridMap& map, const grid::MapObjectModel& model, grid::ListMerge merge,
+           const grid::DrawOptions& options) const override;
+  const char* name() const override { return "TeamEvidence"; }
+  std::span<const std::uint32_t> indices() const { return indices_; }
+  std::span<const float> logOdds() const { return logOdds_; }
 
  private:
   grid::GridMapBase geometry_;
   std::vector<std::uint32_t> indices_;
-  std::vector<float> values_;
-  int exponent_;
+  std::vector<float> logOdds_;
 };
 
 // What the fusion needs to know: the robot's identity and the parameters of team.yaml and of
@@ -61,7 +90,9 @@ struct FusionSettings {
   double teammateDiameter = grid::MappingParameters{}.teammateDiameter;  // m
   double maxClockSkew = TeamParameters{}.shareMaxClockSkew;              // s
   double minReliability = TeamParameters{}.shareMinReliability;
-  int ownEvidenceExponent = TeamParameters{}.shareOwnEvidenceExponent;
+  double evidenceFraction = TeamParameters{}.shareEvidenceFraction;
+  double cellMaxProbability = TeamParameters{}.shareCellMaxProbability;
+  double teamMaxProbability = TeamParameters{}.teamEvidenceMaxProbability;
   bool writeTeammatePoses = true;
 
   static FusionSettings from(const TeamParameters& team, const grid::MappingParameters& mapping,
@@ -77,16 +108,30 @@ struct FusionResult {
   bool ok() const { return reason == RejectReason::None; }
 };
 
-// Keeps one entry per teammate and writes its objects into a DynamicMapObjectList:
-// - the share: MapObjectKind::TeamShare, GUID shareGuid(robot), MapObjectDrawingGrid, no
-//   entropy (team-aware gaze uses TeamCoverage instead);
-// - the pose: MapObjectKind::Teammate, GUID teammateGuid(robot), a circle of teammate-diameter,
-//   the Gaussian entropy estimator (priority-teammodel applies by kind). The GUID is the one
-//   grid::ObstacleMapModeling::updateTeammate(robot, ...) uses, so both name the same object;
-//   a mapper that feeds teammate poses from elsewhere sets writeTeammatePoses = false.
+// Keeps one entry per teammate and writes into a DynamicMapObjectList:
+// - the team evidence: MapObjectKind::TeamShare, GUID teamEvidenceGuid(), one
+//   MapObjectDrawingTeamEvidence for all teammates, no entropy (team-aware gaze reads the same
+//   sum through TeamCoverage). It is rebuilt by receive/fuse, forget and refresh.
+// - each pose: MapObjectKind::Teammate, GUID teammateGuid(robot), a circle of teammate-diameter,
+//   the Gaussian entropy estimator (priority-teammodel applies by kind), confidence
+//   weight(age, reliability). The GUID is the one grid::ObstacleMapModeling::updateTeammate(robot,
+//   ...) uses, so both name the same object; a mapper that feeds teammate poses from elsewhere
+//   sets writeTeammatePoses = false.
 // Only the own team's shares are fused, so the robot id alone names a teammate.
-// Both carry confidence = weight(age, reliability) = reliability · max(0, 1 − age/max-teammodel-
-// age): the linear decay of 6.2's aging, so a share fades out instead of vanishing at once.
+//
+// The fusion (issue 16), per cell i of the receiver's map:
+//   s_t = weight(age, reliability) = reliability · max(0, 1 − age/max-teammodel-age)
+//   τ_t = f · s_t                        (f = share-evidence-fraction)
+//   L_i = clamp(Σ_t τ_t · l_t,i, ±logit(team-evidence-max-probability))
+//   fused cell: σ(logit(p_own,i) + L_i)
+// τ_t says how much a teammate's evidence counts: a fresh share of a well-localized teammate
+// holding log-odds l counts as f times the same log-odds held by the robot itself, fading
+// linearly with the share's age (6.2's aging). The sum is over teammates before anything is
+// clamped, so the cells do not depend on the order shares arrived or are visited in, and no
+// value is absorbing: every l_t,i and L_i is bounded away from ±∞.
+// Replays: each sender's last fused sequence number is kept, also across forget(); a share whose
+// number is not above it is refused (OutOfOrder). Only a sender whose liveliness was lost (a new
+// writer, which counts from 0 again) starts a new sequence.
 class TeamFusion {
  public:
   TeamFusion(const FusionSettings& settings, const grid::GridMapBase& map);
@@ -110,9 +155,12 @@ class TeamFusion {
   // objects removed.
   int refresh(double now, grid::DynamicMapObjectList& list);
 
-  // Draws only the teammates' grids (weights at `now`) into `map`, e.g. into a copy of the
+  // Draws only the team evidence (weights at `now`) into `map`, e.g. into a copy of the
   // ObstacleGridMap for the OpponentTracker, which must not see teammate or opponent objects.
   int drawSharesInto(grid::OccupancyGridMap& map, double now) const;
+  // The team evidence L_i at `now` for every cell of the map (0 where no teammate knows), into
+  // `out` (resized to the map's cells). Returns the number of cells some teammate knows.
+  std::size_t teamEvidence(double now, std::vector<float>& out) const;
 
   struct TeammateView {
     std::uint16_t robot = 0;
@@ -133,7 +181,9 @@ class TeamFusion {
                                             const MapObjectDrawingGrid& grid)>& visit) const;
 
   double weight(double age, double reliability) const;
-  static grid::Guid shareGuid(std::uint16_t robot);
+  // τ = share-evidence-fraction · weight(age, reliability): a teammate's log-odds' factor.
+  double tempering(double age, double reliability) const;
+  static grid::Guid teamEvidenceGuid();
   static grid::Guid teammateGuid(std::uint16_t robot);
 
   // Final outcome of every share passed to receive/fuse, once each, by reason.
@@ -148,11 +198,15 @@ class TeamFusion {
   };
   FusionResult done(RejectReason reason, std::string detail);
   void write(const Teammate& mate, double now, grid::DynamicMapObjectList& list) const;
+  void writeEvidence(double now, grid::DynamicMapObjectList& list);
 
   FusionSettings settings_;
   grid::GridMapBase map_;
   ShareDecoder decoder_;
   std::map<std::uint16_t, Teammate> mates_;
+  std::map<std::uint16_t, std::uint32_t> lastSequence_;  // per sender, survives forget()
+  mutable std::vector<float> evidence_;                  // scratch of teamEvidence, per cell
+  double now_ = 0.0;  // of the last fuse or refresh: the time forget() rebuilds the sum at
   RejectCounters counters_;
   std::shared_ptr<const grid::MapObjectDrawing> circle_;
   std::shared_ptr<const grid::EntropyEstimator> gaussian_;

@@ -41,17 +41,38 @@ struct TeamParameters {
   // fused (its pose is still shown): a grid built under a wrong pose puts obstacles in wrong
   // places, which is worse than no grid. 0.3, the gaze's "localization lost" threshold.
   double shareMinReliability = 0.3;
-  // share-own-evidence-exponent k: a share cell's weight is multiplied by (1 − c)^k where
-  // c = |2p − 1| is the confidence of the receiver's own value in that cell. The robot's own
-  // 5 cm observation beats a teammate's 20 cm block where it has one; where it has none (c = 0)
-  // the teammate counts fully. 0 turns this off (plain Bayes merge).
-  int shareOwnEvidenceExponent = 2;
+  // share-evidence-fraction f: a teammate's evidence counts as f of an own observation. A fresh
+  // share of a fully localized teammate holding log-odds l in a cell adds f·l to the receiver's
+  // log-odds there (team_fusion.hpp); age and reliability scale it further. 0.5: a share cell
+  // is a 20 cm block (4 × 4 of the receiver's 5 cm cells, of which the teammate may have seen
+  // only some), quantised to 11 levels, up to a share period old, and placed under the sender's
+  // pose error as well as the receiver's; so it is worth about half the robot's own view of the
+  // same cell. 0 turns team fusion off (the map and the gaze are then each robot's own).
+  double shareEvidenceFraction = 0.5;  // [0;1]
+  // share-cell-max-probability: a teammate's cell value is bounded to [1 − this, this] before its
+  // log-odds are taken. 0.95: the 11 quantisation levels say 0 for anything below 0.05, so a
+  // shared 0 means "below 0.05", not certainty (|l| ≤ 2.94).
+  double shareCellMaxProbability = 0.95;  // (0.5;1)
+  // team-evidence-max-probability: the teammates' summed evidence is clamped, once, to the
+  // log-odds of [1 − this, this]. 0.99 (|L| ≤ 4.6): three agreeing fresh teammates may make a
+  // cell the robot has not seen well known, and none can outweigh a cell the robot itself has
+  // seen many times (the own ObstacleGridMap reaches 0.999).
+  double teamEvidenceMaxProbability = 0.99;  // (0.5;1)
 
-  // --- Team-aware gaze (beyond the thesis) ----------------------------------------------------
-  // team-coverage-weight w: a cell a teammate observed with confidence c in a share of weight s
-  // has its entropy multiplied by 1 − w·s·c (team_coverage.hpp). 0.5: a cell a teammate sees
-  // right now is worth half a cell nobody sees; 0 turns team-aware gaze off.
-  double teamCoverageWeight = 0.5;  // [0;1]
+  // --- Team-aware gaze (beyond the thesis; team_coverage.hpp) ---------------------------------
+  // team-gaze-weight w: the gaze's entropy of cell i is H(σ(logit(p_own) + w·g_i·L_i)), the
+  // fused cell's entropy (L_i the team evidence above; g_i the own-priority ramp below). 1: the
+  // gaze sees the cell as the fused OccupancyGridMap holds it; 0 turns team-aware gaze off (each
+  // robot's gaze works from its own map).
+  double teamGazeWeight = 1.0;  // [0;4]
+  // team-gaze-own-radius r0 and team-gaze-own-ramp Δr: near the robot its own evidence keeps
+  // priority in the gaze: g_i = clamp((d_i − r0)/Δr, 0, 1) with d_i the cell's distance from the
+  // robot. 1 m: the front the report measures (1 m, ±60°), and 3 s of walking at 0.3 m/s, i.e.
+  // every cell the robot may walk into before a share it could rely on instead ages out
+  // (max-teammodel-age 3 s); 0.5 m: a smooth hand-over, no entropy step the particles would
+  // cluster on.
+  double teamGazeOwnRadius = 1.0;  // m
+  double teamGazeOwnRamp = 0.5;    // m
 
   // --- Opponents (8.1: "opponent modeling") ---------------------------------------------------
   // opponent-min-occupancy: cells above this count as obstacle evidence for opponents.

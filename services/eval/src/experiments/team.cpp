@@ -87,6 +87,31 @@ double minOverRobots(const TeamResult& t, Of of) {
   return least;
 }
 
+// The A/B of issue 16: the same seeds with each robot's gaze ignoring its teammates' evidence
+// (team-gaze-weight 0; they still share and fuse maps, and their poses stay gaze objects).
+void defineSoloGazeMetrics(Report& report) {
+  defineMetrics(report, "team.solo_gaze.",
+                {{"union.field_observed", "%",
+                  "team.union.field_observed with solo gaze (each robot's gaze ignoring the "
+                  "teammates' evidence), same seeds."},
+                 {"min_ball_validity", "%", "team.min_ball_validity with solo gaze."},
+                 {"min_front_observed", "%", "team.min_front_observed with solo gaze."}});
+}
+
+void recordSoloGazeRobot(Report& report, const TeamRobotResult& r) {
+  const std::string n = std::to_string(r.id);
+  const std::string p = "team.solo_gaze.robot" + n + ".";
+  defineMetrics(report, p,
+                {{"ball_validity", "%", "Mean ball validity of team robot " + n + ", solo gaze."},
+                 {"front_observed", "%",
+                  "Mean share of team robot " + n +
+                      "'s front its own map has observed, solo "
+                      "gaze."}});
+  recordMetrics(report, p,
+                {{"ball_validity", 100.0 * r.own.ballValidity},
+                 {"front_observed", 100.0 * r.own.frontObserved}});
+}
+
 }  // namespace
 
 void runTeamExperiment(const ExperimentContext& context, const world::Scenario& team,
@@ -123,6 +148,26 @@ void runTeamExperiment(const ExperimentContext& context, const world::Scenario& 
                           format(100.0 * soloField, 1) + " %, " + format(bytes, 0) +
                           " B/s per robot");
   }
+  defineSoloGazeMetrics(context.report);
+  for (const std::uint64_t seed : seeds) {
+    TeamOptions o;
+    o.duration = duration;
+    o.seed = seed;
+    o.teamAware = false;
+    const TeamResult t = runTeam(team, o);
+    for (const TeamRobotResult& r : t.robots) {
+      recordSoloGazeRobot(context.report, r);
+    }
+    using R = const TeamRobotResult&;
+    recordMetrics(
+        context.report, "team.solo_gaze.",
+        {{"union.field_observed", 100.0 * t.unionObserved},
+         {"min_ball_validity", 100.0 * minOverRobots(t, [](R r) { return r.own.ballValidity; })},
+         {"min_front_observed",
+          100.0 * minOverRobots(t, [](R r) { return r.own.frontObserved; })}});
+    context.progress.done("team of three, solo gaze, seed " + std::to_string(seed) + ": union " +
+                          format(100.0 * t.unionObserved, 1) + " % of the field");
+  }
 }
 
 namespace {
@@ -144,6 +189,37 @@ void writeRobotTable(std::ostream& md, const Report& report) {
 
 }  // namespace
 
+// Team-aware against solo gaze, same seeds (issue 16's A/B).
+void writeSoloGazeTable(std::ostream& md, const Report& report) {
+  if (report.find("team.solo_gaze.union.field_observed") == nullptr) {
+    return;
+  }
+  md << "\nA/B, same seeds: team-aware gaze (the cell entropy is that of the cell fused with the "
+        "teammates' evidence, own evidence alone within team-gaze-own-radius) against solo gaze "
+        "(team-gaze-weight 0: each robot's gaze ignores the teammates' evidence). Goal: union "
+        "+5 points, no robot's front or ball validity down by more than 1 point.\n\n";
+  tableHeader(md, {"measure", "team-aware gaze", "solo gaze", "difference [points]"});
+  const auto row = [&](const std::string& label, const std::string& aware,
+                       const std::string& solo) {
+    tableRow(md, {label, cell(report, aware, 1), cell(report, solo, 1),
+                  format(report.mean(aware) - report.mean(solo), 1)});
+  };
+  row("union field observed [%]", "team.union.field_observed",
+      "team.solo_gaze.union.field_observed");
+  for (int id = 1; id <= 3; ++id) {
+    const std::string n = std::to_string(id);
+    if (report.find("team.solo_gaze.robot" + n + ".front_observed") == nullptr) {
+      continue;
+    }
+    row("robot " + n + " front observed [%]", "team.robot" + n + ".front_observed",
+        "team.solo_gaze.robot" + n + ".front_observed");
+    row("robot " + n + " ball validity [%]", "team.robot" + n + ".ball_validity",
+        "team.solo_gaze.robot" + n + ".ball_validity");
+  }
+  md << "\nThe union cannot rise above the reach bound (" << cell(report, "team.union.reachable", 1)
+     << " %), which solo gaze already nearly fills.\n";
+}
+
 void writeTeamSection(std::ostream& md, const Report& report) {
   const grid::MappingParameters mapping{};
   md << "## Team: one robot against three sharing maps\n\n"
@@ -151,8 +227,9 @@ void writeTeamSection(std::ostream& md, const Report& report) {
         "with active gaze, sharing its ObstacleGridMap at the rate its 1250 B/s budget allows "
         "and fusing the others' (8.1), in one process without DDS, as the services run it: "
         "teammates' poses become teammate objects of the gaze's DynamicMapObjectList, and their "
-        "grids the team coverage (team-coverage-weight 0.5, recomputed with each share and "
-        "every 100 ms) that lowers the entropy of cells they observe.\n\n";
+        "grids, summed in log-odds at share-evidence-fraction 0.5, the team evidence that the "
+        "gaze fuses with each cell's own (team-gaze-weight 1, own evidence alone within 1 m of "
+        "the robot; recomputed with each share and every 100 ms).\n\n";
   tableHeader(md, {"measure", "one robot (own map)", "team (fused / union)"});
   tableRow(md, {"field observed [%]", cell(report, "team.solo.field_observed", 1),
                 cell(report, "team.fused.field_observed", 1) + " / " +
@@ -174,6 +251,7 @@ void writeTeamSection(std::ostream& md, const Report& report) {
         "per-robot 90 % target asks of them what their camera cannot give. Only the striker "
         "(robot 2) has the ball within reach nearly always; its validity is what its gaze makes "
         "of the trade-off between ball and map (7.4).\n";
+  writeSoloGazeTable(md, report);
 }
 
 }  // namespace eval

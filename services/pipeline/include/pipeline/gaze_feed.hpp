@@ -28,7 +28,9 @@ struct GazeFeed {
   grid::BallModel ball;    // the newest ball model, predicted to `time` when older
   // Teammates and opponents, ordered by GUID (the DynamicMapObjectList's order).
   std::vector<MapObjectState> objects;
-  // team::TeamCoverage::factors() per cell of the ObstacleGridMap; empty while no teammate is
+  // team::TeamCoverage::values() per cell of the ObstacleGridMap: the teammates' evidence as a
+  // probability p_team in [0, 1] (0.5: none, or the own evidence has priority there), which the
+  // gaze fuses with the own cell, H(σ(logit p_own + logit p_team)); empty while no teammate is
   // known or team-aware gaze is off.
   std::vector<float> teamCoverage;
 };
