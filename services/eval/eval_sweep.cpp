@@ -5,8 +5,9 @@
 //   gridgaze-eval-sweep (exp1|exp2|team|validity|accuracy) [--seeds N] [--duration S]
 //                       [--behavior active|localization|ball_tracking|look_at_ball]
 //                       [--solo-gaze] [key=value ...]
-// key=value: a gaze parameter of config/gaze.yaml (e.g. number-of-particles=20) or a mapping
-// parameter of config/mapping.yaml (e.g. max-age=8000), in the file's unit. --duration defaults
+// key=value: a gaze parameter of config/gaze.yaml (e.g. number-of-particles=20), a mapping
+// parameter of config/mapping.yaml (e.g. max-age=8000) or a team parameter of config/team.yaml
+// (the team experiment; e.g. team-gaze-weight=0.5), in the file's unit. --duration defaults
 // to the report's full runs (60 s; validity 10 s, accuracy 20 s).
 #include <cstdlib>
 #include <iostream>
@@ -59,6 +60,8 @@ int main(int argc, char** argv) {
   gaze::addGazeParameters(table, parameters);
   grid::MappingParameters mapping;
   grid::ParameterTable mappingTable = grid::mappingParameterTable(mapping);
+  team::TeamParameters teamParameters;
+  grid::ParameterTable teamTable = team::teamParameterTable(teamParameters);
   for (int i = 2; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--seeds" && i + 1 < argc) {
@@ -83,7 +86,9 @@ int main(int argc, char** argv) {
       }
     } else if (const auto eq = a.find('='); eq != std::string::npos) {
       const std::string key = a.substr(0, eq);
-      grid::ParameterTable& owner = mappingTable.contains(key) ? mappingTable : table;
+      grid::ParameterTable& owner = mappingTable.contains(key) ? mappingTable
+                                    : teamTable.contains(key)  ? teamTable
+                                                               : table;
       if (const auto bad = owner.setFromString(key, a.substr(eq + 1))) {
         std::cerr << "gridgaze-eval-sweep: " << *bad << "\n";
         return 2;
@@ -103,6 +108,7 @@ int main(int argc, char** argv) {
       o.seed = seed;
       o.gaze = parameters;
       o.mapping = mapping;
+      o.team = teamParameters;
       o.teamAware = !soloGaze;
       const eval::TeamResult t = eval::runTeam(scene, o);
       Sample worst{1.0, t.unionObserved, 1.0};

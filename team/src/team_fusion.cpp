@@ -212,10 +212,14 @@ FusionResult TeamFusion::fuse(const DecodedShare& share, double now,
     return done(h.team != settings_.team ? RejectReason::ForeignTeam : RejectReason::OwnShare,
                 "robot " + std::to_string(h.robot) + " of team " + std::to_string(h.team));
   }
-  if (const auto last = lastSequence_.find(h.robot);
-      last != lastSequence_.end() && !(h.sequenceNumber > last->second)) {
+  if (const auto last = lastFused_.find(h.robot); last != lastFused_.end() &&
+                                                  !(h.sequenceNumber > last->second.sequence) &&
+                                                  !(h.sourceTime > last->second.time)) {
     return done(RejectReason::OutOfOrder, "sequence number " + std::to_string(h.sequenceNumber) +
-                                              ", fused up to " + std::to_string(last->second));
+                                              " at " + std::to_string(h.sourceTime) +
+                                              " s: fused up to number " +
+                                              std::to_string(last->second.sequence) + " and " +
+                                              std::to_string(last->second.time) + " s (a replay)");
   }
   auto it = mates_.find(h.robot);
   if (it != mates_.end()) {
@@ -230,7 +234,9 @@ FusionResult TeamFusion::fuse(const DecodedShare& share, double now,
                                                 " s");
     }
   }
-  lastSequence_[h.robot] = h.sequenceNumber;
+  Fused& fused = lastFused_[h.robot];
+  fused.sequence = std::max(fused.sequence, h.sequenceNumber);
+  fused.time = std::max(fused.time, h.sourceTime);
   now_ = now;
   Teammate& mate = mates_[h.robot];
   TeammateView& v = mate.view;
@@ -307,7 +313,7 @@ void TeamFusion::livelinessLost(std::uint16_t robot) {
 void TeamFusion::livelinessRegained(std::uint16_t robot) {
   if (auto it = mates_.find(robot); it != mates_.end()) {
     if (!it->second.view.alive) {
-      lastSequence_.erase(robot);  // a new writer counts its shares from 0 again
+      lastFused_.erase(robot);  // a new writer may count from 0 again, on a new clock
     }
     it->second.view.alive = true;
   }

@@ -94,10 +94,11 @@ TEST(TeamCoverage, DisagreeingTeammatesCancel) {
   const grid::CellIndex c = carpet().worldToCell(p);
   // τ = 0.45 each: 0.45 · (ln 9 − ln 9 + ln 9) = 0.988751, σ = 0.728841 — two against one.
   EXPECT_NEAR(coverage.value(c.x(), c.y()), 0.728841F, 1e-5F);
-  // Without robot 4, the two cancel exactly: no team evidence, 0.5.
+  // Without robot 4, the two cancel: 0.5 (within float rounding: 0.1F and 0.9F are not exactly
+  // 1 − each other).
   fusion.forget(4, list);
   coverage.update(fusion, 10.0, kFarAway);
-  EXPECT_EQ(coverage.value(c.x(), c.y()), grid::kUnknown);
+  EXPECT_NEAR(coverage.value(c.x(), c.y()), 0.5F, 1e-6F);
 }
 
 TEST(TeamCoverage, NearTheRobotItsOwnEvidenceKeepsPriority) {

@@ -269,17 +269,24 @@ TEST(TeamFusion, AReplayedShareIsNeverFusedAgainAlsoAfterForget) {
   EXPECT_EQ(again.reason, RejectReason::OutOfOrder);
   EXPECT_NE(again.detail.find("sequence number 1000"), std::string::npos) << again.detail;
   EXPECT_TRUE(list.empty());
-  // A later time under an old number is a replay too (the number is what the sender counts).
-  TeamShare stale = shareOf(2, 10.5);
-  stale.sequenceNumber = 1000;
-  EXPECT_EQ(fusion.receive(stale, 10.6, list).reason, RejectReason::OutOfOrder);
+  // An older time under a newer number is refused too while the teammate is known (its time).
   EXPECT_TRUE(fusion.receive(shareOf(2, 10.5), 10.6, list).ok());  // number 1050
+  TeamShare older = shareOf(2, 10.4);
+  older.sequenceNumber = 2000;
+  EXPECT_EQ(fusion.receive(older, 10.6, list).reason, RejectReason::OutOfOrder);
+  // A sender that rebuilt its encoder counts from 0 again: a newer time is heard.
+  TeamShare rebuilt = shareOf(2, 10.7);
+  rebuilt.sequenceNumber = 0;
+  EXPECT_TRUE(fusion.receive(rebuilt, 10.7, list).ok());
+  ASSERT_TRUE(fusion.forget(2, list));
+  EXPECT_EQ(fusion.receive(rebuilt, 10.8, list).reason, RejectReason::OutOfOrder);
+  EXPECT_EQ(fusion.receive(share, 10.8, list).reason, RejectReason::OutOfOrder);
   // A writer that lost its liveliness comes back as a new one, counting from 0 again.
   fusion.livelinessLost(2);
   fusion.livelinessRegained(2);
-  TeamShare restarted = shareOf(2, 11.0);
+  TeamShare restarted = shareOf(2, 0.5);
   restarted.sequenceNumber = 0;
-  EXPECT_TRUE(fusion.receive(restarted, 11.0, list).ok());
+  EXPECT_TRUE(fusion.receive(restarted, 0.6, list).ok());
 }
 
 TEST(TeamFusion, UnreliableSenderMovesItsPoseButNotItsGrid) {

@@ -219,7 +219,7 @@ Validation fromDds(const gridgaze_GazeFeed& s, pipeline::GazeFeed& feed) {
     feed.teamCoverage.clear();
     return Rejection{bad->reason, "team_coverage: " + bad->detail};
   }
-  // Factors of 1 − w·s·c (team::TeamCoverage): within [0, 1], or the gaze would invent entropy.
+  // The team evidence as probabilities (team::TeamCoverage): within [0, 1], or no probability.
   for (std::size_t i = 0; i < feed.teamCoverage.size(); ++i) {
     if (!(feed.teamCoverage[i] >= 0.0F && feed.teamCoverage[i] <= 1.0F)) {
       feed.teamCoverage.clear();

@@ -119,6 +119,7 @@ TeamResult runTeam(const world::Scenario& scenario, const TeamOptions& options) 
       options.seed != 0 ? world::World(scenario, options.seed) : world::World(scenario);
   pipeline::MappingStageParameters mapping;
   mapping.mapping = options.mapping;
+  mapping.team = options.team;
   mapping.shareWithTeam = options.share;
   if (!options.teamAware) {
     mapping.team.teamGazeWeight = 0.0;  // each robot's gaze works from its own map

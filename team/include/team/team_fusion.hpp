@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <map>
 #include <memory>
 #include <span>
@@ -129,9 +130,11 @@ struct FusionResult {
 // linearly with the share's age (6.2's aging). The sum is over teammates before anything is
 // clamped, so the cells do not depend on the order shares arrived or are visited in, and no
 // value is absorbing: every l_t,i and L_i is bounded away from ±∞.
-// Replays: each sender's last fused sequence number is kept, also across forget(); a share whose
-// number is not above it is refused (OutOfOrder). Only a sender whose liveliness was lost (a new
-// writer, which counts from 0 again) starts a new sequence.
+// Replays: each sender's highest fused sequence number and source time are kept, also across
+// forget(); a share with neither above them is refused (OutOfOrder). A share already fused has
+// both at or below them, so it is never fused again; a sender that rebuilt its encoder (which
+// counts from 0 again) is still heard with its newer shares. A sender whose liveliness was lost
+// (a new writer, perhaps on a new clock) starts afresh.
 class TeamFusion {
  public:
   TeamFusion(const FusionSettings& settings, const grid::GridMapBase& map);
@@ -204,8 +207,13 @@ class TeamFusion {
   grid::GridMapBase map_;
   ShareDecoder decoder_;
   std::map<std::uint16_t, Teammate> mates_;
-  std::map<std::uint16_t, std::uint32_t> lastSequence_;  // per sender, survives forget()
-  mutable std::vector<float> evidence_;                  // scratch of teamEvidence, per cell
+  // Per sender, the highest sequence number and source time fused; survives forget().
+  struct Fused {
+    std::uint32_t sequence = 0;
+    double time = -std::numeric_limits<double>::infinity();
+  };
+  std::map<std::uint16_t, Fused> lastFused_;
+  mutable std::vector<float> evidence_;  // scratch of teamEvidence, per cell
   double now_ = 0.0;  // of the last fuse or refresh: the time forget() rebuilds the sum at
   RejectCounters counters_;
   std::shared_ptr<const grid::MapObjectDrawing> circle_;

@@ -12,6 +12,7 @@
 #include "eval/coverage.hpp"
 #include "gaze/gaze_parameters.hpp"
 #include "grid/mapping_parameters.hpp"
+#include "team/team_parameters.hpp"
 #include "world/scenario.hpp"
 
 namespace eval {
@@ -27,6 +28,7 @@ struct TeamOptions {
   bool teamAware = true;
   gaze::GazeParameters gaze;
   grid::MappingParameters mapping;  // of every robot's ObstacleMapModeling (table 6.1)
+  team::TeamParameters team;        // of every robot's sharing and fusion (config/team.yaml)
 };
 
 // Per robot, means over the samples.
