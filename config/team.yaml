@@ -33,3 +33,9 @@ opponent-diameter: 400             # mm, footprint of an opponent object
 
 # --- Ball prediction -----------------------------------------------------------------------
 ball-acceleration-std-dev: 1000    # mm/s², white acceleration of the ball model
+
+# --- Team ball -----------------------------------------------------------------------------
+team-ball-velocity-std-dev: 300    # mm/s, error of a teammate's ball velocity (not shared)
+team-ball-gate-probability: 0.99   # chi-square gate: d² > -2 ln(1 - p) = 9.21 is an outlier
+team-ball-validity-decay-time: 3000 # ms over which a teammate's ball loses its validity
+team-ball-own-min-validity: 0.5    # [0;1], own ball used (and gating) from this validity on

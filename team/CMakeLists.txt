@@ -12,6 +12,7 @@ add_library(team
   src/kalman_filter.cpp
   src/opponent_tracker.cpp
   src/bandwidth.cpp
+  src/team_ball.cpp
 )
 target_include_directories(team PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(team PUBLIC gridgaze::grid PRIVATE zstd::libzstd_shared)

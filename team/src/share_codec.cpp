@@ -1,5 +1,6 @@
 #include "team/share_codec.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numeric>
 #include <stdexcept>
@@ -29,6 +30,7 @@ TeamShare headerOf(const TeamShare& s) {
   h.resolution = s.resolution;
   h.origin = s.origin;
   h.encoding = s.encoding;
+  h.ball = s.ball;
   return h;
 }
 
@@ -70,6 +72,8 @@ const char* toString(RejectReason reason) {
       return "own_share";
     case RejectReason::InvalidHeader:
       return "invalid_header";
+    case RejectReason::InvalidBall:
+      return "invalid_ball";
     case RejectReason::FromFuture:
       return "from_future";
     case RejectReason::TooOld:
@@ -104,6 +108,69 @@ const char* toString(RejectReason reason) {
   return "unknown";
 }
 
+// --- The sender's ball --------------------------------------------------------------------
+
+ShareBall ShareBall::from(const grid::BallModel& ball, double sourceTime) {
+  const double age = sourceTime - ball.time;
+  const Eigen::Matrix2d& c = ball.covariance;
+  if (!(ball.validity > 0.0) || !std::isfinite(age) || !(age >= 0.0) ||
+      !ball.position.allFinite() || !ball.velocity.allFinite() || !c.allFinite()) {
+    return {};
+  }
+  ShareBall b;
+  b.validity = static_cast<float>(std::min(ball.validity, 1.0));
+  b.age = static_cast<float>(age);
+  b.position = {static_cast<float>(ball.position.x()), static_cast<float>(ball.position.y())};
+  b.velocity = {static_cast<float>(ball.velocity.x()), static_cast<float>(ball.velocity.y())};
+  // The symmetric part: a filter's rounding may leave xy and yx a few ulps apart.
+  b.covariance = {static_cast<float>(c(0, 0)), static_cast<float>(0.5 * (c(0, 1) + c(1, 0))),
+                  static_cast<float>(c(1, 1))};
+  return b;
+}
+
+grid::BallModel ShareBall::model(double sourceTime) const {
+  grid::BallModel m;
+  m.time = sourceTime - age;
+  m.position = {position[0], position[1]};
+  m.velocity = {velocity[0], velocity[1]};
+  m.covariance << covariance[0], covariance[1], covariance[1], covariance[2];
+  m.validity = validity;
+  return m;
+}
+
+std::string ballFault(const ShareBall& b) {
+  const float numbers[] = {b.validity,      b.age,           b.position[0],
+                           b.position[1],   b.velocity[0],   b.velocity[1],
+                           b.covariance[0], b.covariance[1], b.covariance[2]};
+  for (const float v : numbers) {
+    if (!std::isfinite(v)) {
+      return "ball has a non-finite number";
+    }
+  }
+  if (!(b.validity >= 0.0F && b.validity <= 1.0F)) {
+    return "ball validity " + std::to_string(b.validity) + " outside [0, 1]";
+  }
+  if (!b.known()) {
+    return {};  // no ball: nothing else is read
+  }
+  if (b.age < 0.0F) {
+    return "ball age " + std::to_string(b.age) + " s is negative";
+  }
+  // Positive definite: both variances positive and a positive determinant (in double, so that
+  // a tiny float determinant does not underflow).
+  const double xx = b.covariance[0];
+  const double xy = b.covariance[1];
+  const double yy = b.covariance[2];
+  if (!(xx > 0.0 && yy > 0.0 && xx * yy - xy * xy > 0.0)) {
+    return "ball covariance (" + std::to_string(xx) + ", " + std::to_string(xy) + ", " +
+           std::to_string(yy) + ") m² is not positive definite";
+  }
+  if (std::hypot(double{b.velocity[0]}, double{b.velocity[1]}) > kMaxShareBallSpeed) {
+    return "ball speed above " + std::to_string(kMaxShareBallSpeed) + " m/s";
+  }
+  return {};
+}
+
 std::uint64_t RejectCounters::rejected() const {
   return std::accumulate(counts_.begin() + 1, counts_.end(), std::uint64_t{0});
 }
@@ -132,6 +199,9 @@ TeamShare ShareEncoder::encodeGrid(const ValueGrid& grid, const ShareSender& sen
   share.resolution = grid.resolution();
   share.origin = grid::Pose2::fromTransform(grid.worldTmap());
   share.encoding = static_cast<std::uint32_t>(quantiser_.encoding());
+  if (sender.ball) {
+    share.ball = ShareBall::from(*sender.ball, sender.sourceTime);
+  }
   zstd_.compress(codes_, share.payload);
   return share;
 }
@@ -171,6 +241,9 @@ DecodeResult ShareDecoder::check(const TeamShare& s, const DecodeContext& c) con
     return result(R::InvalidHeader, "localization_reliability " +
                                         std::to_string(s.localizationReliability) +
                                         " outside [0, 1]");
+  }
+  if (std::string fault = ballFault(s.ball); !fault.empty()) {
+    return result(R::InvalidBall, std::move(fault));
   }
   if (s.sourceTime > c.now + c.maxClockSkew) {
     return result(R::FromFuture, "source_time " + std::to_string(s.sourceTime) + " s, now is " +
@@ -220,6 +293,18 @@ DecodeResult ShareDecoder::check(const TeamShare& s, const DecodeContext& c) con
       return result(R::InvalidHeader, "sender pose (" + std::to_string(s.pose.x) + ", " +
                                           std::to_string(s.pose.y) +
                                           ") m is off this robot's carpet");
+    }
+    // So does the ball it reports (a ball far off the carpet is a broken estimate, which the
+    // fusion would otherwise hand to the gaze when the receiver has no ball of its own).
+    if (s.ball.known()) {
+      const Eigen::Vector2d b =
+          r.worldToMapCells({s.ball.position[0], s.ball.position[1]}) * r.resolution();
+      if (!(b.x() >= -margin && b.y() >= -margin && b.x() <= r.sizeX() * r.resolution() + margin &&
+            b.y() <= r.sizeY() * r.resolution() + margin)) {
+        return result(R::InvalidBall, "ball (" + std::to_string(s.ball.position[0]) + ", " +
+                                          std::to_string(s.ball.position[1]) +
+                                          ") m is off this robot's carpet");
+      }
     }
   }
   // One octet per cell: the frame's content is the cells' codes.

@@ -53,6 +53,15 @@ grid::ParameterTable teamParameterTable(TeamParameters& p) {
   // Ball.
   t.addNumber("ball-acceleration-std-dev", &p.ballAccelerationStdDev, "mm/s2", kMm, 1.0, 100000.0,
               "white acceleration of the ball's constant-velocity model");
+  // Team ball.
+  t.addNumber("team-ball-velocity-std-dev", &p.teamBallVelocityStdDev, "mm/s", kMm, 0.0, 20000.0,
+              "error of a teammate's ball velocity, grows its prediction");
+  t.addNumber("team-ball-gate-probability", &p.teamBallGateProbability, "[0;1]", 1.0, 0.0, 0.999999,
+              "chi-square gate probability beyond which a teammate's ball is an outlier");
+  t.addNumber("team-ball-validity-decay-time", &p.teamBallValidityDecayTime, "ms", kMs, 1.0,
+              600000.0, "time over which a teammate's ball loses its validity");
+  t.addNumber("team-ball-own-min-validity", &p.teamBallOwnMinValidity, "[0;1]", 1.0, 0.0, 1.0,
+              "own ball validity from which the own ball is used and gates the teammates'");
   return t;
 }
 

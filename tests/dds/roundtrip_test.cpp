@@ -162,6 +162,7 @@ TEST(RoundTrip, TeamShareCarriesEveryField) {
   s->resolution = 0.2;
   s->origin = {-3.7, -2.7, 0.0};
   s->encoding = gridgaze_GRID_ENCODING_UINT8_ZSTD;
+  s->ball = {0.75F, 0.25F, {0.5F, -1.5F}, {1.0F, 0.0F}, {0.01F, 0.002F, 0.02F}};
   const std::vector<std::uint8_t> payload{0x28, 0xB5, 0x2F, 0xFD, 1, 2, 3, 4, 5, 6, 7, 8, 9};
   assignSequence(s->payload, std::span<const std::uint8_t>(payload));
   ASSERT_FALSE(validate(*s));
@@ -178,6 +179,12 @@ TEST(RoundTrip, TeamShareCarriesEveryField) {
   EXPECT_EQ(got->resolution, 0.2);
   expectPose(got->origin, s->origin);
   EXPECT_EQ(got->encoding, gridgaze_GRID_ENCODING_UINT8_ZSTD);
+  EXPECT_EQ(got->ball.validity, 0.75F);
+  EXPECT_EQ(got->ball.age, 0.25F);
+  EXPECT_EQ(got->ball.position[1], -1.5F);
+  EXPECT_EQ(got->ball.velocity[0], 1.0F);
+  EXPECT_EQ(got->ball.covariance[1], 0.002F);
+  EXPECT_EQ(got->ball.covariance[2], 0.02F);
   expectSameOctets(got->payload, s->payload);
 }
 

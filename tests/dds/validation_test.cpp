@@ -259,7 +259,35 @@ TEST(Validation, CompressedPayloadsMustBeZstdFramesWithinZstdsBound) {
 TEST(Validation, TeamSharesOfAnotherVersionAreRejected) {
   auto s = share();
   s->version = gridgaze_TEAM_SHARE_VERSION + 1;
-  expectRejected(validate(*s), reason::kUnsupportedVersion, "version 2");
+  expectRejected(validate(*s), reason::kUnsupportedVersion, "version 3");
+}
+
+// The share's ball is checked as the decoder checks it (team::ballFault): a NaN, a validity off
+// [0, 1], a negative age or variance, a covariance that is not positive definite (xx = yy = 0.01,
+// xy = 0.02: det = 1e-4 − 4e-4 < 0) or 25 m/s are refused as invalid_ball; no ball is fine.
+TEST(Validation, TeamSharesWithAMalformedBallAreRejected) {
+  const auto withBall = [] {
+    auto s = share();
+    s->ball.validity = 0.5F;
+    s->ball.age = 0.1F;
+    s->ball.covariance[0] = 0.01F;
+    s->ball.covariance[2] = 0.01F;
+    return s;
+  };
+  EXPECT_FALSE(validate(*withBall()));
+  const std::pair<const char*, void (*)(gridgaze_TeamShare&)> spoilers[] = {
+      {"non-finite", [](gridgaze_TeamShare& s) { s.ball.position[1] = std::nanf(""); }},
+      {"validity", [](gridgaze_TeamShare& s) { s.ball.validity = 1.5F; }},
+      {"age", [](gridgaze_TeamShare& s) { s.ball.age = -1.0F; }},
+      {"positive definite", [](gridgaze_TeamShare& s) { s.ball.covariance[0] = -0.01F; }},
+      {"positive definite", [](gridgaze_TeamShare& s) { s.ball.covariance[1] = 0.02F; }},
+      {"speed", [](gridgaze_TeamShare& s) { s.ball.velocity[0] = 25.0F; }},
+  };
+  for (const auto& [detail, spoil] : spoilers) {
+    auto s = withBall();
+    spoil(*s);
+    expectRejected(validate(*s), reason::kInvalidBall, detail);
+  }
 }
 
 TEST(Validation, CovariancesMustBeSymmetricWithNonNegativeVariances) {

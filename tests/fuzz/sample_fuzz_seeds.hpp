@@ -113,6 +113,9 @@ inline std::vector<std::pair<std::string, std::vector<std::uint8_t>>> sampleSeed
     s->height = 10;
     s->resolution = 0.2;
     s->encoding = gridgaze_GRID_ENCODING_UINT8_ZSTD;
+    s->ball.validity = 0.5F;  // a ball, so that the mutations reach its checks
+    s->ball.covariance[0] = 0.01F;
+    s->ball.covariance[2] = 0.01F;
     const std::vector<std::uint8_t> frame{0x28, 0xB5, 0x2F, 0xFD, 0, 0, 0, 0};
     assignSequence(s->payload, std::span<const std::uint8_t>(frame));
     seeds.emplace_back("team_share", seedOf(4, *s));

@@ -18,10 +18,12 @@ namespace team::fuzz {
 // - even: a valid header for the receiver below (robot 2 of team 1 at 10 s, 37 × 27 cells of
 //   20 cm on the carpet), bit 1 picks 11 levels (0) or uint8 (1); bytes 1.. are the payload.
 //   Most executions thus reach zstd and the cell checks instead of dying on the header.
-// - odd: bytes 1..94 are the header, little-endian in the IDL's field order (version, team,
+//   The valid header carries a ball (validity 0.5, 0.1 s old, at (0.5, -0.5), rolling).
+// - odd: bytes 1..130 are the header, little-endian in the IDL's field order (version, team,
 //   robot, sequence, source time, pose x/y/θ, reliability, width, height, resolution,
-//   origin x/y/θ, encoding; missing bytes read as 0); the rest is the payload.
-inline constexpr std::size_t kHeaderSize = 94;
+//   origin x/y/θ, encoding, then the ball's nine floats: validity, age, position x/y, velocity
+//   x/y, covariance xx/xy/yy; missing bytes read as 0); the rest is the payload.
+inline constexpr std::size_t kHeaderSize = 130;
 inline constexpr double kNow = 10.2;
 
 inline const grid::GridMapBase& receiverMap() {
@@ -44,6 +46,11 @@ inline TeamShare validHeader(bool fine) {
   s.origin = grid::Pose2::fromTransform(receiverMap().worldTmap());
   s.encoding =
       static_cast<std::uint32_t>(fine ? ShareEncoding::Uint8Zstd : ShareEncoding::Levels11Zstd);
+  s.ball.validity = 0.5F;
+  s.ball.age = 0.1F;
+  s.ball.position = {0.5F, -0.5F};
+  s.ball.velocity = {0.25F, 0.0F};
+  s.ball.covariance = {0.01F, 0.0F, 0.01F};
   return s;
 }
 
@@ -95,6 +102,17 @@ inline TeamShare shareFromFuzzInput(const std::uint8_t* data, std::size_t size) 
     s.origin.y = r.read<double>();
     s.origin.theta = r.read<double>();
     s.encoding = r.read<std::uint32_t>();
+    s.ball.validity = r.read<float>();
+    s.ball.age = r.read<float>();
+    for (float& v : s.ball.position) {
+      v = r.read<float>();
+    }
+    for (float& v : s.ball.velocity) {
+      v = r.read<float>();
+    }
+    for (float& v : s.ball.covariance) {
+      v = r.read<float>();
+    }
     payloadStart = 1 + r.position();
   }
   if (payloadStart < size) {
@@ -135,6 +153,17 @@ inline std::vector<std::uint8_t> fuzzInputWithHeader(const TeamShare& s) {
   append(out, s.origin.y);
   append(out, s.origin.theta);
   append(out, s.encoding);
+  append(out, s.ball.validity);
+  append(out, s.ball.age);
+  for (const float v : s.ball.position) {
+    append(out, v);
+  }
+  for (const float v : s.ball.velocity) {
+    append(out, v);
+  }
+  for (const float v : s.ball.covariance) {
+    append(out, v);
+  }
   out.insert(out.end(), s.payload.begin(), s.payload.end());
   return out;
 }

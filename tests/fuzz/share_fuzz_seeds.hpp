@@ -37,6 +37,13 @@ inline std::vector<std::pair<std::string, std::vector<std::uint8_t>>> seedInputs
   sender.sourceTime = 10.0;
   sender.pose = {-1.5, 0.3, 0.0};
   sender.localizationReliability = 0.9;
+  grid::BallModel ball;  // the sender's ball travels in the header (validity, age, covariance)
+  ball.time = 9.8;
+  ball.position = {0.4, -0.6};
+  ball.velocity = {0.5, 0.1};
+  ball.covariance << 0.004, 0.001, 0.001, 0.009;
+  ball.validity = 0.9;
+  sender.ball = ball;
   for (const bool fine : {false, true}) {
     ShareEncoder encoder(fine ? ShareEncoding::Uint8Zstd : ShareEncoding::Levels11Zstd);
     const std::string e = fine ? "uint8" : "levels11";
@@ -57,6 +64,9 @@ inline std::vector<std::pair<std::string, std::vector<std::uint8_t>>> seedInputs
   TeamShare unreliable = encoder.encode(realistic, 4, sender);
   unreliable.localizationReliability = 0.1;
   seeds.emplace_back("header-unreliable", fuzzInputWithHeader(unreliable));
+  TeamShare badBall = encoder.encode(realistic, 4, sender);
+  badBall.ball.covariance[1] = 0.5F;  // not positive definite: refused as invalid_ball
+  seeds.emplace_back("header-ball-not-positive-definite", fuzzInputWithHeader(badBall));
   seeds.emplace_back(
       "payload-bomb",
       fuzzInputWithPayload(rawFrame(std::vector<std::uint8_t>(999000, 5), true), false));

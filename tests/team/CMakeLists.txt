@@ -11,6 +11,7 @@ gridgaze_test(team_tests
   team_coverage_test.cpp
   bandwidth_test.cpp
   team_parameters_test.cpp
+  team_ball_test.cpp
 )
 # zstd directly: the codec tests build malformed frames of their own.
 target_link_libraries(team_tests PRIVATE gridgaze::team gridgaze::grid_yaml zstd::libzstd_shared)

@@ -29,6 +29,14 @@ ShareSender sender() {
   s.sourceTime = 10.0;
   s.pose = {-1.5, 0.3, 0.1};
   s.localizationReliability = 0.9;
+  // Its ball, seen 0.25 s before the share (validity decayed), rolling.
+  grid::BallModel ball;
+  ball.time = 9.75;
+  ball.position = {0.5, -0.25};
+  ball.velocity = {1.0, 0.5};
+  ball.covariance << 0.0025, 0.0005, 0.0005, 0.01;
+  ball.validity = 0.75;
+  s.ball = ball;
   return s;
 }
 
@@ -88,7 +96,8 @@ TEST_F(ShareCodecTest, HeaderCarriesSenderDimensionsAndEncoding) {
   EXPECT_NEAR(share_.origin.x, -3.7, 1e-12);
   EXPECT_NEAR(share_.origin.y, -2.7, 1e-12);
   EXPECT_EQ(share_.encoding, static_cast<std::uint32_t>(ShareEncoding::Levels11Zstd));
-  EXPECT_EQ(share_.wireSize(), 108 + share_.payload.size());
+  // 104 octets of fixed fields, 36 of the ball and 4 of encapsulation.
+  EXPECT_EQ(share_.wireSize(), 144 + share_.payload.size());
   EXPECT_EQ(encoder_.encode(map_, 4, sender()).sequenceNumber, 1U);
 }
 
@@ -129,6 +138,42 @@ TEST_F(ShareCodecTest, RoundTripStaysWithinTheQuantisationErrorAndKeepsEveryObst
   }
 }
 
+// The ball goes into the share in single precision, relative to the share's time, and comes out
+// of the decoder as it went in: 0.5, −0.25, 1.0, 0.5, 0.75 and 0.25 are exact in a float.
+TEST_F(ShareCodecTest, RoundTripCarriesTheSendersBall) {
+  const ShareBall& b = share_.ball;
+  EXPECT_FLOAT_EQ(b.validity, 0.75F);
+  EXPECT_FLOAT_EQ(b.age, 0.25F);  // 10.0 − 9.75 s
+  EXPECT_FLOAT_EQ(b.position[0], 0.5F);
+  EXPECT_FLOAT_EQ(b.position[1], -0.25F);
+  EXPECT_FLOAT_EQ(b.velocity[0], 1.0F);
+  EXPECT_FLOAT_EQ(b.velocity[1], 0.5F);
+  EXPECT_FLOAT_EQ(b.covariance[0], 0.0025F);
+  EXPECT_FLOAT_EQ(b.covariance[1], 0.0005F);
+  EXPECT_FLOAT_EQ(b.covariance[2], 0.01F);
+  const DecodeResult r = decoder_.decode(share_, receiverContext());
+  ASSERT_TRUE(r.ok()) << r.detail;
+  EXPECT_EQ(r.share->header.ball, share_.ball);
+  const grid::BallModel back = r.share->header.ball.model(r.share->header.sourceTime);
+  EXPECT_DOUBLE_EQ(back.time, 9.75);
+  EXPECT_DOUBLE_EQ(back.position.x(), 0.5);
+  EXPECT_DOUBLE_EQ(back.validity, 0.75);
+  EXPECT_NEAR(back.covariance(1, 0), 0.0005, 1e-10);
+  EXPECT_NEAR(back.covariance(1, 1), 0.01, 1e-9);
+
+  // No ball, a ball stamped after the share and a NaN ball all travel as "no ball".
+  ShareSender none = sender();
+  none.ball.reset();
+  EXPECT_FALSE(encoder_.encode(map_, 4, none).ball.known());
+  ShareSender future = sender();
+  future.ball->time = 10.5;
+  EXPECT_EQ(encoder_.encode(map_, 4, future).ball, ShareBall{});
+  ShareSender broken = sender();
+  broken.ball->position.x() = std::nan("");
+  EXPECT_EQ(encoder_.encode(map_, 4, broken).ball, ShareBall{});
+  EXPECT_TRUE(decoder_.decode(encoder_.encode(map_, 4, none), receiverContext()).ok());
+}
+
 TEST_F(ShareCodecTest, DecodedHeaderHasNoPayloadAndCountsAccepted) {
   const DecodeResult r = decoder_.decode(share_, receiverContext());
   ASSERT_TRUE(r.ok());
@@ -154,7 +199,8 @@ std::vector<Spoiled> spoiledShares() {
   using R = RejectReason;
   constexpr std::size_t kCells = 37 * 27;
   return {
-      {"version", [](TeamShare& s) { s.version = 2; }, R::UnsupportedVersion},
+      // Version 1 is the layout before the ball.
+      {"version", [](TeamShare& s) { s.version = kShareVersion - 1; }, R::UnsupportedVersion},
       {"other team", [](TeamShare& s) { s.team = 2; }, R::ForeignTeam},
       {"own share", [](TeamShare& s) { s.robot = 1; }, R::OwnShare},
       {"robot 0", [](TeamShare& s) { s.robot = 0; }, R::InvalidHeader},
@@ -165,6 +211,22 @@ std::vector<Spoiled> spoiledShares() {
       {"sender 1e13 m off the field", [](TeamShare& s) { s.pose.x = 1e13; }, R::InvalidHeader},
       // The carpet ends at x = 3.7 m; the margin is 1 m.
       {"sender 1.1 m off the carpet", [](TeamShare& s) { s.pose.x = 4.8; }, R::InvalidHeader},
+      // A malformed ball refuses the whole share: its sender's state is broken.
+      {"NaN ball", [](TeamShare& s) { s.ball.position[0] = std::nanf(""); }, R::InvalidBall},
+      {"ball validity 1.5", [](TeamShare& s) { s.ball.validity = 1.5F; }, R::InvalidBall},
+      {"ball from after the share", [](TeamShare& s) { s.ball.age = -0.1F; }, R::InvalidBall},
+      {"negative ball variance", [](TeamShare& s) { s.ball.covariance[0] = -0.01F; },
+       R::InvalidBall},
+      // xx = 0.0025, yy = 0.01, xy = 0.01: det = 2.5e-5 − 1e-4 < 0.
+      {"ball covariance not positive definite", [](TeamShare& s) { s.ball.covariance[1] = 0.01F; },
+       R::InvalidBall},
+      {"ball at 25 m/s",
+       [](TeamShare& s) {
+         s.ball.velocity = {25.0F, 0.0F};
+       },
+       R::InvalidBall},
+      {"ball 1.1 m off the carpet", [](TeamShare& s) { s.ball.position[0] = 4.8F; },
+       R::InvalidBall},
       {"from the future", [](TeamShare& s) { s.sourceTime = 10.31; }, R::FromFuture},
       {"older than max-teammodel-age", [](TeamShare&) {}, R::TooOld, 13.01},
       {"float32 encoding", [](TeamShare& s) { s.encoding = 0; }, R::UnsupportedEncoding},
@@ -222,6 +284,7 @@ TEST_F(ShareCodecTest, RefusesEveryMalformedForeignOrStaleShareWithItsReason) {
     EXPECT_EQ(decoder_.counters().rejected(), refused) << c.name;
   }
   EXPECT_EQ(decoder_.counters()[RejectReason::BadDimensions], 6U);
+  EXPECT_EQ(decoder_.counters()[RejectReason::InvalidBall], 7U);
   EXPECT_EQ(decoder_.counters().accepted(), 0U);
   // The unspoiled share still decodes with the same decoder (no state was left behind).
   EXPECT_TRUE(decoder_.decode(share_, receiverContext()).ok());
@@ -294,6 +357,7 @@ TEST(RejectReason, NamesAreStableKeys) {
   EXPECT_STREQ(toString(RejectReason::DecompressionBomb), "decompression_bomb");
   EXPECT_STREQ(toString(RejectReason::CorruptFrame), "bad_zstd_frame");
   EXPECT_STREQ(toString(RejectReason::BadDimensions), "bad_dimensions");
+  EXPECT_STREQ(toString(RejectReason::InvalidBall), "invalid_ball");
   for (std::size_t i = 0; i < kRejectReasonCount; ++i) {
     EXPECT_STRNE(toString(static_cast<RejectReason>(i)), "unknown") << i;
   }

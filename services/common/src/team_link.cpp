@@ -1,5 +1,7 @@
 #include "service/team_link.hpp"
 
+#include <algorithm>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -23,6 +25,12 @@ team::TeamShare fromDds(const gridgaze_TeamShare& s) {
   share.resolution = s.resolution;
   share.origin = {s.origin.x, s.origin.y, s.origin.theta};
   share.encoding = gdds::enumValue(s.encoding);
+  share.ball.validity = s.ball.validity;
+  share.ball.age = s.ball.age;
+  std::copy(std::begin(s.ball.position), std::end(s.ball.position), share.ball.position.begin());
+  std::copy(std::begin(s.ball.velocity), std::end(s.ball.velocity), share.ball.velocity.begin());
+  std::copy(std::begin(s.ball.covariance), std::end(s.ball.covariance),
+            share.ball.covariance.begin());
   const auto payload = gdds::elements(s.payload);
   share.payload.assign(payload.begin(), payload.end());
   return share;
@@ -43,6 +51,12 @@ gdds::Sample<gridgaze_TeamShare> toDds(const team::TeamShare& share) {
   s.resolution = share.resolution;
   s.origin = {share.origin.x, share.origin.y, share.origin.theta};
   gdds::setEnumValue(s.encoding, share.encoding);
+  s.ball.validity = share.ball.validity;
+  s.ball.age = share.ball.age;
+  std::copy(share.ball.position.begin(), share.ball.position.end(), std::begin(s.ball.position));
+  std::copy(share.ball.velocity.begin(), share.ball.velocity.end(), std::begin(s.ball.velocity));
+  std::copy(share.ball.covariance.begin(), share.ball.covariance.end(),
+            std::begin(s.ball.covariance));
   gdds::assignSequence(s.payload, std::span<const std::uint8_t>(share.payload));
   return sample;
 }

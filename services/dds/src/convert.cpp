@@ -5,10 +5,12 @@
 #include <cmath>
 #include <cstring>
 #include <initializer_list>
+#include <iterator>
 #include <stdexcept>
 
 #include "convert_detail.hpp"
 #include "dds/grid_codec.hpp"
+#include "team/share_codec.hpp"
 #include "team/zstd_frame.hpp"
 
 namespace gridgaze::dds {
@@ -66,6 +68,21 @@ Validation checkGridPayload(std::uint32_t width, std::uint32_t height, double re
       team::checkFrameEnvelope(std::span<const std::uint8_t>(data._buffer, length), raw);
   if (!frame.ok()) {
     return reject(reason::kBadZstdFrame, std::string(dataName) + ": " + frame.detail);
+  }
+  return std::nullopt;
+}
+
+// The sender's ball: the decoder's own checks (team::ballFault), so that a share the transport
+// passes is not refused for its ball later.
+Validation checkShareBall(const gridgaze_SharedBall& b) {
+  team::ShareBall ball;
+  ball.validity = b.validity;
+  ball.age = b.age;
+  std::copy(std::begin(b.position), std::end(b.position), ball.position.begin());
+  std::copy(std::begin(b.velocity), std::end(b.velocity), ball.velocity.begin());
+  std::copy(std::begin(b.covariance), std::end(b.covariance), ball.covariance.begin());
+  if (std::string fault = team::ballFault(ball); !fault.empty()) {
+    return reject(reason::kInvalidBall, std::move(fault));
   }
   return std::nullopt;
 }
@@ -215,6 +232,9 @@ Validation validate(const gridgaze_TeamShare& s) {
     return bad;
   }
   if (auto bad = checkUnitInterval(s.localization_reliability, "localization_reliability")) {
+    return bad;
+  }
+  if (auto bad = checkShareBall(s.ball)) {
     return bad;
   }
   if (auto bad = checkGridPayload(s.width, s.height, s.resolution, s.origin, s.encoding, s.payload,

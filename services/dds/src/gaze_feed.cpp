@@ -143,6 +143,7 @@ Sample<gridgaze_GazeFeed> toDds(const pipeline::GazeFeed& feed, const gridgaze_G
   s.robot_state = toDds(feed.robot, who);
   s.head = toDds(feed.head);
   s.ball = toDds(feed.ball, who);
+  s.team_ball = feed.ballSource == pipeline::BallSource::Team;
   const std::size_t n = std::min<std::size_t>(feed.objects.size(), 64);
   auto objects = resizeSequence(s.objects, static_cast<std::uint32_t>(n));
   for (std::size_t i = 0; i < n; ++i) {
@@ -206,6 +207,7 @@ Validation fromDds(const gridgaze_GazeFeed& s, pipeline::GazeFeed& feed) {
   feed.robot = fromDds(s.robot_state);
   feed.head = fromDds(s.head);
   feed.ball = fromDds(s.ball);
+  feed.ballSource = s.team_ball ? pipeline::BallSource::Team : pipeline::BallSource::Own;
   feed.objects.clear();
   for (const gridgaze_MapObjectState& object : elements(s.objects)) {
     feed.objects.push_back(fromDds(object));

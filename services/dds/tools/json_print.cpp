@@ -280,6 +280,15 @@ void print(Json& j, const gridgaze_TeamShare& s) {
   j.key("resolution").value(s.resolution);
   pose(j, "origin", s.origin);
   j.key("encoding").value(encoding(s.encoding));
+  j.key("ball").beginObject();
+  j.key("validity").value(s.ball.validity).key("age").value(s.ball.age);
+  j.key("position").beginObject().key("x").value(s.ball.position[0]);
+  j.key("y").value(s.ball.position[1]).endObject();
+  j.key("velocity").beginObject().key("x").value(s.ball.velocity[0]);
+  j.key("y").value(s.ball.velocity[1]).endObject();
+  j.key("covariance").beginObject().key("xx").value(s.ball.covariance[0]);
+  j.key("xy").value(s.ball.covariance[1]).key("yy").value(s.ball.covariance[2]).endObject();
+  j.endObject();
   octets(j, "payload", s.payload);
   j.endObject();
 }
@@ -310,6 +319,7 @@ void print(Json& j, const gridgaze_GazeFeed& s) {
   head(j, s.head);
   j.key("ball");
   print(j, s.ball);
+  j.key("team_ball").value(static_cast<bool>(s.team_ball));
   sequence(j, "objects", s.objects, [&](const gridgaze_MapObjectState& o) {
     j.beginObject().key("guid").value(o.guid);
     vector(j, "position", o.position);

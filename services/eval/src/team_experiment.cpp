@@ -96,13 +96,32 @@ void sampleBallReach(const world::World& w, const world::RobotFrame& f,
   r.ballDistance += toBall.norm();
 }
 
+// The ball both ways: the robot's own model, and the one its gaze was given this frame (the team
+// ball where the own one was invalid).
+void sampleBall(const PipelineTeam& team, std::size_t k, const world::World& w,
+                const world::RobotFrame& f, double lostValidity, TeamRobotResult& r) {
+  const pipeline::GazeFeed* feed = team.last(k).mapping.gaze;
+  const grid::BallModel& used = feed != nullptr ? feed->ball : f.ballModel;
+  r.ballKnown += f.ballModel.validity >= lostValidity ? 1.0 : 0.0;
+  r.ballValidityWithTeam += used.validity;
+  const bool known = used.validity >= lostValidity;
+  r.ballKnownWithTeam += known ? 1.0 : 0.0;
+  r.teamBallShare +=
+      feed != nullptr && feed->ballSource == pipeline::BallSource::Team ? 1.0 : 0.0;
+  if (known) {
+    r.ballError += (used.position - w.ball().position).norm();
+    ++r.ballErrorSamples;
+  }
+}
+
 void sampleRobot(PipelineTeam& team, std::size_t k, const world::World& w,
-                 const world::TruthGrid& truth, TeamRobotResult& r) {
+                 const world::TruthGrid& truth, double lostValidity, TeamRobotResult& r) {
   pipeline::MappingStage& mapping = team.pipeline(k).mapping();
   const world::RobotFrame& f = w.frame(team.worldIndex(k));
   const int self = w.robot(team.worldIndex(k)).object;
   const Coverage c = observed(mapping.obstacleMap(), w.field(), f.truth.pose);
   r.own.ballValidity += f.ballModel.validity;
+  sampleBall(team, k, w, f, lostValidity, r);
   sampleBallReach(w, f, mapping.parameters().camera, r);
   r.own.fieldObserved += c.fieldObserved;
   r.own.frontObserved += c.frontObserved;
@@ -149,7 +168,7 @@ TeamResult runTeam(const world::Scenario& scenario, const TeamOptions& options) 
     const world::TruthGrid truth = w.truthGrid(resolution, world::TruthOptions{});
     sampleUnion(team, w, result);
     for (std::size_t k = 0; k < team.size(); ++k) {
-      sampleRobot(team, k, w, truth, robots[k]);
+      sampleRobot(team, k, w, truth, options.gaze.ballLostValidity, robots[k]);
     }
   }
   const double n = result.samples > 0 ? result.samples : 1.0;
@@ -165,6 +184,11 @@ TeamResult runTeam(const world::Scenario& scenario, const TeamOptions& options) 
     r.ballInReach /= n;
     r.ballDistance /= n;
     r.fusedAccuracy /= n;
+    r.ballValidityWithTeam /= n;
+    r.ballKnown /= n;
+    r.ballKnownWithTeam /= n;
+    r.teamBallShare /= n;
+    r.ballError /= r.ballErrorSamples > 0 ? r.ballErrorSamples : 1;
     r.sharesFused = static_cast<int>(team.pipeline(k).mapping().sharesFused());
     r.bytesPerSecond = w.time() > 0.0 ? static_cast<double>(team.bytesSent(k)) / w.time() : 0.0;
     result.robots.push_back(r);

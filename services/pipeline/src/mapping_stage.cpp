@@ -117,6 +117,8 @@ void MappingStage::restartClock(double now) {
   ballPredictor_ = team::BallPredictor(params_.team.ballAccelerationStdDev);
   haveBall_ = false;
   lastBallTime_ = kNever;
+  teamBall_.reset();
+  teamBallResult_ = {};
   lastOccupancy_ = kNever;
   lastTime_ = now;
   ++clockRestarts_;
@@ -157,6 +159,7 @@ void MappingStage::applyTeamParameters() {
                                                     params_.team.shareZstdLevel);
   }
   bandwidth_.emplace(team::BandwidthSettings::from(params_.team), map);
+  teamBall_.emplace(team::TeamBallSettings::from(params_.team, modeling_.parameters()));
   opponents_.emplace(params_.team);
   opponentObjects_.clear();
   framesSinceTracking_ = 0;
@@ -195,6 +198,7 @@ void MappingStage::takeTeamEvents(const MappingInputs& in, double now) {
     if (present) {
       ++teammateLosses_;
       fusion_->livelinessLost(robot);
+      teamBall_->forget(robot);
     }
     present = false;
   }
@@ -237,7 +241,11 @@ void MappingStage::fuse(const team::TeamShare& share, double now) {
   }
   if (!result.ok()) {
     rejections_.add(std::string("team_share_") + team::toString(result.reason), result.detail);
+    return;
   }
+  // The share passed the decoder's checks (its ball among them) and the fusion's: its ball is
+  // the teammate's newest.
+  teamBall_->receive(share.robot, share.ball, share.sourceTime, share.localizationReliability);
 }
 
 // The own ObstacleGridMap (never the OccupancyGridMap, which holds the teammates' shares and
@@ -254,6 +262,10 @@ void MappingStage::shareOwnMap(const grid::RobotState& robot) {
   sender.sourceTime = now;
   sender.pose = robot.pose;
   sender.localizationReliability = robot.localizationReliability;
+  // The own ball model as perceived, never the team ball: a teammate's ball must not come back.
+  if (haveBall_) {
+    sender.ball = lastBall_;
+  }
   share_ = encoder_->encode(modeling_.obstacleMap(), plan.factor, sender);
   bandwidth_->recordSent(now, plan.factor, share_->wireSize());
   ++sharesSent_;
@@ -313,6 +325,10 @@ void MappingStage::fillGazeFeed(const MappingInputs& in, double now) {
     feed_.ball.covariance = predicted.covariance;
     ++ballPredictions_;
   }
+  feed_.ballSource = BallSource::Own;
+  if (teamBall_) {
+    useTeamBall(now);
+  }
   feed_.objects.clear();
   for (const grid::DynamicMapObjectList* list : {&modeling_.dynamicObjects(), &opponentObjects_}) {
     for (const auto& [guid, object] : list->objects()) {
@@ -323,6 +339,20 @@ void MappingStage::fillGazeFeed(const MappingInputs& in, double now) {
   }
   std::sort(feed_.objects.begin(), feed_.objects.end(),
             [](const MapObjectState& a, const MapObjectState& b) { return a.guid < b.guid; });
+}
+
+// The team ball (team_ball.hpp) replaces the own ball in the feed where the own one is invalid
+// (validity below team-ball-own-min-validity) and the team ball is more valid; a valid own ball
+// keeps priority, so that the robot's gaze keeps tracking the ball it sees itself.
+void MappingStage::useTeamBall(double now) {
+  const grid::BallModel own = feed_.ball;
+  teamBallResult_ = teamBall_->fuse(now, haveBall_ ? &own : nullptr);
+  const bool ownInvalid = !haveBall_ || !(own.validity >= teamBall_->settings().ownMinValidity);
+  if (ownInvalid && teamBallResult_.valid && teamBallResult_.ball.validity > own.validity) {
+    feed_.ball = teamBallResult_.ball;
+    feed_.ballSource = BallSource::Team;
+    ++teamBallFrames_;
+  }
 }
 
 int MappingStage::teammatesAlive() const {
@@ -365,6 +395,10 @@ std::vector<Statistic> MappingStage::statistics() const {
     stats.push_back({"teammates_alive", static_cast<std::uint64_t>(teammatesAlive())});
     stats.push_back({"teammate_losses", teammateLosses_});
     stats.push_back({"opponent_tracks", confirmed});
+    stats.push_back({"team_ball_frames", teamBallFrames_});
+    stats.push_back({"team_balls_received", teamBall_->receivedBalls()});
+    stats.push_back({"team_balls_fused", teamBall_->fusedBalls()});
+    stats.push_back({"team_balls_outliers", teamBall_->rejectedBalls()});
   }
   return stats;
 }

@@ -14,6 +14,7 @@
 #include "grid/frames.hpp"
 #include "grid/grid_map.hpp"
 #include "grid/mapping_parameters.hpp"
+#include "grid/percepts.hpp"
 #include "team/grid_sampling.hpp"
 #include "team/quantisation.hpp"
 #include "team/team_parameters.hpp"
@@ -21,8 +22,35 @@
 
 namespace team {
 
-// Layout version of the share; idl/team_share.idl's TEAM_SHARE_VERSION.
-inline constexpr std::uint16_t kShareVersion = 1;
+// Layout version of the share; idl/team_share.idl's TEAM_SHARE_VERSION. 2: the sender's ball.
+inline constexpr std::uint16_t kShareVersion = 2;
+
+// The sender's own ball model in a share, field for field gridgaze::SharedBall (single precision:
+// 36 octets a share). validity 0 means the sender knows no ball; the other fields are then zero.
+struct ShareBall {
+  float validity = 0.0F;              // [0, 1], as grid::BallModel's
+  float age = 0.0F;                   // s, share source time minus the estimate's time, ≥ 0
+  std::array<float, 2> position{};    // m, world frame
+  std::array<float, 2> velocity{};    // m/s, world frame
+  std::array<float, 3> covariance{};  // m², the position's xx, xy, yy
+
+  bool known() const { return validity > 0.0F; }
+  // The sender's ball model at the share's `sourceTime`, rounded to single precision. A model
+  // with non-finite numbers, or one stamped after `sourceTime`, travels as no ball.
+  static ShareBall from(const grid::BallModel& ball, double sourceTime);
+  // Back to a ball model (time = sourceTime − age).
+  grid::BallModel model(double sourceTime) const;
+  bool operator==(const ShareBall&) const = default;
+};
+
+// The fastest ball a share may carry (m/s): a KidSize kick reaches about 5 m/s; anything
+// beyond 20 m/s is a broken filter, and predicted for a second it would leave the field.
+inline constexpr double kMaxShareBallSpeed = 20.0;
+
+// Why a share's ball is malformed (a non-finite number, validity off [0, 1], a negative age, a
+// covariance that is not positive definite, a speed above kMaxShareBallSpeed), or empty when it
+// is well-formed. Shared by the decoder and the DDS validation.
+std::string ballFault(const ShareBall& ball);
 
 // One share, field for field the DDS type gridgaze::TeamShare (idl/team_share.idl), so that the
 // service converts 1:1. `encoding` is kept as the raw number so that a sample with an encoding
@@ -40,12 +68,14 @@ struct TeamShare {
   double resolution = 0.0;  // m per share cell
   grid::Pose2 origin;       // worldTmap of the shared grid
   std::uint32_t encoding = static_cast<std::uint32_t>(ShareEncoding::Levels11Zstd);
+  ShareBall ball;                     // the sender's own ball
   std::vector<std::uint8_t> payload;  // one zstd frame
 
   // Size of the DDS sample on the wire in XCDR1 (4 octets of encapsulation, the fixed fields
-  // with their alignment: 104 octets, then the payload): what the bandwidth budget counts.
+  // with their alignment: 104 octets, the ball's 36, then the payload): what the bandwidth
+  // budget counts.
   std::size_t wireSize() const { return kWireOverhead + payload.size(); }
-  static constexpr std::size_t kWireOverhead = 108;
+  static constexpr std::size_t kWireOverhead = 144;
 };
 
 // Who sends a share, and the state it was built under.
@@ -55,6 +85,8 @@ struct ShareSender {
   double sourceTime = 0.0;
   grid::Pose2 pose;
   double localizationReliability = 1.0;
+  // The sender's own ball model (not a team ball), when it has one.
+  std::optional<grid::BallModel> ball;
 };
 
 // Why a share was not used. The first group is the decoder's, the second the fusion's.
@@ -65,6 +97,7 @@ enum class RejectReason : std::uint8_t {
   OwnShare,             // this robot's own share coming back
   InvalidHeader,        // robot 0, non-finite time, pose or origin, reliability off [0, 1],
                         // sender pose off the receiver's carpet (kSenderOffCarpetMargin)
+  InvalidBall,          // the sender's ball is malformed (ballFault) or off the carpet
   FromFuture,           // stamped later than now + share-max-clock-skew
   TooOld,               // older than max-teammodel-age
   UnsupportedEncoding,  // an encoding this build does not know

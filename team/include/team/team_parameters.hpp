@@ -88,6 +88,26 @@ struct TeamParameters {
   // is 2 cm worse on average (kalman_filter_test); the world's own ball model uses 1 m/s² too.
   double ballAccelerationStdDev = 1.0;  // m/s²
 
+  // --- Team ball (team_ball.hpp) --------------------------------------------------------------
+  // team-ball-velocity-std-dev σv: the error of a teammate's ball velocity, which its share does
+  // not carry a covariance for; its prediction over dt grows by σv²·dt². 0.3 m/s: the world's
+  // ball filter starts a velocity at 1 m/s and brings it to a few tenths within half a second of
+  // 30 Hz percepts, and the rolling friction (0.6 m/s²) the model ignores adds 0.15 m/s over the
+  // 0.25 s a share is old on average at 2 Hz.
+  double teamBallVelocityStdDev = 0.3;  // m/s
+  // team-ball-gate-probability p: a teammate's ball whose squared Mahalanobis distance from the
+  // reference exceeds χ²₂(p) = −2·ln(1 − p) is an outlier. 0.99: 9.21, about 3 σ; a teammate that
+  // sees another ball (or has a wrong pose) is refused, one within its stated error is not.
+  double teamBallGateProbability = 0.99;  // [0;1)
+  // team-ball-validity-decay-time T: a teammate's ball loses validity dt/T with its age, as the
+  // own ball model does while unseen (the world's validity-decay-time, 3 s).
+  double teamBallValidityDecayTime = 3.0;  // s
+  // team-ball-own-min-validity: the own ball takes part in the team ball (and is the gate's
+  // reference) from this validity on, and below it the gaze and the report use the team ball
+  // when that is more valid. 0.5: seen within the last 1.5 s; an older own ball gives way to a
+  // fresher teammate's, while a recent own one keeps priority over every teammate's.
+  double teamBallOwnMinValidity = 0.5;  // [0;1]
+
   bool operator==(const TeamParameters&) const = default;
 };
 

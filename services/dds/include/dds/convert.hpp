@@ -38,6 +38,7 @@ inline constexpr std::string_view kTooLarge = "too_large";
 inline constexpr std::string_view kUnsupportedVersion = "unsupported_version";
 inline constexpr std::string_view kBadString = "bad_string";  // empty or unterminated
 inline constexpr std::string_view kInconsistent = "inconsistent";
+inline constexpr std::string_view kInvalidBall = "invalid_ball";  // a team share's ball
 }  // namespace reason
 
 // Why a sample was rejected: `reason` is one of the keys above, `detail` names the field.

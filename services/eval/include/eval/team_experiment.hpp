@@ -46,6 +46,17 @@ struct TeamRobotResult {
   // the mean distance to the ball (m). Occlusion by other robots is not counted.
   double ballInReach = 0.0;
   double ballDistance = 0.0;
+  // The ball both ways (team::TeamBall): own is the robot's ball model (own.ballValidity), own or
+  // team the ball its gaze is given (the team ball where the own one is invalid). Known: the
+  // share of samples whose validity is at least the gaze's ball-lost-validity (below it the gaze
+  // searches for the ball). teamBallShare: samples in which the gaze had the team ball; ballError
+  // (m): mean distance of the gaze's ball from the true ball over the samples it was known.
+  double ballValidityWithTeam = 0.0;
+  double ballKnown = 0.0;
+  double ballKnownWithTeam = 0.0;
+  double teamBallShare = 0.0;
+  double ballError = 0.0;
+  int ballErrorSamples = 0;
 };
 
 struct TeamResult {

@@ -49,6 +49,8 @@ void addTargets(Report& report) {
                 "team.union.field_observed", true, 95.0);
   report.target("team: every robot keeps ball validity at least 90 %", "team.min_ball_validity",
                 true, 90.0);
+  report.target("team: every robot's ball known (own or team ball) at least 90 % of the time",
+                "team.min_ball_known_with_team", true, 90.0);
   report.target("team: every robot observes its front at least 99 %", "team.min_front_observed",
                 true, 99.0);
   report.target("OctoMap: our beam updates at least 10 times OctoMap's", "octomap.ratio", true,

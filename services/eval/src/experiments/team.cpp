@@ -4,6 +4,7 @@
 #include "eval/experiments.hpp"
 #include "eval/markdown.hpp"
 #include "eval/team_experiment.hpp"
+#include "gaze/gaze_parameters.hpp"
 #include "grid/mapping_parameters.hpp"
 
 namespace eval {
@@ -31,7 +32,11 @@ void defineTeamMetrics(Report& report) {
        {"fused.accuracy", "%",
         "Share of the known field cells of the fused OccupancyGridMap that agree with the "
         "truth, mean over robots and samples."},
-       {"min_ball_validity", "%", "The lowest per-robot mean ball validity of the team's robots."},
+       {"min_ball_validity", "%",
+        "The lowest per-robot mean validity of the robot's own ball model."},
+       {"min_ball_known_with_team", "%",
+        "The lowest per-robot share of samples in which the ball the robot's gaze was given (its "
+        "own, or the team ball where its own was invalid) had at least ball-lost-validity."},
        {"min_front_observed", "%",
         "The lowest per-robot mean share of the robot's front (1 m, ±60°) its own map has "
         "observed."},
@@ -49,7 +54,22 @@ void recordTeamRobot(Report& report, const TeamRobotResult& r) {
   const std::string p = "team.robot" + n + ".";
   defineMetrics(
       report, p,
-      {{"ball_validity", "%", "Mean ball validity of team robot " + n + "."},
+      {{"ball_validity", "%", "Mean validity of team robot " + n + "'s own ball model."},
+       {"ball_validity_with_team", "%",
+        "Mean validity of the ball team robot " + n +
+            "'s gaze was given: its own, or the team ball (teammates' balls fused) where its own "
+            "was invalid."},
+       {"ball_known", "%",
+        "Share of samples in which team robot " + n +
+            "'s own ball model had at least the gaze's ball-lost-validity."},
+       {"ball_known_with_team", "%",
+        "Share of samples in which the ball team robot " + n +
+            "'s gaze was given (own or team) had at least ball-lost-validity."},
+       {"team_ball_share", "%",
+        "Share of samples in which team robot " + n + "'s gaze was given the team ball."},
+       {"ball_error", "m",
+        "Mean distance from the true ball of the ball team robot " + n +
+            "'s gaze was given, over the samples in which it was known."},
        {"front_observed", "%",
         "Mean share of team robot " + n + "'s front its own map has observed."},
        {"fused_field_observed", "%",
@@ -61,6 +81,11 @@ void recordTeamRobot(Report& report, const TeamRobotResult& r) {
        {"ball_distance", "m", "Mean distance from team robot " + n + " to the ball."}});
   recordMetrics(report, p,
                 {{"ball_validity", 100.0 * r.own.ballValidity},
+                 {"ball_validity_with_team", 100.0 * r.ballValidityWithTeam},
+                 {"ball_known", 100.0 * r.ballKnown},
+                 {"ball_known_with_team", 100.0 * r.ballKnownWithTeam},
+                 {"team_ball_share", 100.0 * r.teamBallShare},
+                 {"ball_error", r.ballError},
                  {"ball_in_reach", 100.0 * r.ballInReach},
                  {"ball_distance", r.ballDistance},
                  {"front_observed", 100.0 * r.own.frontObserved},
@@ -115,6 +140,8 @@ void runTeamExperiment(const ExperimentContext& context, const world::Scenario& 
           100.0 * minOverRobots(t, [](R r) { return r.fusedObserved; })},
          {"fused.accuracy", 100.0 * meanOverRobots(t, [](R r) { return r.fusedAccuracy; })},
          {"min_ball_validity", 100.0 * minOverRobots(t, [](R r) { return r.own.ballValidity; })},
+         {"min_ball_known_with_team",
+          100.0 * minOverRobots(t, [](R r) { return r.ballKnownWithTeam; })},
          {"min_front_observed", 100.0 * minOverRobots(t, [](R r) { return r.own.frontObserved; })},
          {"bytes_per_s", bytes}});
     context.progress.done("team of three, seed " + std::to_string(seed) + ": union " +
@@ -129,13 +156,19 @@ namespace {
 
 void writeRobotTable(std::ostream& md, const Report& report) {
   static const char* const kRoles[] = {"goalie", "striker", "defender (random walk)"};
-  tableHeader(md, {"robot", "role", "ball validity [%]", "ball in reach [%]",
-                   "distance to ball [m]", "front observed [%]", "fused field [%]"});
+  tableHeader(md, {"robot", "role", "ball validity (own) [%]", "ball validity (own or team) [%]",
+                   "ball known (own / own or team) [%]", "team ball used [%]",
+                   "ball error (own or team) [m]", "ball in reach [%]", "distance to ball [m]",
+                   "front observed [%]", "fused field [%]"});
   for (int id = 1; id <= 3; ++id) {
     const std::string p = "team.robot" + std::to_string(id) + ".";
     if (report.find(p + "ball_validity") != nullptr) {
       tableRow(
           md, {std::to_string(id), kRoles[id - 1], cell(report, p + "ball_validity", 1),
+               cell(report, p + "ball_validity_with_team", 1),
+               cell(report, p + "ball_known", 1) + " / " +
+                   cell(report, p + "ball_known_with_team", 1),
+               cell(report, p + "team_ball_share", 1), cell(report, p + "ball_error", 2),
                cell(report, p + "ball_in_reach", 1), cell(report, p + "ball_distance", 2),
                cell(report, p + "front_observed", 1), cell(report, p + "fused_field_observed", 1)});
     }
@@ -168,12 +201,16 @@ void writeTeamSection(std::ostream& md, const Report& report) {
         "corners of the opponents' half lie beyond every robot's reach: where the reach stays "
         "below 95 % of the field, so does the union.\n\n";
   writeRobotTable(md, report);
-  md << "\nBall validity can only be as high as the ball is within a robot's reach: the goalie "
-        "stays in its goal, about 3 m from a ball played around the centre, and the defender "
-        "walks at random with the ball behind or beyond 4.5 m for much of the time, so the "
-        "per-robot 90 % target asks of them what their camera cannot give. Only the striker "
-        "(robot 2) has the ball within reach nearly always; its validity is what its gaze makes "
-        "of the trade-off between ball and map (7.4).\n";
+  md << "\nThe own ball's validity can only be as high as the ball is within a robot's reach: "
+        "the goalie stays in its goal, about 3 m from a ball played around the centre, and the "
+        "defender walks at random with the ball behind or beyond 4.5 m for much of the time. "
+        "Each share carries its sender's own ball (36 octets); each robot fuses its teammates' "
+        "balls (team::TeamBall: predicted to the frame, covariance inflated by age and the "
+        "sender's localization reliability, χ² gate at team-ball-gate-probability, Kalman "
+        "update) and its gaze is given that team ball where its own validity is below "
+        "team-ball-own-min-validity and the team ball's is higher. \"Known\": validity at least "
+        "the gaze's ball-lost-validity ("
+     << format(gaze::GazeParameters{}.ballLostValidity, 1) << ").\n";
 }
 
 }  // namespace eval

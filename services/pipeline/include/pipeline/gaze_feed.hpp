@@ -21,11 +21,16 @@ struct MapObjectState {
   grid::MapObjectModel model;
 };
 
+// Where the feed's ball comes from: the robot's own ball model, or the team ball
+// (team::TeamBall: the teammates' balls fused) because the own one was invalid.
+enum class BallSource : std::uint8_t { Own, Team };
+
 struct GazeFeed {
   double time = 0.0;       // s, the frame's source time (that of the ObstacleGridMap)
   grid::RobotState robot;  // the pose estimate the frame was mapped with
   grid::HeadState head;    // head angles read with the newest image
   grid::BallModel ball;    // the newest ball model, predicted to `time` when older
+  BallSource ballSource = BallSource::Own;
   // Teammates and opponents, ordered by GUID (the DynamicMapObjectList's order).
   std::vector<MapObjectState> objects;
   // team::TeamCoverage::factors() per cell of the ObstacleGridMap; empty while no teammate is

@@ -29,6 +29,7 @@
 #include "team/kalman_filter.hpp"
 #include "team/opponent_tracker.hpp"
 #include "team/share_codec.hpp"
+#include "team/team_ball.hpp"
 #include "team/team_coverage.hpp"
 #include "team/team_fusion.hpp"
 
@@ -96,6 +97,10 @@ class MappingStage {
     return opponents_ ? &*opponents_ : nullptr;
   }
   const team::TeamFusion* fusion() const { return fusion_ ? fusion_.get() : nullptr; }
+  // The teammates' balls and the team ball of the last step (team_ball.hpp); null without
+  // sharing.
+  const team::TeamBall* teamBall() const { return teamBall_ ? &*teamBall_ : nullptr; }
+  const team::TeamBall::Result& teamBallResult() const { return teamBallResult_; }
   const grid::ObstacleMapModeling& modeling() const { return modeling_; }
   const MappingStageParameters& parameters() const { return params_; }
   const RobotIdentity& identity() const { return id_; }
@@ -117,6 +122,7 @@ class MappingStage {
   void trackOpponents(const grid::RobotState& robot);
   void refreshCoverage(double now);
   void fillGazeFeed(const MappingInputs& inputs, double now);
+  void useTeamBall(double now);
   team::FusionSettings fusionSettings() const;
 
   MappingStageParameters params_;
@@ -151,6 +157,9 @@ class MappingStage {
   bool haveBall_ = false;
   grid::BallModel lastBall_;
   std::uint64_t ballPredictions_ = 0;
+  std::optional<team::TeamBall> teamBall_;  // with sharing
+  team::TeamBall::Result teamBallResult_;
+  std::uint64_t teamBallFrames_ = 0;  // frames whose feed carried the team ball
 
   grid::HeadState head_;
   GazeFeed feed_;
