@@ -18,38 +18,39 @@ TEST(BandwidthController, FirstPlanAssumesIncompressibleShares) {
   const BandwidthController c(s, carpet());
   EXPECT_EQ(c.cellsAt(4), 999U);  // 37 × 27
   EXPECT_EQ(c.cellsAt(7), 352U);  // 22 × 16
-  // One octet per cell + 32 frame + 108 sample: f = 4: 1139 B (2278 B/s), f = 5: 800 B
-  // (660 cells, 1600 B/s), f = 6: 590 B (450 cells, 1180 B/s), f = 7: 492 B (984 B/s) fits.
+  // One octet per cell + 32 frame + 144 sample (the ball's 36 included): f = 4: 1175 B
+  // (2350 B/s), f = 5: 836 B (660 cells, 1672 B/s), f = 6: 626 B (450 cells, 1252 B/s), f = 7:
+  // 528 B (1056 B/s) fits.
   const SharePlan plan = c.plan();
   EXPECT_EQ(plan.factor, 7);
   EXPECT_DOUBLE_EQ(plan.rate, 2.0);
-  EXPECT_DOUBLE_EQ(plan.expectedBytes, 492.0);
+  EXPECT_DOUBLE_EQ(plan.expectedBytes, 528.0);
 }
 
 TEST(BandwidthController, AdaptsToMeasuredSharesAndToTightBudgets) {
   BandwidthSettings s;
   BandwidthController c(s, carpet());
   // A share of 100 payload octets at factor 7: 100/352 = 0.284 B/cell. At factor 4 that is
-  // 108 + 283.8 = 391.8 B, 783.6 B/s: back to the finest factor at the full rate.
-  c.recordSent(0.0, 7, 208);
+  // 144 + 283.8 = 427.8 B, 855.7 B/s: back to the finest factor at the full rate.
+  c.recordSent(0.0, 7, 244);
   EXPECT_NEAR(c.bytesPerCell(), 100.0 / 352.0, 1e-12);
   EXPECT_EQ(c.plan().factor, 4);
   EXPECT_DOUBLE_EQ(c.plan().rate, 2.0);
-  // A budget of 300 B/s (270 usable): even factor 8 (266 cells: 183.6 B) needs 367 B/s at 2 Hz,
-  // so the rate drops to 270/183.57 = 1.471 Hz at factor 8.
+  // A budget of 300 B/s (270 usable): even factor 8 (266 cells: 144 + 75.6 = 219.6 B) needs
+  // 439 B/s at 2 Hz, so the rate drops to 270/219.57 = 1.230 Hz at factor 8.
   s.budget = 300.0;
   BandwidthController tight(s, carpet());
-  tight.recordSent(0.0, 7, 208);
+  tight.recordSent(0.0, 7, 244);
   const SharePlan plan = tight.plan();
   EXPECT_EQ(plan.factor, 8);
-  EXPECT_NEAR(plan.rate, 270.0 / (108.0 + 266.0 * 100.0 / 352.0), 1e-9);
+  EXPECT_NEAR(plan.rate, 270.0 / (144.0 + 266.0 * 100.0 / 352.0), 1e-9);
   EXPECT_LE(plan.bytesPerSecond(), 300.0);
 }
 
 TEST(BandwidthController, MovingAverageOfBytesPerCell) {
   BandwidthController c(BandwidthSettings{}, carpet());
-  c.recordSent(0.0, 4, 108 + 999);  // 1 B/cell
-  c.recordSent(0.5, 4, 108);        // 0 B/cell: 0.7·1 + 0.3·0 = 0.7
+  c.recordSent(0.0, 4, 144 + 999);  // 1 B/cell
+  c.recordSent(0.5, 4, 144);        // 0 B/cell: 0.7·1 + 0.3·0 = 0.7
   EXPECT_NEAR(c.bytesPerCell(), 0.7, 1e-12);
 }
 
