@@ -60,7 +60,7 @@ TEST(EvalQuick, WritesTheReportWithEveryMetricAndTarget) {
     EXPECT_NE(json.str().find("\"" + m.key + "\""), std::string::npos) << m.key;
     EXPECT_NE(md.str().find("`" + m.key + "`"), std::string::npos) << m.key;  // defined there
   }
-  EXPECT_EQ(r.targets().size(), 14U);
+  EXPECT_EQ(r.targets().size(), 15U);
   EXPECT_NE(json.str().find("\"targets\""), std::string::npos);
 }
 
