@@ -106,8 +106,7 @@ void sampleBall(const PipelineTeam& team, std::size_t k, const world::World& w,
   r.ballValidityWithTeam += used.validity;
   const bool known = used.validity >= lostValidity;
   r.ballKnownWithTeam += known ? 1.0 : 0.0;
-  r.teamBallShare +=
-      feed != nullptr && feed->ballSource == pipeline::BallSource::Team ? 1.0 : 0.0;
+  r.teamBallShare += feed != nullptr && feed->ballSource == pipeline::BallSource::Team ? 1.0 : 0.0;
   if (known) {
     r.ballError += (used.position - w.ball().position).norm();
     ++r.ballErrorSamples;

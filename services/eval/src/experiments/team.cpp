@@ -164,13 +164,13 @@ void writeRobotTable(std::ostream& md, const Report& report) {
     const std::string p = "team.robot" + std::to_string(id) + ".";
     if (report.find(p + "ball_validity") != nullptr) {
       tableRow(
-          md, {std::to_string(id), kRoles[id - 1], cell(report, p + "ball_validity", 1),
-               cell(report, p + "ball_validity_with_team", 1),
-               cell(report, p + "ball_known", 1) + " / " +
-                   cell(report, p + "ball_known_with_team", 1),
-               cell(report, p + "team_ball_share", 1), cell(report, p + "ball_error", 2),
-               cell(report, p + "ball_in_reach", 1), cell(report, p + "ball_distance", 2),
-               cell(report, p + "front_observed", 1), cell(report, p + "fused_field_observed", 1)});
+          md,
+          {std::to_string(id), kRoles[id - 1], cell(report, p + "ball_validity", 1),
+           cell(report, p + "ball_validity_with_team", 1),
+           cell(report, p + "ball_known", 1) + " / " + cell(report, p + "ball_known_with_team", 1),
+           cell(report, p + "team_ball_share", 1), cell(report, p + "ball_error", 2),
+           cell(report, p + "ball_in_reach", 1), cell(report, p + "ball_distance", 2),
+           cell(report, p + "front_observed", 1), cell(report, p + "fused_field_observed", 1)});
     }
   }
 }
