@@ -62,8 +62,9 @@ mapping:
   max-count: 10
   # use the CountGridCell of the thesis exactly: occupancy (6.3) is the ratio of the counts (one
   # faint count makes a cell certain) and any update restores full reliability. For reproducing
-  # the thesis' experiments. Default false: the Beta-prior cell of prior-count.
-  thesis-occupancy: false
+  # the thesis' experiments. Default true for now (the Beta-prior cell of prior-count slowed a
+  # restarted mapper's recovery from 1.6 s to 9-12 s; see MappingParameters): false selects it.
+  thesis-occupancy: true
   # - [0.01, 1000]; counts (the unit of max-count, free-count, occupied-count): the pseudo-count
   # the Beta prior adds to each counter, p = rel (c_occ + a)/(c_free + c_occ + 2a) + (1 - rel)/2,
   # with the reliability raised by each update's count w: rel' = rel + min(1, w)(1 - rel).

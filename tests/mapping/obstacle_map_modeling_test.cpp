@@ -439,20 +439,19 @@ TEST(ObstacleMapModeling, LiveParameterChangesRebuildTheMapsWhenNeeded) {
   EXPECT_DOUBLE_EQ(m.parameters().maxAge, 5.0);
 }
 
-TEST(ObstacleMapModeling, BetaCellIsTheDefaultAndTheModelSwitchesLive) {
+TEST(ObstacleMapModeling, TheThesisCellIsTheDefaultAndTheModelSwitchesLive) {
   ObstacleMapModeling m;
-  EXPECT_FLOAT_EQ(cellAt(m, kCellA).priorCount(), CountGridCell::kDefaultPriorCount);
-  // The percept's cell gets count 1 at reliability 1: rel = 1, p = (1 + a)/(1 + 2a).
+  EXPECT_FLOAT_EQ(cellAt(m, kCellA).priorCount(), 0.0F);  // thesis-occupancy (MappingParameters)
   m.update(obstacleFrame(0.0, kA), robotAt(0.0));
+  EXPECT_FLOAT_EQ(cellAt(m, kCellA).getValue(), 1.0F);  // 6.3: 1/(0 + 1)
+  // thesis-occupancy and prior-count build new cells (what was learnt is relearnt).
+  ASSERT_FALSE(m.parameterTable().set("thesis-occupancy", false));
+  EXPECT_FLOAT_EQ(cellAt(m, kCellA).priorCount(), CountGridCell::kDefaultPriorCount);
+  EXPECT_FLOAT_EQ(cellAt(m, kCellA).getValue(), 0.5F);
+  // The percept's cell gets count 1 at reliability 1: rel = 1, p = (1 + a)/(1 + 2a).
+  m.update(obstacleFrame(0.1, kA), robotAt(0.1));
   const float a = CountGridCell::kDefaultPriorCount;
   EXPECT_NEAR(cellAt(m, kCellA).getValue(), (1.0F + a) / (1.0F + 2.0F * a), 1e-6F);
-  // thesis-occupancy and prior-count build new cells (what was learnt is relearnt).
-  ASSERT_FALSE(m.parameterTable().set("thesis-occupancy", true));
-  EXPECT_FLOAT_EQ(cellAt(m, kCellA).priorCount(), 0.0F);
-  EXPECT_FLOAT_EQ(cellAt(m, kCellA).getValue(), 0.5F);
-  m.update(obstacleFrame(0.1, kA), robotAt(0.1));
-  EXPECT_FLOAT_EQ(cellAt(m, kCellA).getValue(), 1.0F);  // 6.3: 1/(0 + 1)
-  ASSERT_FALSE(m.parameterTable().set("thesis-occupancy", false));
   ASSERT_FALSE(m.parameterTable().set("prior-count", 3.0));
   EXPECT_FLOAT_EQ(cellAt(m, kCellA).priorCount(), 3.0F);
   m.update(obstacleFrame(0.2, kA), robotAt(0.2));

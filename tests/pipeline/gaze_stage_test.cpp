@@ -115,7 +115,9 @@ TEST(GazeStage, ATimeBaseThatWentBackRestartsTheControl) {
   }
   // One feed far from the time base is refused, and restarts nothing (issue 17).
   GazeFeed hostile = feedAt(1.0e6);
-  const GazeOutputs refused = stage.step(map.with(hostile));
+  GazeInputs in = map.with(hostile);
+  in.arrival = 100.0 + 9 / 30.0 + 0.01;  // right after the last feed
+  const GazeOutputs refused = stage.step(in);
   EXPECT_FALSE(refused.clockRestarted);
   EXPECT_EQ(refused.decision, nullptr);
   ASSERT_EQ(refused.rejections.size(), 1U);

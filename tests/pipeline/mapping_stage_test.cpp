@@ -261,8 +261,10 @@ TEST(MappingStage, OneFrameFarFromTheTimeBaseIsRefusedAndTheMapsStay) {
   const double t = 100.0 + 3 * kFrame;
   stepWith(stage, t);
   ASSERT_GT(cellAt(stage.composeOccupancyMap(), kObstacle), 0.7F);  // robot 2's obstacle
+  // Arriving right after the frame at t (in one process the frames' own times are the arrivals).
   for (const double hostile : {1.0e6, 0.001, -5.0}) {
-    const MappingOutputs out = stepWith(stage, hostile);
+    const MappingOutputs out =
+        stage.step({stateAt(hostile), nullptr, std::nullopt, {}, {}, t + 0.01});
     EXPECT_FALSE(out.clockRestarted) << hostile;
     EXPECT_EQ(out.frame.status, grid::FrameStatus::Rejected) << hostile;
     ASSERT_EQ(out.rejections.size(), 1U);

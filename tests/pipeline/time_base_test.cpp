@@ -19,7 +19,7 @@ double runGenuine(TimeBase& base, int frames, double from = 10.0) {
   double t = from;
   for (int i = 0; i < frames; ++i, t += kPeriod) {
     EXPECT_EQ(base.judge(t, t + kClockOffset).verdict, Verdict::Believe) << t;
-    base.accepted(t);
+    base.accepted(t, t + kClockOffset);
   }
   return t;
 }
@@ -65,7 +65,7 @@ TEST(TimeBase, ARestartedClockIsTakenAfterThreeFramesOverAThirdOfASecond) {
     EXPECT_EQ(j.reason, "time_far_behind");
   }
   EXPECT_EQ(base.judge(10 * kPeriod, arrival + 9 * kPeriod).verdict, Verdict::Restart);
-  base.accepted(10 * kPeriod);
+  base.accepted(10 * kPeriod, arrival + 9 * kPeriod);
   EXPECT_EQ(base.judge(11 * kPeriod, arrival + 10 * kPeriod).verdict, Verdict::Believe);
 }
 
@@ -79,7 +79,7 @@ TEST(TimeBase, ABurstOfAgreeingHostileSamplesBetweenTwoFramesRestartsNothing) {
       EXPECT_EQ(base.judge(fake, t + kClockOffset + k * 1e-3).verdict, Verdict::Refuse);
     }
     ASSERT_EQ(base.judge(t, t + kClockOffset + 0.01).verdict, Verdict::Believe);
-    base.accepted(t);
+    base.accepted(t, t + kClockOffset);
   }
 }
 
@@ -109,6 +109,15 @@ TEST(TimeBase, WithoutArrivalTimesTheFramesOwnTimesCount) {
   }
   EXPECT_EQ(v, Verdict::Restart);
   EXPECT_EQ(frames, 10);  // frame 10 at 10/30 s is 9/30 = 0.3 s after frame 1
+}
+
+TEST(TimeBase, ASourceThatWasSilentResumesOnItsBase) {
+  TimeBase base;
+  const double t = runGenuine(base, 30);
+  // 3 s of silence (the mapper restarted): the clock advanced by the silence, believed; a frame
+  // 3 s ahead after one period of silence is not.
+  EXPECT_EQ(base.judge(t + 3.0, t + kClockOffset + 3.0).verdict, Verdict::Believe);
+  EXPECT_EQ(base.judge(t + 3.0, t + kClockOffset).verdict, Verdict::Refuse);
 }
 
 }  // namespace

@@ -71,7 +71,10 @@ struct MappingParameters {
   // thesis-occupancy: the CountGridCell of the thesis exactly, occupancy (6.3) the ratio of the
   // counts and reliability back to 1 on any update, for reproducing its experiments. Off: the
   // Beta-prior cell of prior-count (grid_cell.hpp), where one faint count is not certainty.
-  bool thesisOccupancy = false;
+  // Default on, for now: with the Beta cell a restarted mapper took 9-12 s instead of 1.6 s to
+  // show its pole again (tests/services/faults_test.cpp, on loopback), and 7.6/7.7's field
+  // observed fell by 1.3-1.9 points; until that is understood the thesis' cell stays the default.
+  bool thesisOccupancy = true;
   // prior-count: a, the pseudo-count a Beta-prior CountGridCell adds to each counter (counts, the
   // unit of c_max and of free-count/occupied-count). 1, the uniform (Laplace) prior: a cell needs
   // about one full-weight observation (free-count, occupied-count) to read free (1/3) or occupied

@@ -99,7 +99,7 @@ GazeOutputs GazeStage::step(const GazeInputs& in) {
     rejections_.add("gaze_input_refused", decision.error);
   }
   lastTime_ = feed.time;
-  timeBase_.accepted(feed.time);
+  timeBase_.accepted(feed.time, in.arrival);
   out.decision = &decision;
   out.head = decision.target.angles;
   out.rejections = rejections_.list();

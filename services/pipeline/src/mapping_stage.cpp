@@ -60,7 +60,7 @@ MappingOutputs MappingStage::step(const MappingInputs& in) {
   }
   if (time.verdict == TimeBase::Verdict::Restart) {
     restartClock(now);
-    timeBase_.accepted(now);
+    timeBase_.accepted(now, in.arrival);
     out.clockRestarted = true;
   }
   applyTeamParameters();
@@ -81,7 +81,7 @@ MappingOutputs MappingStage::step(const MappingInputs& in) {
     return out;
   }
   lastTime_ = now;
-  timeBase_.accepted(now);
+  timeBase_.accepted(now, in.arrival);
   if (in.camera != nullptr) {
     head_ = in.camera->head;
   }

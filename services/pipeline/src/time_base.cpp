@@ -1,5 +1,6 @@
 #include "pipeline/time_base.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace pipeline {
@@ -12,7 +13,9 @@ TimeBase::Judgement TimeBase::judge(double t, double arrival) {
   if (!last_) {
     return {Verdict::Believe, {}};
   }
-  const bool ahead = t > *last_ + params_.maxStep;
+  // A source that was silent (its mapper restarted, a link was down) resumes with its clock
+  // advanced by the silence: ahead means ahead of the receiver's clock too.
+  const bool ahead = t > *last_ + params_.maxStep + std::max(0.0, at - lastArrival_);
   const bool behind = t < *last_ - params_.restartThreshold;
   if (!ahead && !behind) {
     candidate_.reset();
@@ -33,8 +36,9 @@ TimeBase::Judgement TimeBase::judge(double t, double arrival) {
   return {Verdict::Refuse, ahead ? "time_far_ahead" : "time_far_behind"};
 }
 
-void TimeBase::accepted(double t) {
+void TimeBase::accepted(double t, double arrival) {
   last_ = t;
+  lastArrival_ = std::isfinite(arrival) ? arrival : t;
 }
 
 }  // namespace pipeline

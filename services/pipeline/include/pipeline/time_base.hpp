@@ -13,8 +13,9 @@
 namespace pipeline {
 
 // The rule, with t the frame's source time, `last` the newest frame believed, r its arrival:
-// - last − restartThreshold ≤ t ≤ last + maxStep: the same time base (a late frame within the
-//   threshold is the stage's to refuse as old, as before); a pending candidate is dropped, since
+// - last − restartThreshold ≤ t ≤ last + maxStep + (r − r_last): the same time base (a late
+//   frame within the threshold is the stage's to refuse as old, as before; a source that was
+//   silent resumes with its clock advanced by the silence); a pending candidate is dropped, since
 //   the old base is still alive;
 // - otherwise t is a candidate of a new base, and it is refused unless it continues the pending
 //   candidate (later than the candidate's newest by at most maxStep). The candidate becomes the
@@ -43,9 +44,9 @@ class TimeBase {
   // Judges a frame of time `t` that arrived at `arrival` (NaN: use t). A believed frame
   // becomes the newest when the caller accepts it (accepted()).
   Judgement judge(double t, double arrival);
-  // The stage accepted this frame (it may still refuse a frame judge() believed, e.g. as older
-  // than its map).
-  void accepted(double t);
+  // The stage accepted this frame, which arrived at `arrival` (NaN: t); it may still refuse a
+  // frame judge() believed, e.g. as older than its map.
+  void accepted(double t, double arrival);
   void setParameters(const ClockParameters& parameters) { params_ = parameters; }
 
   std::optional<double> last() const { return last_; }
@@ -59,6 +60,7 @@ class TimeBase {
   };
   ClockParameters params_;
   std::optional<double> last_;
+  double lastArrival_ = 0.0;
   std::optional<Candidate> candidate_;
 };
 
