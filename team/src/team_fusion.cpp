@@ -44,6 +44,23 @@ float maxLogOdds(double maxProbability) {
   return static_cast<float>(std::log(p / (1.0 - p)));
 }
 
+// Both team drawings: nothing into a map of another geometry, the evidence scaled by the
+// drawing's ValueScaling and the object's confidence (its age and sender, TeamFusion).
+int drawScaled(grid::OccupancyGridMap& map, const grid::GridMapBase& geometry,
+               std::span<const std::uint32_t> indices, std::span<const float> logOdds,
+               const grid::MapObjectModel& model, grid::ListMerge merge,
+               const grid::DrawOptions& options) {
+  if (!map.sameGeometry(geometry)) {
+    return 0;
+  }
+  const float scaling =
+      options.valueScaling * static_cast<float>(std::clamp(model.confidence, 0.0, 1.0));
+  if (!(scaling > 0.0F)) {
+    return 0;
+  }
+  return drawLogOdds(map, indices, logOdds, scaling, merge, options);
+}
+
 }  // namespace
 
 float boundedLogOdds(float p, float maxProbability) {
@@ -94,15 +111,7 @@ void MapObjectDrawingGrid::computeLogOdds(double maxProbability) {
 
 int MapObjectDrawingGrid::draw(grid::OccupancyGridMap& map, const grid::MapObjectModel& model,
                                grid::ListMerge merge, const grid::DrawOptions& options) const {
-  if (!map.sameGeometry(geometry_)) {
-    return 0;
-  }
-  const float scaling =
-      options.valueScaling * static_cast<float>(std::clamp(model.confidence, 0.0, 1.0));
-  if (!(scaling > 0.0F)) {
-    return 0;
-  }
-  return drawLogOdds(map, indices_, logOdds_, scaling, merge, options);
+  return drawScaled(map, geometry_, indices_, logOdds_, model, merge, options);
 }
 
 // --- MapObjectDrawingTeamEvidence -----------------------------------------------------------
@@ -122,15 +131,7 @@ MapObjectDrawingTeamEvidence::MapObjectDrawingTeamEvidence(const grid::GridMapBa
 int MapObjectDrawingTeamEvidence::draw(grid::OccupancyGridMap& map,
                                        const grid::MapObjectModel& model, grid::ListMerge merge,
                                        const grid::DrawOptions& options) const {
-  if (!map.sameGeometry(geometry_)) {
-    return 0;
-  }
-  const float scaling =
-      options.valueScaling * static_cast<float>(std::clamp(model.confidence, 0.0, 1.0));
-  if (!(scaling > 0.0F)) {
-    return 0;
-  }
-  return drawLogOdds(map, indices_, logOdds_, scaling, merge, options);
+  return drawScaled(map, geometry_, indices_, logOdds_, model, merge, options);
 }
 
 // --- TeamFusion -----------------------------------------------------------------------------

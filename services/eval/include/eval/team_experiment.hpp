@@ -23,9 +23,9 @@ struct TeamOptions {
   double sampleInterval = 0.5;  // s
   std::uint64_t seed = 0;       // 0: the scenario's
   bool share = true;            // false: nobody sends (every robot alone)
-  // Team-aware gaze as services/gaze runs it: the teammates' shares lower the entropy of the
-  // cells they observe (team::TeamCoverage, team-coverage-weight). false: each robot's gaze
-  // works from its own map and the teammates' poses only.
+  // Team-aware gaze as services/gaze runs it: the cell entropy is that of the cell fused with
+  // the teammates' evidence (team::TeamCoverage, team-gaze-weight). false: team-gaze-weight 0,
+  // each robot's gaze works from its own map and the teammates' poses only.
   bool teamAware = true;
   gaze::GazeParameters gaze;
   grid::MappingParameters mapping;  // of every robot's ObstacleMapModeling (table 6.1)
