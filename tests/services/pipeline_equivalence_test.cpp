@@ -56,7 +56,11 @@ InProcess runInProcess(const std::filesystem::path& scenario) {
 TEST(PipelineEquivalence, TheServicesComputeWhatOneProcessChainingTheStagesComputes) {
   LoopbackTeam team(
       LoopbackTeam::Options{.domain = kDomain, .robots = kRobots, .name = "equivalence"});
-  team.addFlags("world", {"--lockstep", "--seconds", std::to_string(kSeconds), "--speed", "4"});
+  // A frame that waits out the lockstep timeout goes without a command and the runs part; the
+  // sanitizer build on a loaded two-core CI machine once took over 2 s (the default) for one
+  // frame, so the bound here only catches a service that is gone.
+  team.addFlags("world", {"--lockstep", "--lockstep-timeout", "30", "--seconds",
+                          std::to_string(kSeconds), "--speed", "4"});
   team.addFlags("mapper", {"--map-encoding", "float32-zstd"});
   const InProcess expected = runInProcess(team.scenarioPath());
   ASSERT_EQ(expected.obstacles.size(), static_cast<std::size_t>(kRobots));
