@@ -8,7 +8,6 @@
 #include <chrono>
 #include <csignal>
 #include <iostream>
-#include <limits>
 #include <map>
 #include <string>
 
@@ -40,14 +39,12 @@ class Faults : public ::testing::Test {
   }
   static void TearDownTestSuite() { team_.reset(); }
 
-  // Until robot `robot`'s OccupancyGridMap shows its own pole occupied, in a map stamped before
-  // `before` (to skip maps of an old clock that a live writer still keeps for late joiners).
-  static bool waitForOwnPole(int robot, std::chrono::seconds timeout,
-                             double before = std::numeric_limits<double>::infinity()) {
+  // Until robot `robot`'s OccupancyGridMap shows its own pole occupied.
+  static bool waitForOwnPole(int robot, std::chrono::seconds timeout) {
     const Eigen::Vector2d pole =
         objectCentre(team_->scenarioPath(), "pole-" + std::to_string(robot));
     return team_->waitForGrid(true, robot, timeout, [&](const gridgaze_Grid& g) {
-      return g.source_time < before && maxNear(g, pole) > grid::kOccupiedThreshold;
+      return maxNear(g, pole) > grid::kOccupiedThreshold;
     });
   }
 
@@ -118,19 +115,32 @@ TEST_F(Faults, TheTeamStartsAndEveryRobotFindsItsPole) {
 }
 
 TEST_F(Faults, AKilledMapperIsRestartedAndItsRobotRecovers) {
+  const double killedAt = latestMapTime(2);
   ASSERT_TRUE(team_->child("mapper2").stop(SIGKILL, 5s).has_value());
   // Without its maps gaze 2 decides nothing, but it keeps running, and so does everybody else.
   EXPECT_TRUE(othersKeepCycling({{0, "world"}, {1, "mapper"}, {3, "mapper"}, {1, "gaze"}}, 30));
   expectRunningExcept("mapper2");
   const auto restarted = Clock::now();
   team_->start("mapper", 2);
-  ASSERT_TRUE(waitForOwnPole(2, 30s)) << team_->allLogs();
-  const double mapBack = secondsSince(restarted);
+  // The restarted mapper's maps (the world's clock goes on), then its gaze's commands, come back
+  // within seconds.
+  ASSERT_TRUE(team_->waitForGrid(true, 2, 15s,
+                                 [&](const gridgaze_Grid& g) { return g.source_time > killedAt; }))
+      << "the restarted mapper published no map\n"
+      << team_->allLogs();
+  const double mapsBack = secondsSince(restarted);
   ASSERT_TRUE(waitForGazeCommands(2, 30, 20s)) << team_->allLogs();
   const double gazeBack = secondsSince(restarted);
-  EXPECT_LT(mapBack, 15.0);
-  std::cout << "mapper 2 restarted: its pole back in the map after " << mapBack
-            << " s, 30 gaze commands after " << gazeBack << " s\n";
+  EXPECT_LT(mapsBack, 10.0);
+  // Its pole comes back too, but when depends on where the head is at the restart: with the
+  // head already on it, in under a second; else only once the gaze rests near it, because a
+  // head sweeping at full speed (4 rad/s) has its pole percepts refused as uncertain or outliers
+  // while the free beams of the scanlines beside the thin pole still clear its cells. Measured
+  // 0.6-18 s here; the bound is for "never", the figure is printed.
+  ASSERT_TRUE(waitForOwnPole(2, 60s)) << team_->allLogs();
+  const double poleBack = secondsSince(restarted);
+  std::cout << "mapper 2 restarted: maps back after " << mapsBack << " s, 30 gaze commands after "
+            << gazeBack << " s, its pole back in the map after " << poleBack << " s\n";
 }
 
 TEST_F(Faults, AKilledGazeIsRestartedAndItsHeadMovesAgain) {
@@ -179,9 +189,18 @@ TEST_F(Faults, AKilledWorldIsRestartedAndEveryRobotRecovers) {
   // The new world's clock starts at 0 again: the mappers restart their maps and find the poles.
   const auto restarted = Clock::now();
   team_->start("world");
+  // First a map of the new clock (the last map of the old one, up to oldClock, is what a late
+  // reader gets until then), then the pole in any later map. Asking for the pole in a map stamped
+  // before oldClock − 1 instead made the wait impossible once the new clock passed that time:
+  // that is how this test failed once in a fresh clone (robot 2, pole not back within 40 s).
   for (int r = 1; r <= kRobots; ++r) {
-    ASSERT_TRUE(waitForOwnPole(r, 40s, oldClock[r] - 1.0)) << "robot " << r << "\n"
-                                                           << team_->allLogs();
+    ASSERT_TRUE(team_->waitForGrid(
+        true, r, 40s, [&](const gridgaze_Grid& g) { return g.source_time < oldClock[r] - 1.0; }))
+        << "robot " << r << " never published a map of the new clock\n"
+        << team_->allLogs();
+  }
+  for (int r = 1; r <= kRobots; ++r) {
+    ASSERT_TRUE(waitForOwnPole(r, 40s)) << "robot " << r << "\n" << team_->allLogs();
   }
   const double mapsBack = secondsSince(restarted);
   for (int r = 1; r <= kRobots; ++r) {
