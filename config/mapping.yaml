@@ -91,6 +91,10 @@ mapping:
   # instead of building a wall (6.1.6, 4.2). Default 50 (one cell): a percept of a head at rest
   # keeps the full count out to 2.4 m.
   reference-std-dev: 50
+  # a free beam's cell d from the robot counts min(1, reference-std-dev / (d tan sigma_pan)), as
+  # an obstacle Gaussian's peak falls with its width: the beams of an image turned by a fast pan
+  # must not clear a thin obstacle whose own percepts that image could not place. Default true.
+  free-beam-lateral-scaling: true
   # - [0, 100]; least Gaussian evidence (count, after scaling by the localization reliability) a
   # cell takes as occupied; a percept whose peak is below it draws no Gaussian. Default 0.2: a
   # sharp Gaussian reaches out to 1.8 sigma; a percept with sigma1 sigma2 > 5 sigma_ref^2 draws

@@ -49,6 +49,7 @@ CameraSensorModelParameters CameraSensorModelParameters::from(const MappingParam
           .gaussianQuantile = p.gaussianQuantile,
           .minStdDev = p.minStdDev,
           .referenceStdDev = p.referenceStdDev,
+          .freeBeamLateralScaling = p.freeBeamLateralScaling,
           .minOccupiedCount = static_cast<float>(p.minOccupiedCount)};
 }
 
@@ -374,6 +375,11 @@ void CameraSensorModel::drawBeams(ObstacleGridMap& map, const CameraFrame& frame
   beam.maxTrustedDistance = params_.maxTrustedDistance;
   beam.isObstacle = false;
   beam.freeValue = -params_.freeCount;
+  if (params_.freeBeamLateralScaling) {
+    // As CameraModel::groundStdDev's lateral σ (the camera above the robot's position).
+    beam.lateralSlope = std::tan(std::min(std::abs(frame.head.panStdDev), 1.5));
+    beam.lateralReference = params_.referenceStdDev;
+  }
   DrawOptions options;
   options.valueScaling = valueScaling;
   options.updateIndex = map.currentUpdateIndex();

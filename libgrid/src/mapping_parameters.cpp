@@ -54,6 +54,8 @@ ParameterTable mappingParameterTable(MappingParameters& p) {
               "floor of the obstacle Gaussian's standard deviations");
   t.addNumber("reference-std-dev", &p.referenceStdDev, "mm", kMm, 1.0, 1000.0,
               "Gaussians wider than this spread their evidence (lower peak)");
+  t.addSwitch("free-beam-lateral-scaling", &p.freeBeamLateralScaling,
+              "scale a free beam's count by reference-std-dev over its cross-ray deviation");
   t.addNumber("min-occupied-count", &p.minOccupiedCount, "-", 1.0, 0.0, 100.0,
               "least Gaussian evidence a cell takes as occupied");
   t.addNumber("pose-settle-time", &p.poseSettleTime, "ms", kMs, 0.0, 60000.0,

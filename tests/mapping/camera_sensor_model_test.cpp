@@ -211,6 +211,42 @@ TEST(CameraSensorModel, OneFrameDrawnByHand) {
   EXPECT_EQ(stats.cellsFree, 10 + 28 + 21);
 }
 
+// free-beam-lateral-scaling: a free beam's cell d from the robot, d·tan σ_pan across the ray at
+// one σ of the head's pan error, counts as an obstacle Gaussian that wide would, σ_ref/σ_lat, so
+// that the beams of an image turned by a fast pan do not clear a thin obstacle beside them at
+// full count.
+TEST(CameraSensorModel, FreeBeamCellsOfAFastPanCountLessByTheirLateralDeviation) {
+  CameraFrame frame;
+  frame.scanlines = {freePercept({0.3, 0.0}, {1.5, 0.0})};
+  frame.head.panStdDev = 0.1;  // about 4 rad/s with 25 ms between exposure and joint reading
+  // tan 0.1 = 0.1003347: σ_lat = d·0.1003347 passes σ_ref = 0.1 m (one cell) beyond d = 0.9967 m.
+  // Cell 33 (d = 0.3 m): full, 0.94·ValueScaling 0.5 = 0.47. Cell 40 (1.0 m): 0.1/0.1003347 =
+  // 0.9966644, 0.8·0.5·0.9966644 = 0.3986658. Cell 44 (1.4 m): 0.1/0.1404686 = 0.7119033,
+  // 0.72·0.5·0.7119033 = 0.2562852.
+  ObstacleGridMap scaled = testMap();
+  CameraSensorModel model(CameraModel{}, oneCellParameters());
+  scaled.beginFrame();
+  model.update(scaled, frame, Pose2{}, 0.5F);
+  EXPECT_FLOAT_EQ(scaled.cell(33, 30).freeCount(), 0.47F);
+  EXPECT_NEAR(scaled.cell(40, 30).freeCount(), 0.3986658F, 1e-6F);
+  EXPECT_NEAR(scaled.cell(44, 30).freeCount(), 0.2562852F, 1e-6F);
+  // Off, the thesis' beam: 0.4 and 0.36 whatever the head did.
+  CameraSensorModelParameters off = oneCellParameters();
+  off.freeBeamLateralScaling = false;
+  ObstacleGridMap full = testMap();
+  CameraSensorModel thesis(CameraModel{}, off);
+  full.beginFrame();
+  thesis.update(full, frame, Pose2{}, 0.5F);
+  EXPECT_FLOAT_EQ(full.cell(40, 30).freeCount(), 0.4F);
+  EXPECT_FLOAT_EQ(full.cell(44, 30).freeCount(), 0.36F);
+  // A head at rest keeps the full count.
+  frame.head.panStdDev = 0.0;
+  ObstacleGridMap rest = testMap();
+  rest.beginFrame();
+  model.update(rest, frame, Pose2{}, 0.5F);
+  EXPECT_FLOAT_EQ(rest.cell(44, 30).freeCount(), 0.36F);
+}
+
 TEST(CameraSensorModel, BetaCellNeedsEvidenceBeforeItShades) {
   // OneFrameDrawnByHand's frame on Beta-prior cells (a = 1): the same counts, but
   // p = w·(w + 1)/(w + 2) + (1 − w)·0.5 for a fresh cell given occupied count w.

@@ -5,6 +5,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <iostream>
+#include <string>
+
 #include "eval/world_pipeline.hpp"
 #include "world/scenario.hpp"
 
@@ -62,6 +66,62 @@ TEST(PipelineTeam, TeammatesSeeEachOtherThroughTheirShares) {
       teammates += grid::guidKind(o.guid) == grid::MapObjectKind::Teammate ? 1 : 0;
     }
     EXPECT_EQ(teammates, static_cast<int>(team.size()) - 1);
+  }
+}
+
+// services-test.yaml: every robot stands 1.3-1.5 m behind a pole of its own while its gaze
+// explores, the head sweeping at up to 4 rad/s. The pole is in the robot's OccupancyGridMap
+// (within 2 cells of its centre) in 52, 43 and 40 % of the compositions of the first 30 s for
+// robots 1-3; with the thesis' full-count beams (free-beam-lateral-scaling off) in 17, 15 and
+// 15 %, the beams of images turned by the pan clearing it while its own percepts were refused
+// as uncertain. (Scaling a whole beam by the factor at its end reached 68-92 %, but left a
+// smeared cell in figure 7.2's map.)
+double ownPolePresence(bool lateralScaling, int robot) {
+  const world::Scenario scenario = world::loadScenario(kScenarios + "/services-test.yaml");
+  world::World w(scenario);
+  MappingStageParameters mapping;
+  mapping.mapping.freeBeamLateralScaling = lateralScaling;
+  eval::PipelineTeam team(w, 1, mapping, GazeStageParameters{});
+  Eigen::Vector2d pole = Eigen::Vector2d::Zero();
+  for (const auto& object : w.objects()) {
+    if (object.name == "pole-" + std::to_string(robot)) {
+      pole = object.footprint.centre;
+    }
+  }
+  std::size_t member = team.size();
+  for (std::size_t k = 0; k < team.size(); ++k) {
+    member = team.pipeline(k).identity().robot == robot ? k : member;
+  }
+  EXPECT_LT(member, team.size());
+  int compositions = 0;
+  int present = 0;
+  while (w.time() < 30.0 && member < team.size()) {
+    w.step();
+    team.step(w);
+    const grid::OccupancyGridMap* map = team.last(member).mapping.occupancyMap;
+    if (map == nullptr) {
+      continue;
+    }
+    float best = 0.0F;
+    const grid::CellIndex c0 = map->worldToCell(pole);
+    for (int dy = -2; dy <= 2; ++dy) {
+      for (int dx = -2; dx <= 2; ++dx) {
+        const grid::CellIndex c = c0 + grid::CellIndex(dx, dy);
+        best = map->contains(c) ? std::max(best, map->cell(c).getValue()) : best;
+      }
+    }
+    ++compositions;
+    present += best > grid::kOccupiedThreshold ? 1 : 0;
+  }
+  return compositions > 0 ? static_cast<double>(present) / compositions : 0.0;
+}
+
+TEST(PipelineTeam, EveryRobotKeepsItsOwnPoleInItsMapWhileItsGazeExplores) {
+  for (int robot = 1; robot <= 3; ++robot) {
+    const double presence = ownPolePresence(true, robot);
+    std::cout << "robot " << robot << ": own pole in " << 100.0 * presence
+              << " % of compositions\n";
+    EXPECT_GT(presence, 0.3) << "robot " << robot;
   }
 }
 

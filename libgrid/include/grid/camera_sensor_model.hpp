@@ -32,6 +32,7 @@ struct CameraSensorModelParameters {
   double gaussianQuantile = MappingParameters{}.gaussianQuantile;
   double minStdDev = MappingParameters{}.minStdDev;              // m
   double referenceStdDev = MappingParameters{}.referenceStdDev;  // m
+  bool freeBeamLateralScaling = MappingParameters{}.freeBeamLateralScaling;
   float minOccupiedCount = static_cast<float>(MappingParameters{}.minOccupiedCount);
 
   static CameraSensorModelParameters from(const MappingParameters& parameters);

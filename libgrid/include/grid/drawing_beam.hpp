@@ -30,6 +30,12 @@ struct BeamParameters {
   // 0.4 / 0.7.
   float freeValue = -static_cast<float>(MappingParameters{}.freeCount);
   float occupiedValue = static_cast<float>(MappingParameters{}.occupiedCount);
+  // free-beam-lateral-scaling: a cell d from the robot lies d·lateralSlope across the ray at one
+  // σ of the head's pan error (tan σ_pan; 0 = off); beyond lateralReference (reference-std-dev)
+  // its weight falls as lateralReference / (d·lateralSlope), as an obstacle Gaussian's peak does
+  // with its width.
+  double lateralSlope = 0.0;
+  double lateralReference = MappingParameters{}.referenceStdDev;  // m
 
   static BeamParameters from(const MappingParameters& p) {
     return {.maxTrustedDistance = p.maxTrustedDistance,
@@ -62,6 +68,10 @@ drawBeam(GridMap<Cell>& map, const Eigen::Vector2d& startWorld, const Eigen::Vec
   const float inverseMaxCells = beam.maxTrustedDistance > 0.0
                                     ? static_cast<float>(map.resolution() / beam.maxTrustedDistance)
                                     : 0.0F;
+  // Lateral σ in cells per cell of distance, and the reference in cells: the lateral factor of a
+  // cell d cells away is min(1, reference / (d·slope)).
+  const float lateralSlope = static_cast<float>(beam.lateralSlope);
+  const float lateralReferenceCells = static_cast<float>(beam.lateralReference / map.resolution());
   const MergeOptions mergeOptions = options.mergeOptions();
   // No cell ever carries INT_MIN, so without an UpdateIndex nothing counts as updated.
   const int stamp = options.updateIndex ? *options.updateIndex : std::numeric_limits<int>::min();
@@ -86,9 +96,13 @@ drawBeam(GridMap<Cell>& map, const Eigen::Vector2d& startWorld, const Eigen::Vec
     }
     const float ddx = static_cast<float>(c.x()) - robotX;
     const float ddy = static_cast<float>(c.y()) - robotY;
+    const float distance = std::sqrt(ddx * ddx + ddy * ddy);
     // 6.9: rel_d = 1 − min(1, d_r / d_max)
-    const float reliability =
-        1.0F - std::min(1.0F, std::sqrt(ddx * ddx + ddy * ddy) * inverseMaxCells);
+    float reliability = 1.0F - std::min(1.0F, distance * inverseMaxCells);
+    const float lateral = distance * lateralSlope;
+    if (lateral > lateralReferenceCells) {
+      reliability *= lateralReferenceCells / lateral;
+    }
     const bool occupiedEnd = beam.isObstacle && line.isLast();
     const float value = occupiedEnd ? beam.occupiedValue : beam.freeValue;
     if (mergeCell(cell, merge.scale(value, reliability * options.valueScaling), merge,

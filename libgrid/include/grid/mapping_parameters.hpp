@@ -103,6 +103,15 @@ struct MappingParameters {
   // movements: a smeared percept must not build a wall (4.2). 50 mm (one cell): a percept of a
   // head at rest out to 2.4 m keeps the full count.
   double referenceStdDev = 0.05;  // m
+  // free-beam-lateral-scaling: a free beam's cell d from the robot counts min(1, σ_ref/σ_lat(d))
+  // of its count, σ_lat(d) = d·tan σ_pan the cross-ray deviation there (6.1.6's head-angle σ), as
+  // an obstacle percept's Gaussian peak falls with its width. An image and its beams are turned
+  // by the same head-angle error as its percepts; on a fast pan (4 rad/s: σ_pan ≈ 0.1 rad, σ_lat
+  // 0.13 m at 1.3 m) a thin pole's percepts are refused as uncertain while the full-count beams
+  // of the scanlines beside it, turned across it, clear its cells: a robot's own pole 1.3 m ahead
+  // was then in its OccupancyGridMap in 15-17 % of compositions (services-test scenario; 40-52 %
+  // with the scaling). A head at rest (σ_pan ≈ 0.01 rad) keeps full beams out to 5 m.
+  bool freeBeamLateralScaling = true;
   // min-occupied-count: a cell takes occupied evidence from a Gaussian only when it reaches this
   // count (after ValueScaling, so a poorly localized robot marks less or nothing); a percept whose
   // peak is below it draws no Gaussian. 0.2 keeps a sharp Gaussian out to 1.8 σ and drops a
