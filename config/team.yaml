@@ -10,7 +10,10 @@ share-max-downsampling-factor: 8   # coarsest factor (40 cm) before the rate is 
 share-fine-quantisation: false     # false: 11 levels, error <= 0.05; true: 256, error <= 1/255
 share-zstd-level: 19               # zstd level; a 1 kB grid compresses in well under 1 ms
 bandwidth-budget: 1250             # B/s per robot = 10 kbit/s = 1 % of the 1 Mbit/s rule
-share-max-clock-skew: 100          # ms a share may be stamped in the receiver's future
+share-max-clock-offset: 500        # ms, largest teammate clock offset corrected (else refused)
+share-max-clock-skew: 100          # ms a share may be stamped ahead of its sender's est. clock
+share-clock-window: 10000          # ms of receiver time the offset is estimated over (20 shares)
+share-clock-confirm-shares: 3      # consecutive shares that confirm a teammate's new clock base
 
 # --- Fusion --------------------------------------------------------------------------------
 share-min-reliability: 0.3         # [0;1], senders below this: pose shown, grid not fused

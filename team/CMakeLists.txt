@@ -13,6 +13,7 @@ add_library(team
   src/opponent_tracker.cpp
   src/bandwidth.cpp
   src/team_ball.cpp
+  src/clock_offset.cpp
 )
 target_include_directories(team PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(team PUBLIC gridgaze::grid PRIVATE zstd::libzstd_shared)

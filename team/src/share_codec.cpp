@@ -78,6 +78,8 @@ const char* toString(RejectReason reason) {
       return "from_future";
     case RejectReason::TooOld:
       return "too_old";
+    case RejectReason::ClockOffset:
+      return "clock_offset";
     case RejectReason::UnsupportedEncoding:
       return "unsupported_encoding";
     case RejectReason::BadDimensions:
@@ -245,12 +247,17 @@ DecodeResult ShareDecoder::check(const TeamShare& s, const DecodeContext& c) con
   if (std::string fault = ballFault(s.ball); !fault.empty()) {
     return result(R::InvalidBall, std::move(fault));
   }
-  if (s.sourceTime > c.now + c.maxClockSkew) {
-    return result(R::FromFuture, "source_time " + std::to_string(s.sourceTime) + " s, now is " +
-                                     std::to_string(c.now) + " s");
+  // Ages in the receiver's clock: the sender's stamp moved by its estimated offset.
+  const double age = c.now - (s.sourceTime + c.clockOffset);
+  if (!(age >= -c.maxClockSkew)) {
+    return result(R::FromFuture, "source_time " + std::to_string(s.sourceTime) + " s (" +
+                                     std::to_string(s.sourceTime + c.clockOffset) +
+                                     " s in this robot's clock), now is " + std::to_string(c.now) +
+                                     " s");
   }
-  if (c.now - s.sourceTime > c.maxAge) {
-    return result(R::TooOld, std::to_string(c.now - s.sourceTime) + " s old, max-teammodel-age " +
+  if (age > c.maxAge) {
+    return result(R::TooOld, std::to_string(age) +
+                                 " s old in this robot's clock, max-teammodel-age " +
                                  std::to_string(c.maxAge) + " s");
   }
   if (!isKnownEncoding(s.encoding)) {

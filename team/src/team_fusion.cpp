@@ -145,6 +145,9 @@ FusionSettings FusionSettings::from(const TeamParameters& team,
   s.maxTeammodelAge = mapping.maxTeammodelAge;
   s.teammateDiameter = mapping.teammateDiameter;
   s.maxClockSkew = team.shareMaxClockSkew;
+  s.maxClockOffset = team.shareMaxClockOffset;
+  s.clockWindow = team.shareClockWindow;
+  s.clockConfirmShares = team.shareClockConfirmShares;
   s.minReliability = team.shareMinReliability;
   s.evidenceFraction = team.shareEvidenceFraction;
   s.cellMaxProbability = team.shareCellMaxProbability;
@@ -152,9 +155,20 @@ FusionSettings FusionSettings::from(const TeamParameters& team,
   return s;
 }
 
+ClockOffsetSettings FusionSettings::clock() const {
+  ClockOffsetSettings c;
+  c.maxOffset = maxClockOffset;
+  c.maxSkew = maxClockSkew;
+  c.window = clockWindow;
+  c.confirmShares = clockConfirmShares;
+  c.maxAge = maxTeammodelAge;
+  return c;
+}
+
 TeamFusion::TeamFusion(const FusionSettings& settings, const grid::GridMapBase& map)
     : settings_(settings),
       map_(map),
+      clocks_(settings.clock()),
       circle_(std::make_shared<grid::MapObjectDrawingCircle>()),
       gaussian_(std::make_shared<grid::MapObjectEntropyEstimatorGaussian>()),
       none_(std::make_shared<grid::MapObjectEntropyEstimatorNone>()) {}
@@ -182,7 +196,10 @@ double TeamFusion::tempering(double age, double reliability) const {
 
 FusionResult TeamFusion::done(RejectReason reason, std::string detail) {
   counters_.count(reason);
-  return {reason, std::move(detail)};
+  FusionResult result;
+  result.reason = reason;
+  result.detail = std::move(detail);
+  return result;
 }
 
 FusionResult TeamFusion::receive(const TeamShare& share, double now,
@@ -192,28 +209,57 @@ FusionResult TeamFusion::receive(const TeamShare& share, double now,
     return done(RejectReason::TeammateNotAlive,
                 "robot " + std::to_string(share.robot) + " has lost its liveliness");
   }
+  // The decoder judges the share's age in this robot's clock: by the sender's offset as
+  // estimated, or, for a share off the sender's clock base, by the offset that refuses it.
+  const ClockOffsets::Judgement clock = clocks_.judge(share.robot, share.sourceTime, now);
   DecodeContext context;
   context.team = settings_.team;
   context.robot = settings_.robot;
   context.now = now;
+  context.clockOffset = clock.offset;
   context.maxAge = settings_.maxTeammodelAge;
   context.maxClockSkew = settings_.maxClockSkew;
   context.receiver = &map_;
   DecodeResult decoded = decoder_.decode(share, context);
   if (!decoded.ok()) {
+    if (decoded.reason == clock.reason) {
+      clocks_.refused(share.robot, share.sourceTime, now, clock);  // a candidate clock base
+    }
     return done(decoded.reason, std::move(decoded.detail));
   }
-  return fuse(*decoded.share, now, list);
+  if (clock.verdict == ClockOffsets::Verdict::Refuse) {
+    // What the decoder cannot tell: the bound (clock_offset), a clock gone back (out_of_order).
+    clocks_.refused(share.robot, share.sourceTime, now, clock);
+    return done(clock.reason, clock.detail);
+  }
+  return fuseJudged(*decoded.share, now, list, clock);
 }
 
 FusionResult TeamFusion::fuse(const DecodedShare& share, double now,
                               grid::DynamicMapObjectList& list) {
   const TeamShare& h = share.header;
+  const ClockOffsets::Judgement clock = clocks_.judge(h.robot, h.sourceTime, now);
+  if (clock.verdict == ClockOffsets::Verdict::Refuse) {
+    if (h.team == settings_.team && h.robot != settings_.robot) {
+      clocks_.refused(h.robot, h.sourceTime, now, clock);
+    }
+    return done(clock.reason, clock.detail);
+  }
+  return fuseJudged(share, now, list, clock);
+}
+
+FusionResult TeamFusion::fuseJudged(const DecodedShare& share, double now,
+                                    grid::DynamicMapObjectList& list,
+                                    const ClockOffsets::Judgement& clock) {
+  const TeamShare& h = share.header;
   if (h.team != settings_.team || h.robot == settings_.robot) {
     return done(h.team != settings_.team ? RejectReason::ForeignTeam : RejectReason::OwnShare,
                 "robot " + std::to_string(h.robot) + " of team " + std::to_string(h.team));
   }
-  if (const auto last = lastFused_.find(h.robot); last != lastFused_.end() &&
+  // A new clock base (the teammate restarted or its clock stepped, or it was silent for a
+  // window): the order of the old base's stamps says nothing about the new one's.
+  const bool newBase = clock.verdict == ClockOffsets::Verdict::NewBase;
+  if (const auto last = lastFused_.find(h.robot); !newBase && last != lastFused_.end() &&
                                                   !(h.sequenceNumber > last->second.sequence) &&
                                                   !(h.sourceTime > last->second.time)) {
     return done(RejectReason::OutOfOrder, "sequence number " + std::to_string(h.sequenceNumber) +
@@ -229,12 +275,17 @@ FusionResult TeamFusion::fuse(const DecodedShare& share, double now,
       return done(RejectReason::TeammateNotAlive,
                   "robot " + std::to_string(h.robot) + " has lost its liveliness");
     }
-    if (v.hasPose && !(h.sourceTime > v.poseTime)) {
+    if (!newBase && v.hasPose && !(h.sourceTime > v.poseSourceTime)) {
       return done(RejectReason::OutOfOrder, "source_time " + std::to_string(h.sourceTime) +
-                                                " s, fused up to " + std::to_string(v.poseTime) +
-                                                " s");
+                                                " s, fused up to " +
+                                                std::to_string(v.poseSourceTime) + " s");
     }
   }
+  if (newBase) {
+    lastFused_.erase(h.robot);
+  }
+  // The share's time in this robot's clock: every age from here on is judged in it.
+  const double time = now - clock.age;
   Fused& fused = lastFused_[h.robot];
   fused.sequence = std::max(fused.sequence, h.sequenceNumber);
   fused.time = std::max(fused.time, h.sourceTime);
@@ -243,7 +294,8 @@ FusionResult TeamFusion::fuse(const DecodedShare& share, double now,
   TeammateView& v = mate.view;
   v.robot = h.robot;
   v.hasPose = true;
-  v.poseTime = h.sourceTime;
+  v.poseTime = time;
+  v.poseSourceTime = h.sourceTime;
   v.pose = h.pose;
   v.reliability = h.localizationReliability;
   RejectReason reason = RejectReason::None;
@@ -259,12 +311,16 @@ FusionResult TeamFusion::fuse(const DecodedShare& share, double now,
     mate.grid = std::make_shared<const MapObjectDrawingGrid>(
         map_, std::move(indices), std::move(values), settings_.cellMaxProbability);
     v.hasGrid = true;
-    v.gridTime = h.sourceTime;
+    v.gridTime = time;
     v.gridReliability = h.localizationReliability;
   }
   write(mate, now, list);
   writeEvidence(now, list);
-  return done(reason, std::move(detail));
+  clocks_.believed(h.robot, h.sourceTime, now, clock);
+  FusionResult fusedResult = done(reason, std::move(detail));
+  fusedResult.time = time;
+  fusedResult.age = clock.age;
+  return fusedResult;
 }
 
 void TeamFusion::write(const Teammate& mate, double now, grid::DynamicMapObjectList& list) const {
@@ -315,6 +371,7 @@ void TeamFusion::livelinessRegained(std::uint16_t robot) {
   if (auto it = mates_.find(robot); it != mates_.end()) {
     if (!it->second.view.alive) {
       lastFused_.erase(robot);  // a new writer may count from 0 again, on a new clock
+      clocks_.reset(robot);
     }
     it->second.view.alive = true;
   }

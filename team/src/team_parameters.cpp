@@ -19,8 +19,14 @@ grid::ParameterTable teamParameterTable(TeamParameters& p) {
   t.addInteger("share-zstd-level", &p.shareZstdLevel, 1, 22, "zstd compression level of shares");
   t.addNumber("bandwidth-budget", &p.bandwidthBudget, "B/s", 1.0, 100.0, 125000.0,
               "bytes per second a robot may spend on shares");
+  t.addNumber("share-max-clock-offset", &p.shareMaxClockOffset, "ms", kMs, 0.0, 10000.0,
+              "largest teammate clock offset that is estimated and corrected");
   t.addNumber("share-max-clock-skew", &p.shareMaxClockSkew, "ms", kMs, 0.0, 10000.0,
-              "how far in the future a share may be stamped");
+              "how far ahead of its sender's estimated clock a share may be stamped");
+  t.addNumber("share-clock-window", &p.shareClockWindow, "ms", kMs, 100.0, 600000.0,
+              "receiver time over which a teammate's clock offset is estimated");
+  t.addInteger("share-clock-confirm-shares", &p.shareClockConfirmShares, 2, 64,
+               "consecutive shares that confirm a teammate's new clock base");
   // Fusion.
   t.addNumber("share-min-reliability", &p.shareMinReliability, "[0;1]", 1.0, 0.0, 1.0,
               "localization reliability a sender needs for its grid to be fused");

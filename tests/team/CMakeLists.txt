@@ -12,6 +12,7 @@ gridgaze_test(team_tests
   bandwidth_test.cpp
   team_parameters_test.cpp
   team_ball_test.cpp
+  clock_offset_test.cpp
 )
 # zstd directly: the codec tests build malformed frames of their own.
 target_link_libraries(team_tests PRIVATE gridgaze::team gridgaze::grid_yaml zstd::libzstd_shared)

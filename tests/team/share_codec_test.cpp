@@ -227,8 +227,10 @@ std::vector<Spoiled> spoiledShares() {
        R::InvalidBall},
       {"ball 1.1 m off the carpet", [](TeamShare& s) { s.ball.position[0] = 4.8F; },
        R::InvalidBall},
-      {"from the future", [](TeamShare& s) { s.sourceTime = 10.31; }, R::FromFuture},
-      {"older than max-teammodel-age", [](TeamShare&) {}, R::TooOld, 13.01},
+      // Beyond any clock the fusion's ClockOffsets allows (offset 0.5 s, skew 0.1 s), so that the
+      // fusion refuses them as the decoder does: d = 10.2 − 10.81 = −0.61 and 13.51 − 10 = 3.51.
+      {"from the future", [](TeamShare& s) { s.sourceTime = 10.81; }, R::FromFuture},
+      {"older than max-teammodel-age", [](TeamShare&) {}, R::TooOld, 13.51},
       {"float32 encoding", [](TeamShare& s) { s.encoding = 0; }, R::UnsupportedEncoding},
       {"unknown encoding", [](TeamShare& s) { s.encoding = 77; }, R::UnsupportedEncoding},
       {"zero width", [](TeamShare& s) { s.width = 0; }, R::BadDimensions},
@@ -288,6 +290,27 @@ TEST_F(ShareCodecTest, RefusesEveryMalformedForeignOrStaleShareWithItsReason) {
   EXPECT_EQ(decoder_.counters().accepted(), 0U);
   // The unspoiled share still decodes with the same decoder (no state was left behind).
   EXPECT_TRUE(decoder_.decode(share_, receiverContext()).ok());
+}
+
+// Ages in the receiver's clock: the sender's stamp moved by its offset (receiver minus sender).
+// A sender 0.3 s ahead (offset −0.3): stamped 10.45 at 10.2 it is 0.05 s old; stamped 10.61 it
+// is 0.11 s in the future, beyond the 0.1 s skew. A sender 0.3 s behind (offset 0.3): stamped
+// 10.0, at 13.2 it is 2.9 s old, at 13.31 3.01 s, beyond max-teammodel-age.
+TEST_F(ShareCodecTest, JudgesAgesInTheReceiversClock) {
+  TeamShare share = share_;
+  DecodeContext c = receiverContext(10.2);
+  c.clockOffset = -0.3;
+  share.sourceTime = 10.45;
+  EXPECT_TRUE(decoder_.decode(share, c).ok());
+  share.sourceTime = 10.61;
+  EXPECT_EQ(decoder_.decode(share, c).reason, RejectReason::FromFuture);
+  share.sourceTime = 10.0;
+  c.clockOffset = 0.3;
+  c.now = 13.2;
+  EXPECT_TRUE(decoder_.decode(share, c).ok());
+  c.now = 13.31;
+  EXPECT_EQ(decoder_.decode(share, c).reason, RejectReason::TooOld);
+  EXPECT_STREQ(toString(RejectReason::ClockOffset), "clock_offset");
 }
 
 TEST_F(ShareCodecTest, RefusedSharesChangeNothingInAnyMap) {

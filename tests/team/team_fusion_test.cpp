@@ -5,7 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <utility>
 
 #include "grid/field_geometry.hpp"
 
@@ -127,8 +129,11 @@ TEST(MapObjectDrawingGrid, RespectsUpdateIndexAndRefusesOtherGeometries) {
 TEST(TeamFusion, SharesBecomeOneTeamEvidenceObjectAndRobotSizedTeammates) {
   TeamFusion fusion(settings(), carpet());
   grid::DynamicMapObjectList list;
-  ASSERT_TRUE(fusion.receive(shareOf(2, 10.0), 10.2, list).ok());
-  ASSERT_TRUE(fusion.receive(shareOf(3, 10.1), 10.2, list).ok());
+  // Each teammate's first share is taken as delay-free (ClockOffsets: its offset is its d), so
+  // the shares arrive at their stamps and age until 10.2.
+  ASSERT_TRUE(fusion.receive(shareOf(2, 10.0), 10.0, list).ok());
+  ASSERT_TRUE(fusion.receive(shareOf(3, 10.1), 10.1, list).ok());
+  fusion.refresh(10.2, list);
   ASSERT_EQ(list.size(), 3U);  // one evidence object, two teammates
   const grid::MapObject* share = list.find(TeamFusion::teamEvidenceGuid());
   const grid::MapObject* mate = list.find(TeamFusion::teammateGuid(2));
@@ -178,7 +183,8 @@ TEST(TeamFusion, ThreeSharesInAnyOrderGiveTheSameCells) {
     TeamFusion fusion(settings(), carpet());
     grid::DynamicMapObjectList list;
     for (const int k : order) {
-      ASSERT_TRUE(fusion.receive(shares[static_cast<std::size_t>(k)], 10.6, list).ok());
+      const TeamShare& share = shares[static_cast<std::size_t>(k)];
+      ASSERT_TRUE(fusion.receive(share, share.sourceTime, list).ok());
     }
     fusion.refresh(11.0, list);
     grid::OccupancyGridMap map(carpet());
@@ -251,7 +257,9 @@ TEST(TeamFusion, RefusesSharesNotNewerThanTheLastOne) {
   ASSERT_TRUE(fusion.receive(shareOf(2, 10.0), 10.2, list).ok());
   EXPECT_EQ(fusion.receive(shareOf(2, 10.0), 10.3, list).reason, RejectReason::OutOfOrder);
   EXPECT_EQ(fusion.receive(shareOf(2, 9.5), 10.3, list).reason, RejectReason::OutOfOrder);
-  EXPECT_DOUBLE_EQ(fusion.teammates()[0].gridTime, 10.0);
+  // In the receiver's clock: the first share, taken as delay-free, is of 10.2.
+  EXPECT_DOUBLE_EQ(fusion.teammates()[0].gridTime, 10.2);
+  EXPECT_DOUBLE_EQ(fusion.teammates()[0].poseSourceTime, 10.0);
   EXPECT_TRUE(fusion.receive(shareOf(2, 10.5), 10.6, list).ok());
   EXPECT_EQ(fusion.counters()[RejectReason::OutOfOrder], 2U);
   EXPECT_EQ(fusion.counters().accepted(), 2U);
@@ -359,6 +367,85 @@ TEST(FusionSettings, TakesTeammodelAgeAndDiameterFromTheMappingParameters) {
   EXPECT_DOUBLE_EQ(s.evidenceFraction, 0.25);
   EXPECT_DOUBLE_EQ(s.cellMaxProbability, 0.95);
   EXPECT_DOUBLE_EQ(s.teamMaxProbability, 0.99);
+}
+
+// Clocks (issue 17): robot 2's clock runs 0.3 s ahead of the receiver's, robot 3's 0.3 s behind
+// (on the sender's stamp alone, 2 would be from the future and 3 aged 0.3 s too much). Both
+// send every 0.5 s (true time T = 10 + 0.5 k) and their shares arrive after 0-19 ms. The ages
+// in the receiver's clock are max(0, delay − second-lowest delay so far), as clock_offset_test
+// works out: 0, 0, 7, 0, 0, 12, 7, 1, 15, 3 ms; the grid's time is arrival − age.
+TEST(TeamFusion, TeammatesAheadAndBehindAreHeardWithAgesInTheReceiversClock) {
+  constexpr std::array<double, 10> kDelays{0.012, 0.003, 0.019, 0.007, 0.001,
+                                           0.015, 0.010, 0.004, 0.018, 0.006};
+  constexpr std::array<double, 10> kAges{0.0,   0.0,   0.007, 0.0,   0.0,
+                                         0.012, 0.007, 0.001, 0.015, 0.003};
+  TeamFusion fusion(settings(), carpet());
+  grid::DynamicMapObjectList list;
+  for (std::size_t k = 0; k < kDelays.size(); ++k) {
+    const double sent = 10.0 + 0.5 * static_cast<double>(k);
+    const double now = sent + kDelays[k];
+    for (const auto& [robot, offset] : {std::pair<std::uint16_t, double>{2, 0.3}, {3, -0.3}}) {
+      const FusionResult r = fusion.receive(shareOf(robot, sent + offset), now, list);
+      ASSERT_TRUE(r.ok()) << robot << " " << k << ": " << r.detail;
+      EXPECT_NEAR(r.age, kAges[k], 1e-9) << robot << " " << k;
+      EXPECT_NEAR(r.time, now - kAges[k], 1e-9);
+    }
+  }
+  const std::vector<TeamFusion::TeammateView> mates = fusion.teammates();
+  ASSERT_EQ(mates.size(), 2U);
+  // The last shares arrived at 14.506, 3 ms old: in the receiver's clock of 14.503.
+  EXPECT_NEAR(mates[0].gridTime, 14.503, 1e-9);
+  EXPECT_NEAR(mates[1].gridTime, 14.503, 1e-9);
+  EXPECT_NEAR(mates[0].poseSourceTime, 14.8, 1e-9);
+  // At 15.003 both are 0.5 s old: weight 0.9 · (1 − 0.5/3) = 0.75.
+  fusion.refresh(15.003, list);
+  EXPECT_NEAR(list.find(TeamFusion::teammateGuid(2))->model.confidence, 0.75, 1e-9);
+  EXPECT_NEAR(list.find(TeamFusion::teammateGuid(3))->model.confidence, 0.75, 1e-9);
+  // Estimates: −0.3 and 0.3 plus the second-lowest delay, 3 ms.
+  EXPECT_NEAR(*fusion.clocks().offset(2, 15.0), -0.297, 1e-9);
+  EXPECT_NEAR(*fusion.clocks().offset(3, 15.0), 0.303, 1e-9);
+
+  // One share 10^6 s ahead: refused, counted, the estimate as it was, robot 2's grid too.
+  EXPECT_EQ(fusion.receive(shareOf(2, 1e6), 15.1, list).reason, RejectReason::FromFuture);
+  EXPECT_EQ(fusion.counters()[RejectReason::FromFuture], 1U);
+  EXPECT_NEAR(*fusion.clocks().offset(2, 15.1), -0.297, 1e-9);
+  EXPECT_NEAR(fusion.teammates()[0].gridTime, 14.503, 1e-9);
+  // Robot 2's next genuine share is heard as before (d = 15.005 − 15.3 = −0.295: 2 ms old).
+  const FusionResult next = fusion.receive(shareOf(2, 15.3), 15.005, list);
+  ASSERT_TRUE(next.ok()) << next.detail;
+  EXPECT_NEAR(next.age, 0.002, 1e-9);
+  // Robot 4, 0.7 s behind: beyond share-max-clock-offset, refused and counted, never fused.
+  EXPECT_EQ(fusion.receive(shareOf(4, 14.4), 15.1, list).reason, RejectReason::ClockOffset);
+  EXPECT_EQ(fusion.receive(shareOf(4, 14.9), 15.6, list).reason, RejectReason::ClockOffset);
+  EXPECT_EQ(fusion.counters()[RejectReason::ClockOffset], 2U);
+  EXPECT_EQ(fusion.teammates().size(), 2U);
+}
+
+// A teammate restarts with its clock 0.4 s back and its sequence numbers from 0 (a new base): its
+// first two shares are refused (out_of_order: stamped before its newest, 0.4 s late), the third
+// confirms the new base and is fused (the old order forgotten), and so are the ones after it.
+TEST(TeamFusion, ATeammatesRestartedClockIsFollowedAfterThreeShares) {
+  TeamFusion fusion(settings(), carpet());
+  grid::DynamicMapObjectList list;
+  for (int k = 0; k < 6; ++k) {
+    const double t = 20.0 + k / 2.0;
+    ASSERT_TRUE(fusion.receive(shareOf(2, t), t + 0.01, list).ok());  // newest 22.5
+  }
+  const auto restarted = [](double t, std::uint32_t sequence) {
+    TeamShare share = shareOf(2, t);
+    share.sequenceNumber = sequence;
+    return share;
+  };
+  EXPECT_EQ(fusion.receive(restarted(22.2, 0), 22.61, list).reason, RejectReason::OutOfOrder);
+  EXPECT_EQ(fusion.receive(restarted(22.7, 1), 23.112, list).reason, RejectReason::OutOfOrder);
+  const FusionResult third = fusion.receive(restarted(23.2, 2), 23.605, list);
+  ASSERT_TRUE(third.ok()) << third.detail;
+  EXPECT_NEAR(*fusion.clocks().offset(2, 23.605), 0.41, 1e-9);
+  EXPECT_EQ(fusion.clocks().newBases(), 1U);
+  EXPECT_NEAR(fusion.teammates()[0].gridTime, 23.605, 1e-9);  // age max(0, 0.405 − 0.41)
+  const FusionResult fourth = fusion.receive(restarted(23.7, 3), 24.12, list);
+  ASSERT_TRUE(fourth.ok()) << fourth.detail;
+  EXPECT_NEAR(fourth.age, 0.01, 1e-9);
 }
 
 }  // namespace

@@ -215,6 +215,7 @@ void MappingStage::takeTeamEvents(const MappingInputs& in, double now) {
     }
     present = false;
   }
+  std::size_t waited = held_.size();  // held since an earlier frame: they wait no longer
   for (const team::TeamShare& share : in.shares) {
     if (share.robot == id_.robot && share.team == id_.team) {
       continue;  // the own share, seen because the robot reads its whole team
@@ -222,15 +223,21 @@ void MappingStage::takeTeamEvents(const MappingInputs& in, double now) {
     if (held_.size() >= kMaxHeldShares) {
       fuse(held_.front(), now);  // more than a frame's worth waiting: no reason to wait longer
       held_.erase(held_.begin());
+      waited -= waited > 0 ? 1 : 0;
     }
     held_.push_back(share);
   }
-  // A share stamped at or after this frame (and no later than the skew the fusion accepts) waits
-  // for the next frame; one stamped too far ahead goes to the fusion now, which refuses it.
+  // A share stamped at or after this frame waits for the next frame, once: in one process, where
+  // all clocks agree, a teammate that stepped before this robot in a tick would otherwise be
+  // fused a frame earlier than one that stepped after it. The stamp is the sender's: a teammate
+  // whose clock runs ahead (up to share-max-clock-offset) waits a frame each time, the same
+  // for every share, so its ages in this robot's clock (the fusion's ClockOffsets) stay as they
+  // are. One stamped further ahead than any clock may be goes to the fusion now, which refuses it.
+  const double ahead = params_.team.shareMaxClockOffset + params_.team.shareMaxClockSkew;
   std::size_t kept = 0;
   for (std::size_t i = 0; i < held_.size(); ++i) {
     const double t = held_[i].sourceTime;
-    if (t >= now && t <= now + params_.team.shareMaxClockSkew) {
+    if (i >= waited && t >= now && t <= now + ahead) {
       if (kept != i) {
         held_[kept] = std::move(held_[i]);
       }
@@ -258,7 +265,8 @@ void MappingStage::fuse(const team::TeamShare& share, double now) {
   }
   // The share passed the decoder's checks (its ball among them) and the fusion's: its ball is
   // the teammate's newest.
-  teamBall_->receive(share.robot, share.ball, share.sourceTime, share.localizationReliability);
+  // In this robot's clock: the ball's age is judged as the share's is.
+  teamBall_->receive(share.robot, share.ball, result.time, share.localizationReliability);
 }
 
 // The own ObstacleGridMap (never the OccupancyGridMap, which holds the teammates' shares and

@@ -98,8 +98,10 @@ enum class RejectReason : std::uint8_t {
   InvalidHeader,        // robot 0, non-finite time, pose or origin, reliability off [0, 1],
                         // sender pose off the receiver's carpet (kSenderOffCarpetMargin)
   InvalidBall,          // the sender's ball is malformed (ballFault) or off the carpet
-  FromFuture,           // stamped later than now + share-max-clock-skew
-  TooOld,               // older than max-teammodel-age
+  FromFuture,           // in the receiver's clock, stamped later than now + share-max-clock-skew
+  TooOld,               // in the receiver's clock, older than max-teammodel-age
+  ClockOffset,          // the sender's clock is off the receiver's by more than
+                        // share-max-clock-offset (ClockOffsets)
   UnsupportedEncoding,  // an encoding this build does not know
   BadDimensions,        // zero or too many cells, or not the receiver's carpet
   OversizedFrame,       // payload larger than zstd makes for the declared grid
@@ -167,7 +169,10 @@ inline constexpr double kSenderOffCarpetMargin = 1.0;
 struct DecodeContext {
   std::uint16_t team = 0;   // own team: other teams' shares are refused
   std::uint16_t robot = 0;  // own robot id: own shares are refused
-  double now = 0.0;         // s, receiver's clock (the team's common time base)
+  double now = 0.0;         // s, receiver's clock
+  // s: the share's time in the receiver's clock is source_time + clockOffset (the sender's
+  // offset as ClockOffsets estimates it; 0: one clock). Age = now − (source_time + clockOffset).
+  double clockOffset = 0.0;
   double maxAge = grid::MappingParameters{}.maxTeammodelAge;  // max-teammodel-age (s)
   double maxClockSkew = TeamParameters{}.shareMaxClockSkew;   // share-max-clock-skew (s)
   // The receiver's map: a share must cover the same carpet (same origin and heading, extent

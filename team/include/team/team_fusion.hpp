@@ -15,6 +15,7 @@
 
 #include "grid/map_object.hpp"
 #include "grid/mapping_parameters.hpp"
+#include "team/clock_offset.hpp"
 #include "team/share_codec.hpp"
 #include "team/team_parameters.hpp"
 
@@ -90,6 +91,9 @@ struct FusionSettings {
   double maxTeammodelAge = grid::MappingParameters{}.maxTeammodelAge;    // s
   double teammateDiameter = grid::MappingParameters{}.teammateDiameter;  // m
   double maxClockSkew = TeamParameters{}.shareMaxClockSkew;              // s
+  double maxClockOffset = TeamParameters{}.shareMaxClockOffset;          // s
+  double clockWindow = TeamParameters{}.shareClockWindow;                // s
+  int clockConfirmShares = TeamParameters{}.shareClockConfirmShares;
   double minReliability = TeamParameters{}.shareMinReliability;
   double evidenceFraction = TeamParameters{}.shareEvidenceFraction;
   double cellMaxProbability = TeamParameters{}.shareCellMaxProbability;
@@ -98,6 +102,7 @@ struct FusionSettings {
 
   static FusionSettings from(const TeamParameters& team, const grid::MappingParameters& mapping,
                              std::uint16_t teamId, std::uint16_t robotId);
+  ClockOffsetSettings clock() const;
   bool operator==(const FusionSettings&) const = default;
 };
 
@@ -106,6 +111,9 @@ struct FusionSettings {
 struct FusionResult {
   RejectReason reason = RejectReason::None;
   std::string detail;
+  // Of a share whose pose was fused: its time and age in the receiver's clock (ClockOffsets).
+  double time = 0.0;  // s
+  double age = 0.0;   // s
   bool ok() const { return reason == RejectReason::None; }
 };
 
@@ -130,11 +138,15 @@ struct FusionResult {
 // linearly with the share's age (6.2's aging). The sum is over teammates before anything is
 // clamped, so the cells do not depend on the order shares arrived or are visited in, and no
 // value is absorbing: every l_t,i and L_i is bounded away from ±∞.
-// Replays: each sender's highest fused sequence number and source time are kept, also across
-// forget(); a share with neither above them is refused (OutOfOrder). A share already fused has
-// both at or below them, so it is never fused again; a sender that rebuilt its encoder (which
-// counts from 0 again) is still heard with its newer shares. A sender whose liveliness was lost
-// (a new writer, perhaps on a new clock) starts afresh.
+// Clocks: every share's age is judged in the receiver's clock (ClockOffsets, clock_offset.hpp:
+// the sender's offset estimated from its shares' arrival); the teammate's pose and grid times
+// are kept in the receiver's clock, and age, weights, refresh and the decoder's staleness follow.
+// Replays: each sender's highest fused sequence number and source time (its own clock) are kept,
+// also across forget(); a share with neither above them is refused (OutOfOrder). A share already
+// fused has both at or below them, so it is never fused again; a sender that rebuilt its encoder
+// (which counts from 0 again) is still heard with its newer shares. A sender whose liveliness was
+// lost (a new writer, perhaps on a new clock), or whose shares confirmed a new clock base, starts
+// afresh.
 class TeamFusion {
  public:
   TeamFusion(const FusionSettings& settings, const grid::GridMapBase& map);
@@ -170,8 +182,9 @@ class TeamFusion {
     bool alive = true;
     bool hasPose = false;
     bool hasGrid = false;
-    double poseTime = 0.0;
-    double gridTime = 0.0;
+    double poseTime = 0.0;        // s, receiver's clock
+    double gridTime = 0.0;        // s, receiver's clock
+    double poseSourceTime = 0.0;  // s, the sender's clock: what the order is judged on
     grid::Pose2 pose;
     double reliability = 0.0;      // of the newest share
     double gridReliability = 0.0;  // of the share the grid came from
@@ -189,6 +202,9 @@ class TeamFusion {
   static grid::Guid teamEvidenceGuid();
   static grid::Guid teammateGuid(std::uint16_t robot);
 
+  // The teammates' clock offsets as estimated (receiver minus sender).
+  const ClockOffsets& clocks() const { return clocks_; }
+
   // Final outcome of every share passed to receive/fuse, once each, by reason.
   const RejectCounters& counters() const { return counters_; }
   const FusionSettings& settings() const { return settings_; }
@@ -200,12 +216,15 @@ class TeamFusion {
     std::shared_ptr<const MapObjectDrawingGrid> grid;
   };
   FusionResult done(RejectReason reason, std::string detail);
+  FusionResult fuseJudged(const DecodedShare& share, double now, grid::DynamicMapObjectList& list,
+                          const ClockOffsets::Judgement& clock);
   void write(const Teammate& mate, double now, grid::DynamicMapObjectList& list) const;
   void writeEvidence(double now, grid::DynamicMapObjectList& list);
 
   FusionSettings settings_;
   grid::GridMapBase map_;
   ShareDecoder decoder_;
+  ClockOffsets clocks_;
   std::map<std::uint16_t, Teammate> mates_;
   // Per sender, the highest sequence number and source time fused; survives forget().
   struct Fused {

@@ -32,9 +32,25 @@ struct TeamParameters {
   // bandwidth-budget: bytes per second a robot may spend on shares (whole DDS samples, header
   // included). 1250 B/s = 10 kbit/s = 1 % of the Humanoid League's 1 Mbit/s per robot.
   double bandwidthBudget = 1250.0;  // B/s
-  // share-max-clock-skew: a share stamped this far in the receiver's future is still accepted
-  // (robots' clocks are synchronised to a few ms; 100 ms leaves room for a bad NTP step).
+  // share-max-clock-offset: the largest offset between a teammate's clock and the receiver's
+  // that ClockOffsets (clock_offset.hpp) estimates and corrects; a teammate further off is not
+  // heard (clock_offset). Synchronised Humanoid League robots are tens to a couple of hundred
+  // ms apart (the multi-host test runs them ±0.3 s apart); 0.5 s covers that with room and is
+  // still a sixth of max-teammodel-age, so that a share no clock can explain is refused.
+  double shareMaxClockOffset = 0.5;  // s
+  // share-max-clock-skew: how far a share may be stamped ahead of its sender's clock as
+  // estimated (the offset estimate is the window's fastest shares, so a faster one is jitter)
+  // before it is refused as from_future; also the spread of a candidate clock base's shares.
+  // 100 ms: well above LAN/WiFi jitter of a few ms, three frames at 30 Hz.
   double shareMaxClockSkew = 0.1;  // s
+  // share-clock-window: the offset estimate is taken over the shares of this much of the
+  // receiver's clock. 10 s: 20 shares at 2 Hz, enough for the fastest to be nearly
+  // delay-free, while two quartz clocks drift apart by at most 0.5 ms in it (50 ppm).
+  double shareClockWindow = 10.0;  // s
+  // share-clock-confirm-shares: consecutive shares that must agree on a teammate's new clock
+  // base (it restarted, its time service stepped) before it replaces the old one. 3: 1.5 s at
+  // 2 Hz, while one hostile or glitched share, or two, never move the estimate.
+  int shareClockConfirmShares = 3;
 
   // --- Fusion ---------------------------------------------------------------------------------
   // share-min-reliability: a share whose sender's localization reliability is below this is not
