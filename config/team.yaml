@@ -14,6 +14,7 @@ share-max-clock-offset: 500        # ms, largest teammate clock offset corrected
 share-max-clock-skew: 100          # ms a share may be stamped ahead of its sender's est. clock
 share-clock-window: 10000          # ms of receiver time the offset is estimated over (20 shares)
 share-clock-confirm-shares: 3      # consecutive shares that confirm a teammate's new clock base
+share-min-delay: 33.3333333333333  # ms, one frame at 30 Hz: the fastest share's assumed delay
 
 # --- Fusion --------------------------------------------------------------------------------
 share-min-reliability: 0.3         # [0;1], senders below this: pose shown, grid not fused

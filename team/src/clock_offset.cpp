@@ -21,6 +21,7 @@ ClockOffsetSettings ClockOffsetSettings::from(const TeamParameters& team,
   s.maxSkew = team.shareMaxClockSkew;
   s.window = team.shareClockWindow;
   s.confirmShares = team.shareClockConfirmShares;
+  s.minDelay = team.shareMinDelay;
   s.maxAge = mapping.maxTeammodelAge;
   return s;
 }
@@ -94,8 +95,8 @@ ClockOffsets::Judgement ClockOffsets::judge(std::uint16_t robot, double sourceTi
   };
   if (!base) {
     j.verdict = Verdict::NewBase;
-    j.offset = d;
-    j.age = 0.0;
+    j.offset = d - settings_.minDelay;
+    j.age = settings_.minDelay;
     bounded(d);
     return j;
   }
@@ -117,8 +118,8 @@ ClockOffsets::Judgement ClockOffsets::judge(std::uint16_t robot, double sourceTi
   if (d >= *base - settings_.maxSkew && d <= *base + settings_.maxAge && !wentBack) {
     const double o = *estimate(found->second.window, now, d);
     j.verdict = Verdict::Believe;
-    j.offset = o;
-    j.age = std::max(0.0, d - o);
+    j.offset = o - settings_.minDelay;
+    j.age = std::max(0.0, d - o) + settings_.minDelay;
     bounded(o);
     return j;
   }
@@ -126,8 +127,8 @@ ClockOffsets::Judgement ClockOffsets::judge(std::uint16_t robot, double sourceTi
   if (continues && static_cast<int>(held) + 1 >= settings_.confirmShares) {
     const double o = *estimate(run, now, d);
     j.verdict = Verdict::NewBase;
-    j.offset = o;
-    j.age = std::max(0.0, d - o);
+    j.offset = o - settings_.minDelay;
+    j.age = std::max(0.0, d - o) + settings_.minDelay;
     bounded(o);
     return j;
   }

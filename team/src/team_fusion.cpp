@@ -148,6 +148,7 @@ FusionSettings FusionSettings::from(const TeamParameters& team,
   s.maxClockOffset = team.shareMaxClockOffset;
   s.clockWindow = team.shareClockWindow;
   s.clockConfirmShares = team.shareClockConfirmShares;
+  s.clockMinDelay = team.shareMinDelay;
   s.minReliability = team.shareMinReliability;
   s.evidenceFraction = team.shareEvidenceFraction;
   s.cellMaxProbability = team.shareCellMaxProbability;
@@ -161,6 +162,7 @@ ClockOffsetSettings FusionSettings::clock() const {
   c.maxSkew = maxClockSkew;
   c.window = clockWindow;
   c.confirmShares = clockConfirmShares;
+  c.minDelay = clockMinDelay;
   c.maxAge = maxTeammodelAge;
   return c;
 }

@@ -27,6 +27,8 @@ grid::ParameterTable teamParameterTable(TeamParameters& p) {
               "receiver time over which a teammate's clock offset is estimated");
   t.addInteger("share-clock-confirm-shares", &p.shareClockConfirmShares, 2, 64,
                "consecutive shares that confirm a teammate's new clock base");
+  t.addNumber("share-min-delay", &p.shareMinDelay, "ms", kMs, 0.0, 1000.0,
+              "delay a teammate's fastest shares are taken to have had");
   // Fusion.
   t.addNumber("share-min-reliability", &p.shareMinReliability, "[0;1]", 1.0, 0.0, 1.0,
               "localization reliability a sender needs for its grid to be fused");

@@ -26,14 +26,20 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const TeamShare share = fuzz::shareFromFuzzInput(data, size);
   const grid::GridMapBase& map = fuzz::receiverMap();
 
-  // The decoder on its own.
+  // The decoder on its own, judging the age by the clock offset a fresh fusion would take.
+  FusionSettings settings;
+  settings.team = 1;
+  settings.robot = 1;
+  const ClockOffsets::Judgement clock =
+      ClockOffsets(settings.clock()).judge(share.robot, share.sourceTime, fuzz::kNow);
   static ShareDecoder decoder;
   DecodeContext context;
   context.team = 1;
   context.robot = 1;
   context.now = fuzz::kNow;
-  context.maxAge = 3.0;
-  context.maxClockSkew = 0.1;
+  context.clockOffset = clock.offset;
+  context.maxAge = settings.maxTeammodelAge;
+  context.maxClockSkew = settings.maxClockSkew;
   context.receiver = &map;
   const DecodeResult decoded = decoder.decode(share, context);
   check(decoded.ok() == decoded.share.has_value());
@@ -49,14 +55,15 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
 
   // Through the fusion into a map, as a mapper would.
-  FusionSettings settings;
-  settings.team = 1;
-  settings.robot = 1;
   TeamFusion fusion(settings, map);
   grid::DynamicMapObjectList list;
   const FusionResult fused = fusion.receive(share, fuzz::kNow, list);
-  check(fused.reason == decoded.reason || fused.reason == RejectReason::UnreliableSender);
-  if (!decoded.ok()) {
+  // A well-formed share from a clock beyond share-max-clock-offset: the fusion's to refuse.
+  const bool clockRefused = decoded.ok() && clock.reason == RejectReason::ClockOffset;
+  check(clockRefused
+            ? fused.reason == RejectReason::ClockOffset
+            : fused.reason == decoded.reason || fused.reason == RejectReason::UnreliableSender);
+  if (!decoded.ok() || clockRefused) {
     check(list.empty());
     check(fusion.teammates().empty());
     return 0;

@@ -17,6 +17,7 @@ ClockOffsetSettings settings() {
   s.window = 10.0;
   s.confirmShares = 3;
   s.maxAge = 3.0;
+  s.minDelay = 0.0;  // ages here are max(0, d − o); share-min-delay on its own below
   return s;
 }
 
@@ -202,6 +203,27 @@ TEST(ClockOffsets, TheWindowForgetsOldShares) {
   }
   // At 71.05 the last share at 0.01 (60.01) is 11.04 s old.
   EXPECT_NEAR(*clocks.offset(2, 71.05), 0.05, 1e-9);
+}
+
+// share-min-delay m = 1/30 s: every age grows by m and the share's time in the receiver's clock
+// is t + o − m. In one process a share is fused one frame after its stamp (d = 1/30 s): its age
+// is then 1/30 s, as on one clock. Across hosts, a teammate 0.3 s ahead whose shares arrive 5 and
+// 2 ms late: o = second-lowest of {−0.295, −0.298} = −0.295, the second share's age
+// max(0, −0.298 + 0.295) + 1/30 = 1/30 s, its offset for the decoder −0.295 − 1/30.
+TEST(ClockOffsets, TheMinDelayIsAddedToEveryAge) {
+  ClockOffsetSettings s = settings();
+  s.minDelay = 1.0 / 30.0;
+  ClockOffsets clocks(s);
+  for (int k = 0; k < 5; ++k) {
+    const double stamp = 1.0 + k / 2.0;
+    EXPECT_NEAR(hand(clocks, 2, stamp, stamp + 1.0 / 30.0).age, 1.0 / 30.0, 1e-12);
+  }
+  EXPECT_NEAR(hand(clocks, 3, 10.3, 10.005).age, 1.0 / 30.0, 1e-12);
+  const ClockOffsets::Judgement j = hand(clocks, 3, 10.8, 10.502);
+  EXPECT_NEAR(j.age, 1.0 / 30.0, 1e-12);
+  EXPECT_NEAR(j.offset, -0.295 - 1.0 / 30.0, 1e-12);
+  // A later share, 20 ms late (d = −0.28, 15 ms above o): 0.015 + 1/30 old.
+  EXPECT_NEAR(hand(clocks, 3, 11.3, 11.02).age, 0.015 + 1.0 / 30.0, 1e-12);
 }
 
 }  // namespace

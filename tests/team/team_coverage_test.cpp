@@ -42,6 +42,7 @@ FusionSettings fusionSettings() {
   settings.maxTeammodelAge = 3.0;
   settings.evidenceFraction = 0.5;
   settings.cellMaxProbability = 0.95;
+  settings.clockMinDelay = 0.0;  // a share received at its stamp is of age 0 (clock_offset.hpp)
   return settings;
 }
 

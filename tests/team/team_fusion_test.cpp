@@ -29,6 +29,7 @@ FusionSettings settings() {
   s.evidenceFraction = 0.5;
   s.cellMaxProbability = 0.95;
   s.teamMaxProbability = 0.99;
+  s.clockMinDelay = 0.0;  // ages are max(0, d − o): a teammate's first share is of age 0
   return s;
 }
 

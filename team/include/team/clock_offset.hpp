@@ -27,6 +27,7 @@ struct ClockOffsetSettings {
   double maxSkew = TeamParameters{}.shareMaxClockSkew;           // s
   double window = TeamParameters{}.shareClockWindow;             // s of the receiver's clock
   int confirmShares = TeamParameters{}.shareClockConfirmShares;  // shares
+  double minDelay = TeamParameters{}.shareMinDelay;              // s
   double maxAge = grid::MappingParameters{}.maxTeammodelAge;     // s
 
   static ClockOffsetSettings from(const TeamParameters& team,
@@ -40,9 +41,11 @@ struct ClockOffsetSettings {
 // - the offset estimate o is the second-lowest d of the shares believed over the last
 //   share-clock-window of the receiver's clock (the lowest while it holds one), so the fastest
 //   shares set it and no single share moves it by itself; the share's time in the receiver's
-//   clock is t + o and its age max(0, d − o). Ages are thus lower bounds, short by the least
-//   delay of the window (a millisecond on a LAN, plus what the share waited for a frame); when
-//   all clocks agree, o is that least delay.
+//   clock is t + o − m and its age max(0, d − o) + m, m = share-min-delay: the delay the
+//   window's fastest shares are taken to have had (o holds the offset plus that least delay,
+//   which no receiver can tell apart). In one process every share is fused one frame after its
+//   stamp, and m = one frame leaves every age as it was on one clock; across hosts the least
+//   delay is the link's millisecond plus 0 to 1 frame of waiting.
 // - with o the estimate of the window before the share: o − share-max-clock-skew ≤ d ≤
 //   o + max-teammodel-age is the same clock base (believed, it joins the window, a pending
 //   candidate is dropped), unless d > o + share-max-clock-skew and t is not after the newest
@@ -74,7 +77,7 @@ class ClockOffsets {
     RejectReason reason = RejectReason::None;  // of a refusal: FromFuture, TooOld, ClockOffset
     std::string detail;
     double offset = 0.0;     // s: the share's time in the receiver's clock is t + offset
-    double age = 0.0;        // s, in the receiver's clock, ≥ 0 (of a believed share)
+    double age = 0.0;        // s, in the receiver's clock, ≥ m (of a believed share)
     bool candidate = false;  // a refusal that begins or continues a candidate base
   };
 

@@ -94,6 +94,7 @@ struct FusionSettings {
   double maxClockOffset = TeamParameters{}.shareMaxClockOffset;          // s
   double clockWindow = TeamParameters{}.shareClockWindow;                // s
   int clockConfirmShares = TeamParameters{}.shareClockConfirmShares;
+  double clockMinDelay = TeamParameters{}.shareMinDelay;  // s
   double minReliability = TeamParameters{}.shareMinReliability;
   double evidenceFraction = TeamParameters{}.shareEvidenceFraction;
   double cellMaxProbability = TeamParameters{}.shareCellMaxProbability;

@@ -51,6 +51,12 @@ struct TeamParameters {
   // base (it restarted, its time service stepped) before it replaces the old one. 3: 1.5 s at
   // 2 Hz, while one hostile or glitched share, or two, never move the estimate.
   int shareClockConfirmShares = 3;
+  // share-min-delay m: the delay a teammate's fastest shares are taken to have had, added to the
+  // age d − o (clock_offset.hpp), since the offset estimate o cannot tell the clock offset from
+  // the least delay. One frame at 30 Hz: a mapper fuses a share no earlier than its first frame
+  // after the share's stamp, in one process exactly one frame later, so the ages there are the
+  // same as on one clock; across hosts the least delay is 0 to 1 frame plus the link's ms.
+  double shareMinDelay = 1.0 / 30.0;  // s
 
   // --- Fusion ---------------------------------------------------------------------------------
   // share-min-reliability: a share whose sender's localization reliability is below this is not
