@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <memory>
 #include <vector>
 
 #include "grid/field_geometry.hpp"
@@ -146,6 +147,37 @@ TEST(MappingStage, AShareTooFarInTheFutureIsRefusedAtOnceNotHeld) {
   const MappingOutputs out = stepWith(stage, 1.0, share);
   ASSERT_EQ(out.rejections.size(), 1U);
   EXPECT_EQ(out.rejections[0].reason, "team_share_from_future");
+}
+
+// Robot 2's clock 0.3 s ahead of or behind robot 1's (issue 17): its share is fused and aged in
+// robot 1's clock (team::ClockOffsets) as on one clock. On one clock the share stamped 1.0
+// arrives at frame 1.0, waits a frame and is fused at 1.0 + 1/30 with d = 1/30 = o: age
+// share-min-delay = 1/30, grid time 1.0. Ahead, stamped 1.3, it waits the same frame (d =
+// 1/30 − 0.3 = o); behind, stamped 0.7, it arrives a frame later (d = 0.3 + 1/30 = o). Same age,
+// same grid time, the same map cell for cell.
+TEST(MappingStage, ATeammatesClockOffsetChangesNothing) {
+  std::vector<const grid::OccupancyGridMap*> maps;
+  std::vector<std::unique_ptr<MappingStage>> stages;
+  for (const double offset : {0.0, 0.3, -0.3}) {
+    team::ShareEncoder encoder;
+    const std::vector<team::TeamShare> share{shareOfRobot2(1.0 + offset, encoder)};
+    auto& stage = *stages.emplace_back(
+        std::make_unique<MappingStage>(MappingStageParameters{}, RobotIdentity{1, 1}));
+    stepWith(stage, 1.0, offset < 0.0 ? std::vector<team::TeamShare>{} : share);
+    EXPECT_EQ(stage.sharesFused(), 0U) << offset;
+    stepWith(stage, 1.0 + kFrame, offset < 0.0 ? share : std::vector<team::TeamShare>{});
+    ASSERT_EQ(stage.sharesFused(), 1U) << offset;
+    ASSERT_EQ(stage.fusion()->teammates().size(), 1U);
+    EXPECT_NEAR(stage.fusion()->teammates()[0].gridTime, 1.0, 1e-9) << offset;
+    EXPECT_NEAR(*stage.fusion()->clocks().offset(2, 1.0 + kFrame), kFrame - offset, 1e-9);
+    maps.push_back(&stage.composeOccupancyMap());
+  }
+  EXPECT_GT(cellAt(*maps[0], kObstacle), 0.6F);
+  for (std::size_t k = 1; k < maps.size(); ++k) {
+    for (std::size_t i = 0; i < maps[0]->cellCount(); ++i) {
+      ASSERT_EQ(maps[k]->cells()[i].getValue(), maps[0]->cells()[i].getValue()) << k << " " << i;
+    }
+  }
 }
 
 TEST(MappingStage, TheOwnShareAndLostTeammatesAreHandled) {
