@@ -46,9 +46,10 @@ class TeamBall {
  public:
   explicit TeamBall(const TeamBallSettings& settings = {});
 
-  // The ball of a teammate's share that the TeamFusion accepted (the share's robot, source time
-  // and the sender's localization reliability). A share without a ball leaves the teammate's
-  // last ball as it is; an older share than the one held is ignored.
+  // The ball of a teammate's share that the TeamFusion accepted (the share's robot, its time in
+  // the receiver's clock, FusionResult::time, and the sender's localization reliability). A
+  // share without a ball leaves the teammate's last ball as it is; an older share than the one
+  // held is ignored.
   void receive(std::uint16_t robot, const ShareBall& ball, double shareTime, double reliability);
   // The teammate left (liveliness lost, forgotten): its ball no longer counts.
   void forget(std::uint16_t robot);
