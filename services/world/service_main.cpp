@@ -9,7 +9,13 @@
 // Flags: --scenario FILE (default config/scenarios/team.yaml), --seed N, --seconds S (stop
 // after S simulated seconds; default: until SIGINT/SIGTERM), --speed F (simulated seconds per
 // wall second, default 1), --lockstep (each frame waits for the gaze commands on the last, up to
-// --lockstep-timeout S).
+// --lockstep-timeout S). For a team across hosts (issue 17 item 6), each robot runs a world of
+// its own, all simulating the same scene from the same seed: --only-robot R publishes only robot
+// R's percepts (its status then goes to robot R's partition), --clock-offset S adds S seconds to
+// every source time it publishes and expects them back on the gaze commands, so that robot's
+// whole pipeline runs on a clock of its own (default 0). --start-at T (UNIX time, s, at most 60 s
+// ahead) holds the first frame until then, so that worlds started one after another begin their
+// clocks together and differ only by their offsets (default: start at once).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -18,6 +24,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <thread>
 #include <vector>
 
 #include "dds/convert.hpp"
@@ -138,15 +145,22 @@ class Lockstep {
 
 // The frame's samples, in the order a robot's perception sends them: percepts, ball, then the
 // pose estimate that starts the frame at the mapper.
-void publishFrame(const world::World& simulation, RobotLink& robot, LatencyProbe& latency) {
+// `clockOffset` (s) is added to every source time: the robot's clock, not the simulation's.
+void publishFrame(const world::World& simulation, RobotLink& robot, LatencyProbe& latency,
+                  double clockOffset) {
   const world::RobotFrame& frame = simulation.frame(robot.index);
   if (frame.perceived) {
-    robot.percepts.write(
-        *gdds::toDds(frame.camera, robot.id, static_cast<std::uint32_t>(frame.frame)));
-    latency.sent(frame.camera.time, Clock::now());
+    auto percepts = gdds::toDds(frame.camera, robot.id, static_cast<std::uint32_t>(frame.frame));
+    percepts->source_time += clockOffset;
+    robot.percepts.write(*percepts);
+    latency.sent(percepts->source_time, Clock::now());
   }
-  robot.ball.write(gdds::toDds(frame.ballModel, robot.id));
-  robot.state.write(gdds::toDds(frame.state, robot.id));
+  gridgaze_BallModel ball = gdds::toDds(frame.ballModel, robot.id);
+  ball.source_time += clockOffset;
+  robot.ball.write(ball);
+  gridgaze_RobotState state = gdds::toDds(frame.state, robot.id);
+  state.source_time += clockOffset;
+  robot.state.write(state);
 }
 
 // Liveliness of a robot's command writer: whether its gaze service runs.
@@ -170,7 +184,10 @@ int run(int argc, char** argv) {
        {"seconds", true, "stop after this many simulated seconds"},
        {"speed", true, "simulated seconds per wall-clock second (default 1)"},
        {"lockstep", false, "each frame waits for every live gaze service's command on the last"},
-       {"lockstep-timeout", true, "seconds a lockstep frame waits at most (default 2)"}});
+       {"lockstep-timeout", true, "seconds a lockstep frame waits at most (default 2)"},
+       {"only-robot", true, "publish only this robot's percepts (one world per host)"},
+       {"clock-offset", true, "seconds added to every published source time (default 0)"},
+       {"start-at", true, "UNIX time (s) of the first frame, at most 60 s ahead (default now)"}});
   const std::string scenarioPath =
       service::configPath(options.value("scenario").value_or("scenarios/team.yaml"));
   const world::Scenario scenario = world::loadScenario(scenarioPath);
@@ -188,11 +205,35 @@ int run(int argc, char** argv) {
     throw service::UsageError("--lockstep-timeout must be positive");
   }
 
-  service::ServiceHost host(options, "world", {.team = options.team, .robot = 0});
+  const double clockOffset = options.number("clock-offset", 0.0);
+  if (!std::isfinite(clockOffset)) {
+    throw service::UsageError("--clock-offset must be a finite number of seconds");
+  }
+  const double onlyRobot = options.number("only-robot", 0.0);
+  if (options.value("only-robot") &&
+      !(onlyRobot >= 1.0 && onlyRobot <= 65535.0 && onlyRobot == std::floor(onlyRobot))) {
+    throw service::UsageError("--only-robot must be a robot id (1 to 65535)");
+  }
+  std::optional<std::chrono::system_clock::time_point> startAt;
+  if (options.value("start-at")) {
+    const double at = options.number("start-at", 0.0);
+    const double ahead =
+        at -
+        std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+    if (!std::isfinite(at) || ahead > 60.0) {
+      throw service::UsageError("--start-at must be a UNIX time at most 60 s ahead");
+    }
+    startAt = std::chrono::system_clock::time_point(
+        std::chrono::duration_cast<std::chrono::system_clock::duration>(
+            std::chrono::duration<double>(at)));
+  }
+  service::ServiceHost host(options, "world",
+                            {.team = options.team, .robot = static_cast<std::uint16_t>(onlyRobot)});
   std::vector<std::unique_ptr<RobotLink>> robots;
   for (std::size_t i = 0; i < simulation.robotCount(); ++i) {
     const world::RobotInfo& info = simulation.robot(i);
-    if (info.team != options.team || !info.perceive) {
+    if (info.team != options.team || !info.perceive ||
+        (onlyRobot > 0.0 && info.id != static_cast<int>(onlyRobot))) {
       continue;
     }
     const gdds::RobotId id{options.team, static_cast<std::uint16_t>(info.id)};
@@ -206,7 +247,9 @@ int run(int argc, char** argv) {
   }
   if (robots.empty()) {
     std::cerr << "gridgaze-world: scenario " << scenarioPath << " has no perceiving robot of team "
-              << options.team << "\n";
+              << options.team
+              << (onlyRobot > 0.0 ? " with id " + std::to_string(static_cast<int>(onlyRobot)) : "")
+              << "\n";
     return 2;
   }
   std::cerr << "gridgaze-world: " << scenarioPath << ", " << robots.size() << " robots of team "
@@ -249,13 +292,17 @@ int run(int argc, char** argv) {
     // One robot's failed write (counted by the host) does not keep the others' frames back; a
     // frame's sensor data are not written again, the next frame replaces them.
     for (const auto& robot : robots) {
-      host.guarded([&] { publishFrame(simulation, *robot, latency); });
+      host.guarded([&] { publishFrame(simulation, *robot, latency, clockOffset); });
     }
-    lockstep.sent(simulation.time(), robots.size());
-    host.setSourceTime(simulation.time());
+    lockstep.sent(simulation.time() + clockOffset, robots.size());
+    host.setSourceTime(simulation.time() + clockOffset);
     host.status().cycle(std::chrono::duration<double>(Clock::now() - started).count());
     return service::ServiceHost::Tick::Ran;
   };
+  if (startAt) {
+    // Discovery goes on in Cyclone's threads meanwhile; a stop signal is seen once the loop runs.
+    std::this_thread::sleep_until(*startAt);
+  }
   host.every(std::chrono::duration_cast<std::chrono::nanoseconds>(
                  std::chrono::duration<double>(simulation.stepDuration() / speed)),
              frameTick);

@@ -42,3 +42,13 @@ gridgaze_test(service_host_tests service_host_test.cpp)
 target_link_libraries(service_host_tests PRIVATE gridgaze::service)
 target_compile_definitions(service_host_tests PRIVATE
   GRIDGAZE_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
+
+# The team across hosts (issue 17 item 6): a network namespace per robot on a bridge, 1 Mbit/s
+# links, separate clocks, a link outage. Needs root and iproute2 (skipped otherwise, and in
+# sanitizer builds: see the test).
+gridgaze_services_test(services_multihost services_multihost_tests multihost_test.cpp)
+target_sources(services_multihost_tests PRIVATE netns.cpp)
+set_tests_properties(services_multihost PROPERTIES TIMEOUT 240 LABELS "multiprocess;multihost")
+if(GRIDGAZE_SANITIZE OR GRIDGAZE_TSAN)
+  target_compile_definitions(services_multihost_tests PRIVATE GRIDGAZE_SANITIZER_BUILD=1)
+endif()
