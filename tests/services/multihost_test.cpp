@@ -141,6 +141,8 @@ class HostTeam {
   // Robot 1's clock minus the worlds' time since their first frame was due, s: the largest over
   // the mapper statuses taken (the least stale; a status is up to a second old when it arrives).
   double clock1() const { return clock_; }
+  // Frames robot 1's world could not keep up with (a loaded machine): its clock then lags.
+  std::uint64_t worldLate() const { return worldLate_; }
   static double wallNow() {
     return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch())
         .count();
@@ -172,6 +174,9 @@ class HostTeam {
     waitset.attach(status_->dataCondition(), 1);
     while (true) {
       for (auto& r : status_->take(16)) {
+        if (r.valid() && gdds::stringOf(r.sample->service) == "world") {
+          worldLate_ = rejections(*r.sample, "frames_late");
+        }
         if (r.valid() && gdds::stringOf(r.sample->service) == "mapper") {
           const double sinceFirstFrame =
               std::chrono::duration<double>(Clock::now() - firstFrame_).count();
@@ -245,6 +250,7 @@ class HostTeam {
   Clock::time_point started_;
   Clock::time_point firstFrame_;
   double clock_ = -1e9;
+  std::uint64_t worldLate_ = 0;
 };
 
 class MultiHost : public ::testing::Test {
@@ -256,14 +262,14 @@ class MultiHost : public ::testing::Test {
     // sanitized in services_team_on_loopback, services_faults and services_lossy_links. Nine
     // sanitized processes (about 5x slower) would add minutes to CI for no new finding.
     skip_ = "skipped in sanitizer builds: the network it checks is the same as in Release";
-    return;
-#endif
+#else
     if (const auto why = RobotLan::unavailable()) {
       skip_ = "skipped: " + *why;
       return;
     }
     lan_ = std::make_unique<RobotLan>(kRobots, "1mbit");
     lan_->enter(1);
+#endif
   }
   static void TearDownTestSuite() {
     lan_.reset();
@@ -326,7 +332,13 @@ class MultiHost : public ::testing::Test {
     // once a second with the newest frame's time, so the best of them lies just below the offset.
     f.clock1 = team.clock1();
     const double offset1 = offsets.empty() ? 0.0 : offsets[0];
-    EXPECT_GT(f.clock1, offset1 - 0.5) << name << ": robot 1's clock";
+    // A world that fell more than ten frames behind restarts its period and keeps the lag.
+    if (team.worldLate() == 0) {
+      EXPECT_GT(f.clock1, offset1 - 0.5) << name << ": robot 1's clock";
+    } else {
+      std::cout << name << ": robot 1's world fell behind " << team.worldLate()
+                << " times (a loaded machine), its clock's lag is not checked\n";
+    }
     EXPECT_LT(f.clock1, offset1 + 0.1) << name << ": robot 1's clock";
     for (int r = 1; r <= kRobots; ++r) {
       EXPECT_LT(f.bytesPerSecond[r - 1], kMaxBytesPerSecond) << name << ": robot " << r;
