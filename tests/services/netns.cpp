@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <sstream>
 #include <stdexcept>
 
 namespace gridgaze::test {
@@ -88,7 +89,7 @@ std::string tcBinary() {
 }
 
 // Namespaces gg17-<pid>-* whose process is gone: left by a run that was killed (a ctest timeout
-// kills without a chance to clean up).
+// kills without a chance to clean up), with the services it had started in them.
 void removeStaleNamespaces() {
   std::error_code ec;
   for (const auto& entry : fs::directory_iterator("/run/netns", ec)) {
@@ -102,6 +103,14 @@ void removeStaleNamespaces() {
       continue;
     }
     if (kill(std::stoi(pid), 0) != 0 && errno == ESRCH) {
+      // The services that run killed left inside (their parent died with it) go first: a
+      // deleted namespace lives on while processes are in it.
+      std::string pids;
+      run({ipBinary(), "netns", "pids", name}, &pids);
+      std::istringstream list(pids);
+      for (pid_t orphan = 0; list >> orphan;) {
+        kill(orphan, SIGKILL);
+      }
       run({ipBinary(), "netns", "del", name});
     }
   }
