@@ -10,10 +10,11 @@
     (Internal/Test/XmitLossiness, Cyclone's fault injection; netem is not available here);
     default 0.
   AllowMulticast spdp: participants find each other by multicast on the LAN (no peer list to
-  keep), but data goes unicast to the readers that asked for it. With multicast data, a sample
-  read by two processes on the same robot (robot_state: mapper and gaze) would go out to the
-  multicast group and so onto every robot's link; with unicast it stays inside the host. Only
-  the team shares (the one team-wide topic) and discovery cross hosts.
+  keep), data goes unicast to the readers that asked for it. It is what Cyclone chooses itself on
+  WiFi: there multicast frames go at the lowest rate and without link-layer retries, and a
+  sample sent to the group reaches every robot, whoever reads it. Measured on the test's bridge
+  (3 robots): 11 kB/s per robot after discovery; with AllowMulticast true 4.6 kB/s (the
+  liveliness and share traffic once to the group instead of once per teammate).
   MaxMessageSize and FragmentSize stay at Cyclone's defaults (14720 B, 1344 B): under a WiFi
   MTU (DDS-NOTES.md).
 -->
