@@ -321,7 +321,7 @@ class MultiHost : public ::testing::Test {
                                   << f.fromFuture << ")\n"
                                   << team.allLogs();
     if (!pole) {
-      figures_.push_back(f);
+      finish(team, f);
       return f;
     }
     f.startupBytesPerSecond =
@@ -363,12 +363,19 @@ class MultiHost : public ::testing::Test {
       EXPECT_TRUE(rejoined.has_value()) << name << ": robot 3 did not rejoin\n" << team.allLogs();
       if (rejoined) {
         // A map made after the rejoin, on robot 1's clock (the status' source time).
-        const std::optional<double> back = team.waitForPole3(20s, (*rejoined)->source_time);
+        // Under 10 % loss this took 0.5-2 s in most runs, 9 and 18 s in two of about eight.
+        const std::optional<double> back = team.waitForPole3(30s, (*rejoined)->source_time);
         f.back = back ? secondsSince(up) : -1.0;
         EXPECT_TRUE(back.has_value()) << name << ": robot 3's pole did not come back";
       }
       EXPECT_TRUE(team.allRunning(&why)) << why;
     }
+    finish(team, f);
+    return f;
+  }
+
+  // Robot 1's mapper's rejections at the end of a run, and the run's figures kept for the table.
+  static void finish(HostTeam& team, Figures& f) {
     if (const auto last = team.waitForMapper(Clock::now() + 3s, [](const auto&) { return true; })) {
       f.fromFuture = rejections(**last, "team_share_from_future");
       for (const auto& r : gdds::elements((*last)->rejections)) {
@@ -378,7 +385,6 @@ class MultiHost : public ::testing::Test {
       }
     }
     figures_.push_back(f);
-    return f;
   }
 
   static inline std::string skip_;
