@@ -363,8 +363,11 @@ class MultiHost : public ::testing::Test {
       EXPECT_TRUE(rejoined.has_value()) << name << ": robot 3 did not rejoin\n" << team.allLogs();
       if (rejoined) {
         // A map made after the rejoin, on robot 1's clock (the status' source time).
-        // Under 10 % loss this took 0.5-2 s in most runs, 9 and 18 s in two of about eight.
-        const std::optional<double> back = team.waitForPole3(30s, (*rejoined)->source_time);
+        // Under 10 % loss this took 0.5-2 s in most runs, 9-22 s in three of about ten: robot 1's
+        // maps kept coming at 2 Hz with pole-3 at p 0.25-0.36, robot 3's own evidence was weak
+        // (the loss is on every send of every process, robot 3's percepts and commands too; its
+        // first arrival was slow in those runs as well).
+        const std::optional<double> back = team.waitForPole3(40s, (*rejoined)->source_time);
         f.back = back ? secondsSince(up) : -1.0;
         EXPECT_TRUE(back.has_value()) << name << ": robot 3's pole did not come back";
       }
