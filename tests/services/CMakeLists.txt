@@ -25,6 +25,19 @@ gridgaze_services_test(services_faults services_faults_tests faults_test.cpp)
 # The team on links that drop 10 % and 30 % of each process's packets.
 gridgaze_services_test(services_lossy_links services_lossy_tests lossy_links_test.cpp)
 
+# Hostile peers against the running team (issue 17): floods, oversize, corrupt, bomb, impostor and
+# replayed shares, bad poses and times; counters, maps, RSS and cycling after each.
+gridgaze_services_test(services_hostile services_hostile_tests hostile_test.cpp)
+idlc_generate(TARGET hostile_idl_generated FILES hostile_percepts.idl)
+get_target_property(hostile_idl_sources hostile_idl_generated INTERFACE_SOURCES)
+add_library(hostile_idl STATIC ${hostile_idl_sources})
+add_dependencies(hostile_idl hostile_idl_generated_generate)
+target_include_directories(hostile_idl SYSTEM PUBLIC ${CMAKE_CURRENT_BINARY_DIR})
+target_link_libraries(hostile_idl PUBLIC CycloneDDS::ddsc)
+target_link_libraries(services_hostile_tests PRIVATE gridgaze::service hostile_idl
+                      zstd::libzstd_shared)
+set_tests_properties(services_hostile PROPERTIES LABELS "multiprocess;hostile")
+
 # One scenario through the stages in one process and through the services in lockstep.
 gridgaze_services_test(services_pipeline_equivalence services_equivalence_tests
                        pipeline_equivalence_test.cpp)

@@ -54,12 +54,16 @@ Eigen::Vector2d objectCentre(const fs::path& scenario, const std::string& name) 
 
 LoopbackTeam::LoopbackTeam(const Options& options)
     : options_(options), scenario_(kConfig / "scenarios" / options.scenario) {
-  // Every process of the team (children inherit the environment) and this one.
-  setenv("CYCLONEDDS_URI", ("file://" + (kConfig / options.xml).string()).c_str(), 1);
+  // Every process of the team (children inherit the environment) and this one. Cyclone reads the
+  // configuration when this process creates its first participant of the domain.
+  const std::string uri = "file://" + (kConfig / options.xml).string();
+  setenv("CYCLONEDDS_URI",
+         (options.testConfig.empty() ? uri : uri + "," + options.testConfig).c_str(), 1);
   logs_ = fs::temp_directory_path() / ("gridgaze-" + options.name + "-" + std::to_string(getpid()));
   fs::create_directories(logs_);
   participant_ = std::make_unique<gdds::Participant>(gdds::ParticipantOptions{
       .domain = options.domain, .id = {options.team, 0}, .service = "test"});
+  setenv("CYCLONEDDS_URI", uri.c_str(), 1);
   statusReader_.emplace(gdds::makeTeamReader<gdds::TopicId::Status>(*participant_));
 }
 

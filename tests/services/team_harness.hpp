@@ -45,6 +45,9 @@ class LoopbackTeam {
     std::string scenario = "services-test.yaml";  // in config/scenarios
     std::string xml = "cyclonedds-loopback.xml";  // in config/, for every process of the team
     std::string name = "team";                    // for the log folder
+    // Cyclone configuration appended to `xml` for the test's own participant only (children get
+    // `xml` alone), e.g. a hostile peer's that lifts the team's Internal/MaxSampleSize.
+    std::string testConfig{};
   };
   explicit LoopbackTeam(const Options& options);
   // Kills whatever is still running (a failed test) and removes the logs.

@@ -92,6 +92,13 @@ void TeamShareReader::take(TeamIntake& intake, StatusReporter& status) {
   // More than this between two frames is no teammate's doing (a few robots at a few Hz): the
   // oldest go, so that a flood cannot grow the intake without bound.
   constexpr std::size_t kMaxIntake = 64;
+  // Shares keyed to another team or to no robot number of a team, dropped by the reader's key
+  // filter before Cyclone stored them (a flood of keys costs no memory), counted here.
+  for (std::uint64_t n = reader_.newForeignSamples(); n > 0; --n) {
+    status.received();
+    status.rejected("team_share_foreign_key", "a share keyed to another team or to robot > " +
+                                                  std::to_string(gdds::kMaxTeamRobots));
+  }
   for (auto& received : reader_.take()) {
     const gridgaze_TeamShare& s = *received.sample;
     const int writer = writerRobot(received.info.publication_handle);

@@ -52,6 +52,10 @@ std::string_view presetName(QosPreset preset) {
   return "unknown";
 }
 
+std::int32_t historyDepth(QosPreset preset) {
+  return preset == QosPreset::Commands ? kCommandDepth : 1;
+}
+
 Qos::Qos() : qos_(dds_create_qos()) {
   if (!qos_) {
     throw std::bad_alloc();
@@ -65,9 +69,14 @@ Qos writerQos(QosPreset preset) {
   return qos;
 }
 
-Qos readerQos(QosPreset preset, std::optional<std::chrono::nanoseconds> lease) {
+Qos readerQos(QosPreset preset, std::optional<std::chrono::nanoseconds> lease,
+              std::optional<ResourceLimits> limits) {
   Qos qos;
   applyPreset(qos.get(), preset);
+  if (limits) {
+    dds_qset_resource_limits(qos.get(), limits->maxSamples, limits->maxInstances,
+                             limits->maxSamplesPerInstance);
+  }
   dds_qset_liveliness(qos.get(), DDS_LIVELINESS_AUTOMATIC,
                       lease ? toDuration(*lease) : DDS_INFINITY);
   return qos;

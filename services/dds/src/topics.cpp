@@ -143,6 +143,14 @@ Endpoint teamWideEndpointFor(TopicId id, std::uint16_t team) {
   return {std::string(info.name), teamRobotsWildcard(team), info.qos};
 }
 
+ResourceLimits readerLimits(TopicId id, bool teamWide) {
+  const TopicInfo& info = topicInfo(id);
+  const std::int32_t keysPerRobot = id == TopicId::Status ? kMaxServicesPerRobot : 1;
+  const std::int32_t robots = teamWide ? std::int32_t{kMaxTeamRobots} + 1 : 1;
+  const std::int32_t depth = historyDepth(info.qos);
+  return {robots * keysPerRobot, depth, robots * keysPerRobot * depth};
+}
+
 std::optional<std::uint16_t> robotOfPartition(std::string_view partition, std::uint16_t team) {
   const std::string prefix = teamPartition(team) + "/";
   if (!partition.starts_with(prefix)) {

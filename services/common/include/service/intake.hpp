@@ -15,6 +15,12 @@ namespace gridgaze::service {
 // move it). Notices of an instance's end are skipped: they carry no data to count.
 template <class Reader, class Use>
 void takeValidated(Reader& reader, StatusReporter& status, Use&& use) {
+  // Samples whose key named another robot or team, dropped by the reader's key filter before
+  // Cyclone stored them (dds::Reader): counted here, so that a flood shows in the status.
+  for (std::uint64_t n = reader.newForeignSamples(); n > 0; --n) {
+    status.received();
+    status.rejected("foreign_key", "a sample keyed to another robot or team");
+  }
   for (auto& received : reader.take()) {
     if (!received.valid()) {
       continue;

@@ -44,6 +44,27 @@ inline constexpr std::chrono::milliseconds kLivelinessLease{1000};
 // (tests/services/lossy_links_test.cpp), with 64 the repairs always finish first.
 inline constexpr std::int32_t kCommandDepth = 64;
 
+// The size of a team, which bounds what a reader may hold (issue 17: a flood of instances must
+// not grow a service). Robot numbers are 1..kMaxTeamRobots (a Humanoid League team fields four
+// players plus substitutes; 16 leaves room), robot 0 is the world and team tools. Each robot runs
+// at most kMaxServicesPerRobot services (mapper, gaze, ...: one status instance each).
+inline constexpr std::uint16_t kMaxTeamRobots = 16;
+inline constexpr std::int32_t kMaxServicesPerRobot = 8;
+
+// RESOURCE_LIMITS of a reader: instances it keeps, samples per instance, samples in all. A
+// reliable reader that hits a limit stalls its writer's delivery in Cyclone 0.10 (the store is
+// retried every millisecond, ddsi_deliver_locally.c), so the key filter (Reader) admits no more
+// keys than maxInstances and the limits are the backstop that bounds memory, never a filter.
+struct ResourceLimits {
+  std::int32_t maxInstances = DDS_LENGTH_UNLIMITED;
+  std::int32_t maxSamplesPerInstance = DDS_LENGTH_UNLIMITED;
+  std::int32_t maxSamples = DDS_LENGTH_UNLIMITED;
+  bool operator==(const ResourceLimits&) const = default;
+};
+
+// History depth of a preset's readers (1, or kCommandDepth for Commands).
+std::int32_t historyDepth(QosPreset preset);
+
 // Owns a dds_qos_t.
 class Qos {
  public:
@@ -62,7 +83,9 @@ Qos writerQos(QosPreset preset);
 // QoS of a reader of the preset. `lease` is the liveliness lease the reader asks for: services
 // ask kLivelinessLease (a writer without a lease does not match, so every matched writer is
 // one whose death is noticed in time); tools ask none (nullopt: infinite) to match any writer.
-Qos readerQos(QosPreset preset, std::optional<std::chrono::nanoseconds> lease = kLivelinessLease);
+// `limits`: the reader's resource limits (topics.hpp: readerLimits); nullopt: unlimited.
+Qos readerQos(QosPreset preset, std::optional<std::chrono::nanoseconds> lease = kLivelinessLease,
+              std::optional<ResourceLimits> limits = std::nullopt);
 // QoS of a publisher or subscriber in `partition` (empty: the default partition).
 Qos partitionQos(std::string_view partition);
 // The partition names in `qos` (a discovered endpoint's); {""} for the default partition.

@@ -57,11 +57,18 @@ std::optional<std::vector<std::string>> matchedWriterPartitions(dds_entity_t rea
 struct ReaderOptions {
   // Liveliness lease the reader asks for (see readerQos); nullopt matches writers without one.
   std::optional<std::chrono::nanoseconds> lease = kLivelinessLease;
-  // When set, samples whose key names another team or robot are dropped at take() and counted
-  // in foreignSamples(): partitions already keep them away, this guards against a writer that
-  // was put into the wrong partition (a misconfigured robot number, a bug in a tool).
+  // When set, samples whose key names another team or robot are dropped and counted in
+  // foreignSamples(): partitions already keep them away, this guards against a writer that was
+  // put into the wrong partition (a misconfigured robot number, a bug in a tool, a hostile
+  // peer). The check is a filter on the reader's own topic entity, which Cyclone runs before it
+  // creates an instance for a new key (dds_rhc_default.c), so a flood of keys costs no memory.
   std::optional<std::uint16_t> onlyTeam;
   std::optional<std::uint16_t> onlyRobot;
+  // With onlyTeam and no onlyRobot (a team-wide reader): the highest robot number admitted.
+  std::uint16_t maxRobot = kMaxTeamRobots;
+  // The reader's resource limits (readerLimits); nullopt: unlimited. makeReader and
+  // makeTeamReader set them from the topic.
+  std::optional<ResourceLimits> limits;
   // Listener for liveliness changes, run on a Cyclone thread; must not block or throw.
   std::function<void(const LivelinessStatus&)> onLivelinessChanged;
 };
@@ -78,11 +85,30 @@ template <IdlType T>
 class Reader {
  public:
   Reader(Participant& participant, const Endpoint& endpoint, ReaderOptions options = {})
-      : endpoint_(endpoint), onlyTeam_(options.onlyTeam), onlyRobot_(options.onlyRobot) {
+      : endpoint_(endpoint) {
     if (options.onLivelinessChanged) {
       callback_ = std::make_unique<Callback>(std::move(options.onLivelinessChanged));
     }
-    const Qos qos = readerQos(endpoint.qos, options.lease);
+    const dds_entity_t shared = participant.topic<T>(endpoint.topic);  // checks the type
+    dds_entity_t topic = shared;
+    if constexpr (RobotKeyed<T>) {
+      if (options.onlyTeam || options.onlyRobot) {
+        filter_ =
+            std::make_unique<KeyFilter>(options.onlyTeam, options.onlyRobot, options.maxRobot);
+        // Cyclone's advice for a filter of one reader: a topic entity of its own.
+        topic_ = Entity(check(dds_create_topic(participant.handle(), &DdsType<T>::descriptor(),
+                                               endpoint.topic.c_str(), nullptr, nullptr),
+                              "dds_create_topic (filtered) " + endpoint.topic));
+        dds_topic_filter filter{};
+        filter.mode = DDS_TOPIC_FILTER_SAMPLE_ARG;
+        filter.f.sample_arg = &Reader::admitsKey;
+        filter.arg = filter_.get();
+        check(dds_set_topic_filter_extended(topic_.get(), &filter),
+              "dds_set_topic_filter_extended");
+        topic = topic_.get();
+      }
+    }
+    const Qos qos = readerQos(endpoint.qos, options.lease, options.limits);
     dds_listener_t* listener = nullptr;
     if (callback_) {
       listener = dds_create_listener(callback_.get());
@@ -92,8 +118,7 @@ class Reader {
       dds_lset_liveliness_changed(listener, &Reader::onLiveliness);
     }
     const dds_entity_t reader =
-        dds_create_reader(participant.subscriber(endpoint.partition),
-                          participant.topic<T>(endpoint.topic), qos.get(), listener);
+        dds_create_reader(participant.subscriber(endpoint.partition), topic, qos.get(), listener);
     if (listener != nullptr) {
       dds_delete_listener(listener);  // the reader keeps its own copy
     }
@@ -113,17 +138,17 @@ class Reader {
       // must live until then.
       condition_ = std::move(other.condition_);
       reader_ = std::move(other.reader_);
+      topic_ = std::move(other.topic_);
+      filter_ = std::move(other.filter_);
       callback_ = std::move(other.callback_);
       endpoint_ = std::move(other.endpoint_);
-      onlyTeam_ = other.onlyTeam_;
-      onlyRobot_ = other.onlyRobot_;
-      foreign_ = other.foreign_;
     }
     return *this;
   }
   ~Reader() {
     condition_.reset();
     reader_.reset();
+    topic_.reset();
   }
 
   // Takes up to `max` samples into memory the caller owns (Sample<T> frees it).
@@ -208,7 +233,13 @@ class Reader {
   }
 
   // Samples dropped because their key named another team or robot (ReaderOptions).
-  std::uint64_t foreignSamples() const { return foreign_; }
+  std::uint64_t foreignSamples() const {
+    return filter_ ? filter_->foreign.load(std::memory_order_relaxed) : 0;
+  }
+  // foreignSamples() that arrived since the last call, for a status report's rejections.
+  std::uint64_t newForeignSamples() {
+    return filter_ ? filter_->unreported.exchange(0, std::memory_order_relaxed) : 0;
+  }
   const Endpoint& endpoint() const { return endpoint_; }
   dds_entity_t handle() const { return reader_.get(); }
 
@@ -222,22 +253,52 @@ class Reader {
     }
   }
 
+  // The key check, run by Cyclone on its receive or delivery thread (hence the atomic count).
+  struct KeyFilter {
+    KeyFilter(std::optional<std::uint16_t> onlyTeam, std::optional<std::uint16_t> onlyRobot,
+              std::uint16_t highestRobot)
+        : team(onlyTeam), robot(onlyRobot), maxRobot(highestRobot) {}
+    std::optional<std::uint16_t> team;
+    std::optional<std::uint16_t> robot;
+    std::uint16_t maxRobot;
+    std::atomic<std::uint64_t> foreign{0};
+    std::atomic<std::uint64_t> unreported{0};
+    void count() {
+      foreign.fetch_add(1, std::memory_order_relaxed);
+      unreported.fetch_add(1, std::memory_order_relaxed);
+    }
+    bool admits(std::uint16_t t, std::uint16_t r) const {
+      return (!team || t == *team) && (robot ? r == *robot : !team || r <= maxRobot);
+    }
+  };
+
+  static bool admitsKey(const void* sample, void* arg) {
+    auto& filter = *static_cast<KeyFilter*>(arg);
+    const T& s = *static_cast<const T*>(sample);
+    if (filter.admits(s.team, s.robot)) {
+      return true;
+    }
+    filter.count();
+    return false;
+  }
+
+  // The filter runs in Cyclone before the sample is stored; this checks again what take()
+  // hands out (e.g. an instance's end, which Cyclone does not filter).
   bool isForeign(const T& sample) {
     if constexpr (RobotKeyed<T>) {
-      if ((onlyTeam_ && sample.team != *onlyTeam_) || (onlyRobot_ && sample.robot != *onlyRobot_)) {
-        ++foreign_;
+      if (filter_ && !filter_->admits(sample.team, sample.robot)) {
+        filter_->count();
         return true;
       }
     }
     return false;
   }
 
-  // Declared first so that it is destroyed last (after the reader that calls it).
+  // Declared first so that they are destroyed last (after the reader that calls them).
   std::unique_ptr<Callback> callback_;
+  std::unique_ptr<KeyFilter> filter_;
   Endpoint endpoint_;
-  std::optional<std::uint16_t> onlyTeam_;
-  std::optional<std::uint16_t> onlyRobot_;
-  std::uint64_t foreign_ = 0;
+  Entity topic_;  // the reader's own topic entity when it filters keys
   Entity reader_;
   Entity condition_;
 };
@@ -255,6 +316,9 @@ Reader<TopicType_t<Id>> makeReader(Participant& participant, RobotId who,
   if (scope == Scope::Robot && !options.onlyRobot) {
     options.onlyRobot = who.robot;
   }
+  if (!options.limits) {
+    options.limits = readerLimits(Id, scope == Scope::Team);
+  }
   return Reader<TopicType_t<Id>>(participant, readerEndpointFor(Id, who), std::move(options));
 }
 template <TopicId Id>
@@ -266,6 +330,9 @@ template <TopicId Id>
 Reader<TopicType_t<Id>> makeTeamReader(Participant& participant, ReaderOptions options = {}) {
   if (!options.onlyTeam) {
     options.onlyTeam = participant.id().team;
+  }
+  if (!options.limits) {
+    options.limits = readerLimits(Id, true);
   }
   return Reader<TopicType_t<Id>>(participant, teamWideEndpointFor(Id, participant.id().team),
                                  std::move(options));

@@ -109,6 +109,14 @@ Endpoint readerEndpointFor(TopicId id, RobotId who);
 // topics). Meant for tools and monitors; services read their own robot with endpointFor.
 Endpoint teamWideEndpointFor(TopicId id, std::uint16_t team);
 
+// The resource limits of a reader of topic `id` (issue 17), sized from the team: one instance per
+// key the reader's key filter admits (a robot reader: its robot's key; a team-wide one: robots
+// 0..kMaxTeamRobots), times kMaxServicesPerRobot for status (keyed by service too); samples per
+// instance the preset's history depth. Hand numbers: a mapper's team_share reader keeps at most
+// 17 instances of 1 sample; a param_request reader 1 instance of 64; a team's status monitor
+// 17 x 8 = 136 instances.
+ResourceLimits readerLimits(TopicId id, bool teamWide);
+
 // The generated C type of each topic.
 template <TopicId Id>
 struct TopicTypeOf;
