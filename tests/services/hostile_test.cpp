@@ -195,7 +195,7 @@ class Hostile : public ::testing::Test {
 
   // The common checks after an attack; `counter` names what rose, for the printed line.
   static void expectSurvived(const std::string& name, const Snapshot& before,
-                             const std::string& counter) {
+                             const std::string& counter, long rssBoundKb = kRssBoundKb) {
     std::string missing;
     bool maps = polesStay(teamTime(), &missing);
     EXPECT_TRUE(maps) << name << ": the pole is gone from the map of" << missing << "\n"
@@ -206,7 +206,7 @@ class Hostile : public ::testing::Test {
       EXPECT_TRUE(team_->child(service).running()) << service << " ended\n"
                                                    << team_->child(service).log();
       const long grown = after.rss.at(service) - before.rss.at(service);
-      EXPECT_LE(grown, kRssBoundKb)
+      EXPECT_LE(grown, rssBoundKb)
           << name << ": " << service << " grew from " << before.rss.at(service) << " to "
           << after.rss.at(service) << " kB";
       rss << " " << service << " " << before.rss.at(service) << "->" << after.rss.at(service);
@@ -334,6 +334,48 @@ TEST_F(Hostile, AFloodOfFiftyThousandShareKeys) {
   expectSurvived("50,000 TeamShare keys (written in " + std::to_string(written) + " s)", before,
                  "mapper1 team_share_foreign_key +" + std::to_string(foreign - foreign0) +
                      ", team_share_impostor +" + std::to_string(impostor - impostor0));
+}
+
+// 50,000 disposes of TeamShare keys of another team, from a writer that then goes away. Cyclone's
+// key filter does not see a dispose (it has no data), so each makes an instance in every mapper's
+// team_share reader, kept while the writer is registered; the reader's instances are unbounded
+// (a reliable reader that refuses one stalls all delivery, qos.hpp), so this is the one case whose
+// memory the team cannot bound below Cyclone: kDisposeFloodBoundKb is what 50,000 cost, measured
+// (31 MB), with room. Counted as team_share_foreign_key when take() hands out the instances'
+// ends; freed when the writer is gone.
+constexpr long kDisposeFloodBoundKb = 48 * 1024;
+
+TEST_F(Hostile, AFloodOfFiftyThousandDisposes) {
+  const Snapshot before = snapshot();
+  const std::uint64_t foreign0 = rejections(status(before, "mapper1"), "team_share_foreign_key");
+  std::optional<gdds::Writer<gridgaze_TeamShare>> writer;
+  writer.emplace(gdds::makeWriter<gdds::TopicId::TeamShare>(team_->participant()));
+  ASSERT_TRUE(writer->waitForReaders(kRobots, 10s));
+  gdds::Sample<gridgaze_TeamShare> share = capturedShare();
+  share->team = 2;
+  const auto started = Clock::now();
+  for (std::uint32_t key = 0; key < 50000; ++key) {
+    share->robot = static_cast<std::uint16_t>(key);
+    writer->dispose(*share);
+  }
+  const double written = std::chrono::duration<double>(Clock::now() - started).count();
+  const std::uint64_t foreign =
+      waitForRejections("mapper1", "team_share_foreign_key", foreign0 + 50000, 60s);
+  EXPECT_EQ(foreign - foreign0, 50000U);
+  const Snapshot flooded = snapshot();
+  writer.reset();
+  std::ostringstream peak;
+  for (const auto& service : kServices) {
+    const long grown = flooded.rss.at(service) - before.rss.at(service);
+    EXPECT_LE(grown, kDisposeFloodBoundKb) << service;
+    peak << " " << service << " +" << grown;
+  }
+  std::cout << "[hostile] 50,000 disposes: RSS kB grown while the writer lives" << peak.str()
+            << "\n";
+  expectSurvived("50,000 disposes of team 2's TeamShare keys (written in " +
+                     std::to_string(written) + " s), writer then deleted",
+                 before, "mapper1 team_share_foreign_key +" + std::to_string(foreign - foreign0),
+                 kDisposeFloodBoundKb);
 }
 
 // One 50 MB Percepts sample into robot 3's partition with robot 3's key: Cyclone in mapper 3

@@ -148,7 +148,12 @@ ResourceLimits readerLimits(TopicId id, bool teamWide) {
   const std::int32_t keysPerRobot = id == TopicId::Status ? kMaxServicesPerRobot : 1;
   const std::int32_t robots = teamWide ? std::int32_t{kMaxTeamRobots} + 1 : 1;
   const std::int32_t depth = historyDepth(info.qos);
-  return {robots * keysPerRobot, depth, robots * keysPerRobot * depth};
+  const std::int32_t keys = robots * keysPerRobot;
+  // Only a best-effort reader may have its instances bounded: a dispose of a new key passes no
+  // filter (it has no data), and a reliable reader that refuses it stalls every delivery of the
+  // process (qos.hpp: ResourceLimits). With keys bounded by the filter, the samples are too.
+  const bool bestEffort = info.qos == QosPreset::SensorData;
+  return {bestEffort ? keys : DDS_LENGTH_UNLIMITED, depth, keys * depth};
 }
 
 std::optional<std::uint16_t> robotOfPartition(std::string_view partition, std::uint16_t team) {

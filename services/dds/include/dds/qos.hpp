@@ -52,9 +52,12 @@ inline constexpr std::uint16_t kMaxTeamRobots = 16;
 inline constexpr std::int32_t kMaxServicesPerRobot = 8;
 
 // RESOURCE_LIMITS of a reader: instances it keeps, samples per instance, samples in all. A
-// reliable reader that hits a limit stalls its writer's delivery in Cyclone 0.10 (the store is
-// retried every millisecond, ddsi_deliver_locally.c), so the key filter (Reader) admits no more
-// keys than maxInstances and the limits are the backstop that bounds memory, never a filter.
+// reliable reader that refuses a sample for a limit stalls delivery in Cyclone 0.10: the store is
+// retried every millisecond until the writer is gone (ddsi_deliver_locally.c), on the thread that
+// delivers every remote writer's data. Hence the key filter (Reader) admits no more keys than the
+// limits allow, and a reliable reader's instances stay unbounded: a dispose of a new key passes
+// no filter (dds_rhc_default.c) and would hit the bound (tests/services/hostile_test.cpp: 50,000
+// such disposes stopped every mapper at 0 Hz, unable even to exit on SIGTERM).
 struct ResourceLimits {
   std::int32_t maxInstances = DDS_LENGTH_UNLIMITED;
   std::int32_t maxSamplesPerInstance = DDS_LENGTH_UNLIMITED;

@@ -109,12 +109,13 @@ Endpoint readerEndpointFor(TopicId id, RobotId who);
 // topics). Meant for tools and monitors; services read their own robot with endpointFor.
 Endpoint teamWideEndpointFor(TopicId id, std::uint16_t team);
 
-// The resource limits of a reader of topic `id` (issue 17), sized from the team: one instance per
-// key the reader's key filter admits (a robot reader: its robot's key; a team-wide one: robots
-// 0..kMaxTeamRobots), times kMaxServicesPerRobot for status (keyed by service too); samples per
-// instance the preset's history depth. Hand numbers: a mapper's team_share reader keeps at most
-// 17 instances of 1 sample; a param_request reader 1 instance of 64; a team's status monitor
-// 17 x 8 = 136 instances.
+// The resource limits of a reader of topic `id` (issue 17), sized from the team: the keys the
+// reader's key filter admits (a robot reader: its robot's key; a team-wide one: robots
+// 0..kMaxTeamRobots), times kMaxServicesPerRobot for status (keyed by service too), bound the
+// instances of a best-effort reader (reliable ones: unbounded, see ResourceLimits); samples per
+// instance are the preset's history depth, samples in all keys x depth. Hand numbers: a mapper's
+// robot_state reader keeps 1 instance of 1 sample; its team_share reader at most 17 samples; a
+// param_request reader 64; a team's status monitor 17 x 8 = 136.
 ResourceLimits readerLimits(TopicId id, bool teamWide);
 
 // The generated C type of each topic.
