@@ -36,7 +36,7 @@ target_include_directories(hostile_idl SYSTEM PUBLIC ${CMAKE_CURRENT_BINARY_DIR}
 target_link_libraries(hostile_idl PUBLIC CycloneDDS::ddsc)
 target_link_libraries(services_hostile_tests PRIVATE gridgaze::service hostile_idl
                       zstd::libzstd_shared)
-set_tests_properties(services_hostile PROPERTIES LABELS "multiprocess;hostile")
+set_tests_properties(services_hostile PROPERTIES LABELS "multiprocess;hostile" TIMEOUT 600)
 
 # One scenario through the stages in one process and through the services in lockstep.
 gridgaze_services_test(services_pipeline_equivalence services_equivalence_tests

@@ -40,6 +40,15 @@ constexpr std::uint32_t kDomain = 230;
 constexpr int kRobots = 3;
 // Issue 17: under each attack the RSS of every service stays within 2 MB of its size before.
 constexpr long kRssBoundKb = 2048;
+// The floods' keys: issue 17's 50,000; under AddressSanitizer (about 5 x slower, and there for
+// memory errors, not for the figure) 10,000, to keep the suite within its CI budget.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr std::uint32_t kFloodKeys = 10000;
+#else
+constexpr std::uint32_t kFloodKeys = 50000;
+#endif
+// Keys of team 1 that the team_share key filter admits: robots 0..kMaxTeamRobots.
+constexpr std::uint32_t kAdmittedKeys = gdds::kMaxTeamRobots + 1;
 // The hostile peer is not bound by the team's Internal/MaxSampleSize (it would refuse to send
 // the 50 MB sample itself); the services are.
 const std::string kUnboundedPeer =
@@ -225,12 +234,12 @@ class Hostile : public ::testing::Test {
       const auto& b = status(before, mapper);
       const auto& a = status(after, mapper);
       // No map was restarted (a clock taken for a new one), and the mapper went on cycling with
-      // the world's frames (a status period of slack on either side of the interval).
+      // the world's frames (60 %: each status is up to a period old, a case lasts a few periods).
       EXPECT_EQ(statusExtra(a, "clock_restarts"), statusExtra(b, "clock_restarts"))
           << name << ": " << mapper << " restarted its maps";
       maps = maps && statusExtra(a, "clock_restarts") == statusExtra(b, "clock_restarts");
       const double rate = rateOf(mapper);
-      EXPECT_GT(rate, 0.8 * worldRate)
+      EXPECT_GT(rate, 0.6 * worldRate)
           << name << ": " << mapper << " cycled at " << rate << " Hz, the world at " << worldRate;
       cycling << " " << mapper << " " << std::lround(rate) << " Hz";
     }
@@ -315,67 +324,28 @@ TEST_F(Hostile, AFloodOfFiftyThousandShareKeys) {
   auto& writer = shareOwn();
   gdds::Sample<gridgaze_TeamShare> share = capturedShare();
   const auto started = Clock::now();
-  for (std::uint32_t key = 0; key < 50000; ++key) {
+  for (std::uint32_t key = 0; key < kFloodKeys; ++key) {
     share->robot = static_cast<std::uint16_t>(key);
     writer.write(*share);
   }
   const double written = std::chrono::duration<double>(Clock::now() - started).count();
-  const std::uint64_t foreign =
-      waitForRejections("mapper1", "team_share_foreign_key", foreign0 + 49983, 60s);
-  EXPECT_EQ(foreign - foreign0, 49983U);
+  const std::uint64_t foreign = waitForRejections("mapper1", "team_share_foreign_key",
+                                                  foreign0 + kFloodKeys - kAdmittedKeys, 60s);
+  EXPECT_EQ(foreign - foreign0, kFloodKeys - kAdmittedKeys);
   for (int r = 2; r <= kRobots; ++r) {
-    EXPECT_EQ(waitForRejections("mapper" + std::to_string(r), "team_share_foreign_key", 49983, 30s),
-              49983U);
+    EXPECT_EQ(waitForRejections("mapper" + std::to_string(r), "team_share_foreign_key",
+                                kFloodKeys - kAdmittedKeys, 30s),
+              kFloodKeys - kAdmittedKeys);
   }
   const std::uint64_t impostor =
       waitForRejections("mapper1", "team_share_impostor", impostor0 + 14, 20s);
   EXPECT_GE(impostor - impostor0, 14U);
   EXPECT_LE(impostor - impostor0, 16U);
-  expectSurvived("50,000 TeamShare keys (written in " + std::to_string(written) + " s)", before,
-                 "mapper1 team_share_foreign_key +" + std::to_string(foreign - foreign0) +
-                     ", team_share_impostor +" + std::to_string(impostor - impostor0));
-}
-
-// 50,000 disposes of TeamShare keys of another team, from a writer that then goes away. Cyclone's
-// key filter does not see a dispose (it has no data), so each makes an instance in every mapper's
-// team_share reader, kept while the writer is registered; the reader's instances are unbounded
-// (a reliable reader that refuses one stalls all delivery, qos.hpp), so this is the one case whose
-// memory the team cannot bound below Cyclone: kDisposeFloodBoundKb is what 50,000 cost, measured
-// (31 MB), with room. Counted as team_share_foreign_key when take() hands out the instances'
-// ends; freed when the writer is gone.
-constexpr long kDisposeFloodBoundKb = 48 * 1024;
-
-TEST_F(Hostile, AFloodOfFiftyThousandDisposes) {
-  const Snapshot before = snapshot();
-  const std::uint64_t foreign0 = rejections(status(before, "mapper1"), "team_share_foreign_key");
-  std::optional<gdds::Writer<gridgaze_TeamShare>> writer;
-  writer.emplace(gdds::makeWriter<gdds::TopicId::TeamShare>(team_->participant()));
-  ASSERT_TRUE(writer->waitForReaders(kRobots, 10s));
-  gdds::Sample<gridgaze_TeamShare> share = capturedShare();
-  share->team = 2;
-  const auto started = Clock::now();
-  for (std::uint32_t key = 0; key < 50000; ++key) {
-    share->robot = static_cast<std::uint16_t>(key);
-    writer->dispose(*share);
-  }
-  const double written = std::chrono::duration<double>(Clock::now() - started).count();
-  const std::uint64_t foreign =
-      waitForRejections("mapper1", "team_share_foreign_key", foreign0 + 50000, 60s);
-  EXPECT_EQ(foreign - foreign0, 50000U);
-  const Snapshot flooded = snapshot();
-  writer.reset();
-  std::ostringstream peak;
-  for (const auto& service : kServices) {
-    const long grown = flooded.rss.at(service) - before.rss.at(service);
-    EXPECT_LE(grown, kDisposeFloodBoundKb) << service;
-    peak << " " << service << " +" << grown;
-  }
-  std::cout << "[hostile] 50,000 disposes: RSS kB grown while the writer lives" << peak.str()
-            << "\n";
-  expectSurvived("50,000 disposes of team 2's TeamShare keys (written in " +
-                     std::to_string(written) + " s), writer then deleted",
-                 before, "mapper1 team_share_foreign_key +" + std::to_string(foreign - foreign0),
-                 kDisposeFloodBoundKb);
+  expectSurvived(
+      std::to_string(kFloodKeys) + " TeamShare keys (written in " + std::to_string(written) + " s)",
+      before,
+      "mapper1 team_share_foreign_key +" + std::to_string(foreign - foreign0) +
+          ", team_share_impostor +" + std::to_string(impostor - impostor0));
 }
 
 // One 50 MB Percepts sample into robot 3's partition with robot 3's key: Cyclone in mapper 3
@@ -573,6 +543,8 @@ TEST_F(Hostile, NonFiniteAndHugePosesAndTimesFarFromTheClock) {
                                        {"source_time -10^6 s", 0.0, -1.0e6, true},
                                        {"source_time +10^6 s", 0.0, 1.0e6, false}};
   std::string counters;
+  auto reasons0 = reasons(status(before, "mapper1"));
+  std::uint64_t rejected0 = status(before, "mapper1").samples_rejected;
   for (const auto& attack : attacks) {
     gridgaze_RobotState state{};
     state.team = 1;
@@ -582,13 +554,10 @@ TEST_F(Hostile, NonFiniteAndHugePosesAndTimesFarFromTheClock) {
       state.covariance[4 * i] = 0.01;
     }
     state.pose = {attack.x, 0.0, 0.0};
-    Snapshot now = snapshot();
-    const auto reasons0 = reasons(status(now, "mapper1"));
-    const std::uint64_t rejected0 = status(now, "mapper1").samples_rejected;
     state.source_time = attack.absolute ? attack.time : teamTime() + attack.time;
     Statuses statuses;
     std::uint64_t rejected = rejected0;
-    std::map<std::string, std::uint64_t> reasons1;
+    std::map<std::string, std::uint64_t> reasons1 = reasons0;
     const bool counted = team_->waitForStatus(statuses, 10s, [&](const Statuses& s) {
       writer.write(state);
       const auto it = s.find({1, "mapper"});
@@ -609,9 +578,54 @@ TEST_F(Hostile, NonFiniteAndHugePosesAndTimesFarFromTheClock) {
     }
     counters += (counters.empty() ? "" : "; ") + attack.what + ": " +
                 (rose.empty() ? std::string("nothing") : rose);
+    reasons0 = reasons1;
+    rejected0 = rejected;
   }
   expectSurvived("robot states with a NaN pose, a pose at 10^9 m, times -10^6 s and +10^6 s",
                  before, "mapper1 " + counters);
+}
+
+// Last, as it leaves the mappers' RSS some 30 MB higher (the allocator keeps the pages).
+// 50,000 disposes of TeamShare keys of another team, from a writer that then goes away. Cyclone's
+// key filter does not see a dispose (it has no data), so each makes an instance in every mapper's
+// team_share reader, kept while the writer is registered; the reader's instances are unbounded
+// (a reliable reader that refuses one stalls all delivery, qos.hpp), so this is the one case whose
+// memory the team cannot bound below Cyclone: kDisposeFloodBoundKb is what 50,000 cost, measured
+// (31 MB), with room. Counted as team_share_foreign_key when take() hands out the instances'
+// ends; freed when the writer is gone.
+constexpr long kDisposeFloodBoundKb = 48 * 1024;
+
+TEST_F(Hostile, AFloodOfFiftyThousandDisposes) {
+  const Snapshot before = snapshot();
+  const std::uint64_t foreign0 = rejections(status(before, "mapper1"), "team_share_foreign_key");
+  std::optional<gdds::Writer<gridgaze_TeamShare>> writer;
+  writer.emplace(gdds::makeWriter<gdds::TopicId::TeamShare>(team_->participant()));
+  ASSERT_TRUE(writer->waitForReaders(kRobots, 10s));
+  gdds::Sample<gridgaze_TeamShare> share = capturedShare();
+  share->team = 2;
+  const auto started = Clock::now();
+  for (std::uint32_t key = 0; key < kFloodKeys; ++key) {
+    share->robot = static_cast<std::uint16_t>(key);
+    writer->dispose(*share);
+  }
+  const double written = std::chrono::duration<double>(Clock::now() - started).count();
+  const std::uint64_t foreign =
+      waitForRejections("mapper1", "team_share_foreign_key", foreign0 + kFloodKeys, 60s);
+  EXPECT_EQ(foreign - foreign0, kFloodKeys);
+  const Snapshot flooded = snapshot();
+  writer.reset();
+  std::ostringstream peak;
+  for (const auto& service : kServices) {
+    const long grown = flooded.rss.at(service) - before.rss.at(service);
+    EXPECT_LE(grown, kDisposeFloodBoundKb) << service;
+    peak << " " << service << " +" << grown;
+  }
+  std::cout << "[hostile] " << kFloodKeys << " disposes: RSS kB grown while the writer lives"
+            << peak.str() << "\n";
+  expectSurvived(std::to_string(kFloodKeys) + " disposes of team 2's TeamShare keys (written in " +
+                     std::to_string(written) + " s), writer then deleted",
+                 before, "mapper1 team_share_foreign_key +" + std::to_string(foreign - foreign0),
+                 kDisposeFloodBoundKb);
 }
 
 TEST_F(Hostile, EveryProcessExitsZeroOnSigterm) {
