@@ -57,16 +57,19 @@ const std::string kUnboundedPeer =
 const std::vector<std::string> kServices = {"world", "mapper1", "gaze1", "mapper2",
                                             "gaze2", "mapper3", "gaze3"};
 
-// VmRSS of process `pid` in kB (/proc/<pid>/status), -1 when unreadable.
-long rssKb(pid_t pid) {
+// A field of /proc/<pid>/status in kB ("VmRSS:", or "VmHWM:", the peak RSS), -1 when unreadable.
+long statusKb(pid_t pid, const std::string& field) {
   std::ifstream status("/proc/" + std::to_string(pid) + "/status");
   std::string line;
   while (std::getline(status, line)) {
-    if (line.starts_with("VmRSS:")) {
-      return std::stol(line.substr(6));
+    if (line.starts_with(field)) {
+      return std::stol(line.substr(field.size()));
     }
   }
   return -1;
+}
+long rssKb(pid_t pid) {
+  return statusKb(pid, "VmRSS:");
 }
 
 std::uint64_t rejections(const gridgaze_ServiceStatus& status, const std::string& reason) {
@@ -354,6 +357,8 @@ TEST_F(Hostile, AFloodOfFiftyThousandShareKeys) {
 // service (no counter can rise there), which goes on with the world's percepts.
 TEST_F(Hostile, AFiftyMegabytePerceptsSample) {
   const Snapshot before = snapshot();
+  // The peak RSS too: a sample that the defragmenter buffered and then freed would show there.
+  const long peak0 = statusKb(team_->child("mapper3").pid(), "VmHWM:");
   // The peer's own declaration of the type (hostile_percepts.idl: unbounded), under gridgaze's
   // type name and without type information, so that it matches by name as any vendor's would.
   const dds_topic_descriptor_t& own = hostile_Percepts_desc;
@@ -415,6 +420,10 @@ TEST_F(Hostile, AFiftyMegabytePerceptsSample) {
     nonFinite = it == s.end() ? nonFinite0 : rejections(*it->second, "non_finite");
     return nonFinite > nonFinite0;
   })) << "the peer's percepts never reached mapper 3";
+  const long peak = statusKb(team_->child("mapper3").pid(), "VmHWM:");
+  EXPECT_LE(peak - peak0, kRssBoundKb) << "mapper3's peak RSS rose from " << peak0 << " kB";
+  std::cout << "[hostile] 50 MB Percepts: mapper3 peak RSS (VmHWM) kB " << peak0 << "->" << peak
+            << "\n";
   expectSurvived("one 50 MB Percepts sample (then a small one with a NaN head angle)", before,
                  "mapper3 non_finite +" + std::to_string(nonFinite - nonFinite0) +
                      " (the small one; the 50 MB one was dropped by Cyclone at its first "
