@@ -75,5 +75,18 @@ TEST(Topics, FindTopicAcceptsFullShortAndRosNames) {
   EXPECT_FALSE(findTopic("gridgaze/nothing"));
 }
 
+// Issue 17: the limits follow from the team. Hand numbers: a team-wide reader admits robots 0..16
+// (17 keys), status 8 services each (136 keys); keep-last 1, except Commands (64). Instances are
+// bounded on best-effort readers only (a reliable one that refuses a sample stalls Cyclone).
+TEST(Topics, ReaderLimitsAreSizedFromTheTeam) {
+  constexpr std::int32_t kUnlimited = DDS_LENGTH_UNLIMITED;
+  EXPECT_EQ(readerLimits(TopicId::RobotState, false), (ResourceLimits{1, 1, 1}));
+  EXPECT_EQ(readerLimits(TopicId::Percepts, true), (ResourceLimits{17, 1, 17}));
+  EXPECT_EQ(readerLimits(TopicId::TeamShare, true), (ResourceLimits{kUnlimited, 1, 17}));
+  EXPECT_EQ(readerLimits(TopicId::ParamRequest, false), (ResourceLimits{kUnlimited, 64, 64}));
+  EXPECT_EQ(readerLimits(TopicId::Status, false), (ResourceLimits{kUnlimited, 1, 8}));
+  EXPECT_EQ(readerLimits(TopicId::Status, true), (ResourceLimits{kUnlimited, 1, 136}));
+}
+
 }  // namespace
 }  // namespace gridgaze::dds

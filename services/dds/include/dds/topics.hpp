@@ -14,7 +14,7 @@
 // Partitions are matched at discovery, so data of another robot or team is never even sent to
 // a reader (no bandwidth on the robots' WiFi for percepts nobody of them reads), unlike a
 // content filter, which Cyclone evaluates at the reader. On top of that, every gridgaze type
-// carries (team, robot) as its key, and Reader checks the key of what it takes (ReaderOptions).
+// carries (team, robot) as its key, and Reader filters keys inside Cyclone (ReaderOptions).
 // Tools that watch a whole team read the robots' partitions through the wildcard
 // "gridgaze/team<T>/robot*". Domain ids stay free for whole deployments (or parallel tests).
 //
