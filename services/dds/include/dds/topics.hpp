@@ -14,7 +14,7 @@
 // Partitions are matched at discovery, so data of another robot or team is never even sent to
 // a reader (no bandwidth on the robots' WiFi for percepts nobody of them reads), unlike a
 // content filter, which Cyclone evaluates at the reader. On top of that, every gridgaze type
-// carries (team, robot) as its key, and Reader checks the key of what it takes (ReaderOptions).
+// carries (team, robot) as its key, and Reader filters keys inside Cyclone (ReaderOptions).
 // Tools that watch a whole team read the robots' partitions through the wildcard
 // "gridgaze/team<T>/robot*". Domain ids stay free for whole deployments (or parallel tests).
 //
@@ -108,6 +108,15 @@ Endpoint readerEndpointFor(TopicId id, RobotId who);
 // The endpoint that sees topic `id` of every robot of `team` (the wildcard partition for robot
 // topics). Meant for tools and monitors; services read their own robot with endpointFor.
 Endpoint teamWideEndpointFor(TopicId id, std::uint16_t team);
+
+// The resource limits of a reader of topic `id` (issue 17), sized from the team: the keys the
+// reader's key filter admits (a robot reader: its robot's key; a team-wide one: robots
+// 0..kMaxTeamRobots), times kMaxServicesPerRobot for status (keyed by service too), bound the
+// instances of a best-effort reader (reliable ones: unbounded, see ResourceLimits); samples per
+// instance are the preset's history depth, samples in all keys x depth. Hand numbers: a mapper's
+// robot_state reader keeps 1 instance of 1 sample; its team_share reader at most 17 samples; a
+// param_request reader 64; a team's status monitor 17 x 8 = 136.
+ResourceLimits readerLimits(TopicId id, bool teamWide);
 
 // The generated C type of each topic.
 template <TopicId Id>
