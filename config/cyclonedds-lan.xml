@@ -15,6 +15,8 @@
   sample sent to the group reaches every robot, whoever reads it. Measured on the test's bridge
   (3 robots): 11 kB/s per robot after discovery; with AllowMulticast true 4.6 kB/s (the
   liveliness and share traffic once to the group instead of once per teammate).
+  Internal/MaxSampleSize 9 MiB: as in cyclonedds-loopback.xml, a sample announced larger than the
+  largest legitimate one is dropped at its first fragment, before anything is buffered.
   MaxMessageSize and FragmentSize stay at Cyclone's defaults (14720 B, 1344 B): under a WiFi
   MTU (DDS-NOTES.md).
 -->
@@ -31,6 +33,7 @@
       <MaxAutoParticipantIndex>40</MaxAutoParticipantIndex>
     </Discovery>
     <Internal>
+      <MaxSampleSize>9MiB</MaxSampleSize>
       <Test>
         <XmitLossiness>${GRIDGAZE_DDS_LOSS:-0}</XmitLossiness>
       </Test>
