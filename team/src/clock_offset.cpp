@@ -115,10 +115,21 @@ ClockOffsets::Judgement ClockOffsets::judge(std::uint16_t robot, double sourceTi
   // run begun so): the teammate's clock went back (a restart, a step), not a delayed share.
   const bool wentBack =
       d > *base + settings_.maxSkew && (!(sourceTime > found->second.newest) || continues);
-  if (d >= *base - settings_.maxSkew && d <= *base + settings_.maxAge && !wentBack) {
+  // A young base (fewer believed shares than confirm a candidate) may have been set by delayed
+  // shares: the first share after a start is often the teammate's last one kept for late
+  // joiners (transient local), up to a share period old. A faster share then lowers it, as the
+  // fastest shares set the estimate, instead of being refused as from the future.
+  std::size_t believedShares = 0;
+  for (const Sample& s : found->second.window) {
+    believedShares += now - s.at <= settings_.window ? 1 : 0;
+  }
+  const bool young = static_cast<int>(believedShares) < settings_.confirmShares;
+  if ((d >= *base - settings_.maxSkew || young) && d <= *base + settings_.maxAge && !wentBack) {
     const double o = *estimate(found->second.window, now, d);
     j.verdict = Verdict::Believe;
-    j.offset = o - settings_.minDelay;
+    // A young base's faster share is placed by its own d, as the decoder checks its stamp by
+    // this offset (o, still the delayed share's, would put it in the future).
+    j.offset = (young ? std::min(o, d) : o) - settings_.minDelay;
     j.age = std::max(0.0, d - o) + settings_.minDelay;
     bounded(o);
     return j;

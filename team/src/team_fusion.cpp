@@ -372,8 +372,11 @@ void TeamFusion::livelinessLost(std::uint16_t robot) {
 void TeamFusion::livelinessRegained(std::uint16_t robot) {
   if (auto it = mates_.find(robot); it != mates_.end()) {
     if (!it->second.view.alive) {
-      lastFused_.erase(robot);  // a new writer may count from 0 again, on a new clock
-      clocks_.reset(robot);
+      // A new writer may count from 0 again. Its clock is kept: a link that came back did not
+      // change it, and a restarted teammate on a new clock is followed by the candidate rule of
+      // ClockOffsets (with an estimate reset here, the first share after an outage, the one
+      // kept for late joiners and seconds old, set the base and the fresh ones were refused).
+      lastFused_.erase(robot);
     }
     it->second.view.alive = true;
   }

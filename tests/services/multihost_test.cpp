@@ -401,9 +401,9 @@ TEST_F(MultiHost, OnOneClockOnlyTheSharesCrossAndRobot3RejoinsAfterAnOutage) {
 }
 
 // Robot 3 runs 0.3 s ahead of robot 1 and robot 2 0.3 s behind it (offsets 0.3, 0, 0.6 s: all
-// non-negative, so no world publishes negative times). Until the share decoder judges age in
-// the receiver's clock (issue 17 item 1), robot 1 refuses robot 3's shares as from_future (more
-// than 0.1 s ahead) and pole-3 never arrives: this test then fails for that reason alone.
+// non-negative, so no world publishes negative times). Each mapper estimates its teammates'
+// clock offsets from their shares' arrival (team::ClockOffsets) and judges ages in its own
+// clock; judged on the sender's stamp alone, robot 3's shares were refused as from_future.
 TEST_F(MultiHost, ClockOffsetsOfAThirdOfASecondChangeNothing) {
   const Figures f = runTeam("clocks +-0.3 s, no loss", {0.3, 0.0, 0.6}, 0, true);
   EXPECT_EQ(f.fromFuture, 0U);

@@ -160,6 +160,11 @@ TEST(ClockOffsets, ATeammatesRestartIsConfirmedAndResetsTheEstimate) {
 // however many in all, never move the estimate (d: hostile −0.35, genuine 0.01).
 TEST(ClockOffsets, FarOffSharesBetweenGenuineOnesNeverConfirmABase) {
   ClockOffsets clocks(settings());
+  // Three genuine shares first: a base of fewer believed shares than share-clock-confirm-shares
+  // is young and takes faster shares (YoungBaseIsLoweredByAFasterShare).
+  for (int k = -3; k < 0; ++k) {
+    hand(clocks, 2, 30.0 + k / 2.0, 30.01 + k / 2.0);
+  }
   hand(clocks, 2, 30.0, 30.01);
   for (int k = 1; k < 20; ++k) {
     const double t = 30.0 + k / 2.0;
@@ -173,6 +178,24 @@ TEST(ClockOffsets, FarOffSharesBetweenGenuineOnesNeverConfirmABase) {
 // Beyond share-max-clock-offset: a teammate 0.7 s behind (d = 0.705) or 0.55 s ahead (d =
 // −0.545) is refused as clock_offset from its first share on; one 0.7 s ahead (d = −0.695,
 // beyond −(0.5 + 0.1)) fits no clock at all and is from the future; at 0.45 s it is heard.
+// The first share after a start was the teammate's last one kept for late joiners, 0.4 s old
+// (d = 0.41); the next ones are fresh (d = 0.01). While the base holds fewer than 3 believed
+// shares a faster one is believed: age max(0, d − o) = 0 (o, the second-lowest d of {0.41,
+// 0.01}, is still 0.41), and from the third share on o = 0.01 (the second-lowest of {0.41,
+// 0.01, 0.01}), so the fourth, d = 0.02, is 0.01 s old.
+TEST(ClockOffsets, YoungBaseIsLoweredByAFasterShare) {
+  ClockOffsets clocks(settings());
+  EXPECT_EQ(hand(clocks, 3, 10.0, 10.41).verdict, V::NewBase);
+  const auto second = hand(clocks, 3, 10.5, 10.51);
+  EXPECT_EQ(second.verdict, V::Believe) << second.detail;
+  EXPECT_DOUBLE_EQ(second.age, 0.0);
+  EXPECT_EQ(hand(clocks, 3, 11.0, 11.01).verdict, V::Believe);
+  EXPECT_NEAR(*clocks.offset(3, 11.01), 0.01, 1e-9);
+  EXPECT_NEAR(hand(clocks, 3, 11.5, 11.52).age, 0.01, 1e-9);
+  // No longer young: a share 0.3 s faster than the base is from the future.
+  EXPECT_EQ(hand(clocks, 3, 12.3, 12.01).reason, RejectReason::FromFuture);
+}
+
 TEST(ClockOffsets, AnOffsetBeyondTheBoundIsRefused) {
   for (const double offset : {0.7, -0.55, -0.7}) {
     ClockOffsets clocks(settings());
@@ -209,7 +232,8 @@ TEST(ClockOffsets, TheWindowForgetsOldShares) {
 // is t + o − m. In one process a share is fused one frame after its stamp (d = 1/30 s): its age
 // is then 1/30 s, as on one clock. Across hosts, a teammate 0.3 s ahead whose shares arrive 5 and
 // 2 ms late: o = second-lowest of {−0.295, −0.298} = −0.295, the second share's age
-// max(0, −0.298 + 0.295) + 1/30 = 1/30 s, its offset for the decoder −0.295 − 1/30.
+// max(0, −0.298 + 0.295) + 1/30 = 1/30 s; the base is young (two shares), so the decoder places
+// the second share by its own d: offset min(−0.295, −0.298) − 1/30.
 TEST(ClockOffsets, TheMinDelayIsAddedToEveryAge) {
   ClockOffsetSettings s = settings();
   s.minDelay = 1.0 / 30.0;
@@ -221,7 +245,7 @@ TEST(ClockOffsets, TheMinDelayIsAddedToEveryAge) {
   EXPECT_NEAR(hand(clocks, 3, 10.3, 10.005).age, 1.0 / 30.0, 1e-12);
   const ClockOffsets::Judgement j = hand(clocks, 3, 10.8, 10.502);
   EXPECT_NEAR(j.age, 1.0 / 30.0, 1e-12);
-  EXPECT_NEAR(j.offset, -0.295 - 1.0 / 30.0, 1e-12);
+  EXPECT_NEAR(j.offset, -0.298 - 1.0 / 30.0, 1e-12);
   // A later share, 20 ms late (d = −0.28, 15 ms above o): 0.015 + 1/30 old.
   EXPECT_NEAR(hand(clocks, 3, 11.3, 11.02).age, 0.015 + 1.0 / 30.0, 1e-12);
 }

@@ -58,7 +58,9 @@ struct ClockOffsetSettings {
 //   becomes the base (the teammate restarted or its time service stepped): one hostile or
 //   glitched share, or a few between genuine ones, never move the estimate.
 // - a teammate whose window is empty (the first share, or silent for a window) starts a base
-//   with its share.
+//   with its share; while the base holds fewer believed shares than share-clock-confirm-shares,
+//   a share below it is believed too (the first share after a start is often a delayed one, the
+//   teammate's last share kept for late joiners).
 // - no share is believed with |o| > share-max-clock-offset (clock_offset), and a share with
 //   d < −(share-max-clock-offset + share-max-clock-skew) or d > share-max-clock-offset +
 //   max-teammodel-age fits no allowed clock at all: refused without becoming a candidate.
