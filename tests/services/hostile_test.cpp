@@ -451,9 +451,19 @@ TEST_F(Hostile, CorruptAndBombShares) {
   garbage[2] = 0x2F;
   garbage[3] = 0xFD;
   gdds::assignSequence(corrupt->payload, std::span<const std::uint8_t>(garbage));
-  writer.write(*corrupt);
-  const std::uint64_t corrupt1 =
-      waitForRejections("mapper1", "team_share_bad_zstd_frame", corrupt0 + 1, 20s);
+  // Robot 2's own next share replaces a sample of its instance that mapper 1 has not taken yet
+  // (keep-last 1): each is sent again until counted.
+  const auto sendUntilCounted = [&](gdds::Sample<gridgaze_TeamShare>& share, const char* reason,
+                                    std::uint64_t was) {
+    std::uint64_t now = was;
+    for (int attempt = 0; attempt < 10 && now == was; ++attempt) {
+      share->source_time = teamTime();
+      writer.write(*share);
+      now = waitForRejections("mapper1", reason, was + 1, 2s);
+    }
+    return now;
+  };
+  const std::uint64_t corrupt1 = sendUntilCounted(corrupt, "team_share_bad_zstd_frame", corrupt0);
   EXPECT_GE(corrupt1, corrupt0 + 1);
 
   const std::vector<std::uint8_t> content(8u << 20, 5);
@@ -470,9 +480,7 @@ TEST_F(Hostile, CorruptAndBombShares) {
   bomb->source_time = teamTime();
   bomb->sequence_number += 2000;
   gdds::assignSequence(bomb->payload, std::span<const std::uint8_t>(frame));
-  writer.write(*bomb);
-  const std::uint64_t bomb1 =
-      waitForRejections("mapper1", "team_share_decompression_bomb", bomb0 + 1, 20s);
+  const std::uint64_t bomb1 = sendUntilCounted(bomb, "team_share_decompression_bomb", bomb0);
   EXPECT_GE(bomb1, bomb0 + 1);
   expectSurvived("a corrupt share and a zstd bomb (" + std::to_string(size) + " B declaring 8 MiB)",
                  before,
@@ -487,19 +495,29 @@ TEST_F(Hostile, SharesNamingOtherRobotsAndTeams) {
   const std::uint64_t foreign0 = rejections(status(before, "mapper1"), "team_share_foreign_key");
   auto& writer = shareOwn();
   gdds::Sample<gridgaze_TeamShare> share = capturedShare();
-  share->source_time = teamTime();
-  share->robot = 3;  // a teammate of robot 1, from robot 0's partition
-  writer.write(*share);
-  share->robot = 1;  // the receiver itself
-  writer.write(*share);
+  // A share naming robot 3 (or 1) is an instance robot 3's (or 1's) own mapper writes too, and
+  // mapper 1's reader keeps the last sample of each instance: a genuine share arriving before
+  // mapper 1 took the impostor replaces it (the CI once counted one of two). So each is sent
+  // again until counted; none may be counted more often than it was sent.
+  std::uint64_t impostor = impostor0;
+  int sent = 0;
+  for (const std::uint16_t named : {std::uint16_t{3}, std::uint16_t{1}}) {  // a teammate, itself
+    const std::uint64_t was = impostor;
+    for (int attempt = 0; attempt < 10 && impostor == was; ++attempt) {
+      share->source_time = teamTime();
+      share->robot = named;
+      writer.write(*share);
+      ++sent;
+      impostor = waitForRejections("mapper1", "team_share_impostor", was + 1, 2s);
+    }
+    EXPECT_GT(impostor, was) << "a share naming robot " << named << " was never counted";
+  }
+  EXPECT_LE(impostor - impostor0, static_cast<std::uint64_t>(sent));
   share->team = 2;  // another team: dropped by the key filter
   share->robot = 2;
   writer.write(*share);
-  const std::uint64_t impostor =
-      waitForRejections("mapper1", "team_share_impostor", impostor0 + 2, 20s);
   const std::uint64_t foreign =
       waitForRejections("mapper1", "team_share_foreign_key", foreign0 + 1, 20s);
-  EXPECT_EQ(impostor - impostor0, 2U);
   EXPECT_EQ(foreign - foreign0, 1U);
   expectSurvived("shares naming robots 3 and 1 from robot 0's partition, and team 2", before,
                  "mapper1 team_share_impostor +" + std::to_string(impostor - impostor0) +
@@ -513,14 +531,19 @@ TEST_F(Hostile, AReplayedShare) {
     return rejections(s, "team_share_out_of_order") + rejections(s, "team_share_too_old");
   };
   const std::uint64_t replay0 = replays(status(before, "mapper1"));
-  shareAs2().write(*capturedShare());
+  // Robot 2's next genuine share replaces the replay in mapper 1's keep-last-1 instance if it
+  // arrives before mapper 1 took it: sent again until counted.
   Statuses statuses;
   std::uint64_t replay = replay0;
-  EXPECT_TRUE(team_->waitForStatus(statuses, 20s, [&](const Statuses& s) {
-    const auto it = s.find({1, "mapper"});
-    replay = it == s.end() ? replay0 : replays(*it->second);
-    return replay > replay0;
-  }));
+  for (int attempt = 0; attempt < 10 && replay == replay0; ++attempt) {
+    shareAs2().write(*capturedShare());
+    team_->waitForStatus(statuses, 2s, [&](const Statuses& s) {
+      const auto it = s.find({1, "mapper"});
+      replay = it == s.end() ? replay0 : replays(*it->second);
+      return replay > replay0;
+    });
+  }
+  EXPECT_GT(replay, replay0) << "the replay was never counted";
   expectSurvived("a replay of robot 2's share", before,
                  "mapper1 team_share_out_of_order + too_old +" + std::to_string(replay - replay0));
 }
