@@ -173,7 +173,14 @@ TEST_P(LossyLinks, TheTeamMapConvergesAndTheHeadFollowsTheNewestCommand) {
   // percept-to-command latency. Measured on a loaded machine (load 10), middle of three reports:
   // median 3.7-5.1 ms, p99 63-150 ms at 10 and 30 % loss; with the reliable keep-last-64 stream of
   // before, median 12 / 238 ms and p99 318 / 838 ms at 10 / 30 %, which these bounds refuse.
-  EXPECT_LT(f.latencyMedian, 0.05);
+  // The sanitizer build's services run about 5x slower, beside the hostile suite's floods: its
+  // median was 68-71 ms in a fresh-clone CI run, still far below the old stream's 238 ms at 30 %.
+#ifdef GRIDGAZE_SANITIZER_BUILD
+  constexpr double kMedianBound = 0.15;
+#else
+  constexpr double kMedianBound = 0.05;
+#endif
+  EXPECT_LT(f.latencyMedian, kMedianBound);
   EXPECT_LT(f.latencyP99, 0.25);
   // The gaze decides once per gaze feed, a reliable sample of a few fragments that needs repairs
   // at this loss, so it slows down but keeps deciding at 5 Hz or more.
