@@ -65,4 +65,5 @@ set_tests_properties(services_multihost PROPERTIES TIMEOUT 240 LABELS "multiproc
 if(GRIDGAZE_SANITIZE OR GRIDGAZE_TSAN)
   target_compile_definitions(services_multihost_tests PRIVATE GRIDGAZE_SANITIZER_BUILD=1)
   target_compile_definitions(services_lossy_tests PRIVATE GRIDGAZE_SANITIZER_BUILD=1)
+  target_compile_definitions(services_hostile_tests PRIVATE GRIDGAZE_SANITIZER_BUILD=1)
 endif()

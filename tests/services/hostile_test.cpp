@@ -40,13 +40,8 @@ constexpr std::uint32_t kDomain = 230;
 constexpr int kRobots = 3;
 // Issue 17: under each attack the RSS of every service stays within 2 MB of its size before.
 constexpr long kRssBoundKb = 2048;
-// The floods' keys: issue 17's 50,000; under AddressSanitizer (about 5 x slower, and there for
-// memory errors, not for the figure) 10,000, to keep the suite within its CI budget.
-#if defined(__SANITIZE_ADDRESS__)
-constexpr std::uint32_t kFloodKeys = 10000;
-#else
+// The floods' keys: issue 17's 50,000 (the suite is skipped in sanitizer builds).
 constexpr std::uint32_t kFloodKeys = 50000;
-#endif
 // Keys of team 1 that the team_share key filter admits: robots 0..kMaxTeamRobots.
 constexpr std::uint32_t kAdmittedKeys = gdds::kMaxTeamRobots + 1;
 // The hostile peer is not bound by the team's Internal/MaxSampleSize (it would refuse to send
@@ -91,12 +86,24 @@ std::pair<int, std::string> keyOf(const std::string& name) {
 
 class Hostile : public ::testing::Test {
  protected:
+  void SetUp() override {
+#ifdef GRIDGAZE_SANITIZER_BUILD
+    // What this suite measures, RSS within 2 MB and the rate under floods, means nothing under
+    // ASan (its quarantine keeps freed memory, shadow memory grows with every allocation), and
+    // ten sanitized processes took over 8 minutes of a 2-core CI run. The hostile inputs reach the
+    // decoders under the sanitizers through fuzz_short, share_decoder_replay and
+    // sample_validation_replay.
+    GTEST_SKIP() << "skipped in sanitizer builds: RSS and rate under floods are Release figures";
+#endif
+  }
   static void SetUpTestSuite() {
+#ifndef GRIDGAZE_SANITIZER_BUILD
     team_ = std::make_unique<LoopbackTeam>(LoopbackTeam::Options{
         .domain = kDomain, .robots = kRobots, .name = "hostile", .testConfig = kUnboundedPeer});
     team_->startAll();
     maps_.emplace(gdds::makeTeamReader<gdds::TopicId::OccupancyMap>(team_->participant()));
     obstacleMaps_.emplace(gdds::makeTeamReader<gdds::TopicId::ObstacleMap>(team_->participant()));
+#endif
   }
   static void TearDownTestSuite() {
     shareAs2_.reset();
