@@ -216,10 +216,6 @@ void ClockOffsets::refused(std::uint16_t robot, double sourceTime, double now,
   }
 }
 
-void ClockOffsets::reset(std::uint16_t robot) {
-  mates_.erase(robot);
-}
-
 std::optional<double> ClockOffsets::offset(std::uint16_t robot, double now) const {
   const auto found = mates_.find(robot);
   return found != mates_.end() ? estimate(found->second.window, now, std::nullopt) : std::nullopt;

@@ -150,9 +150,6 @@ TEST(ClockOffsets, ATeammatesRestartIsConfirmedAndResetsTheEstimate) {
   EXPECT_EQ(hand(clocks, 2, 25.5, 25.61).verdict, V::NewBase);
   EXPECT_NEAR(*clocks.offset(2, 25.61), 0.11, 1e-9);
   EXPECT_EQ(clocks.newBases(), 2U);
-  // A new writer (liveliness regained): forgotten.
-  clocks.reset(2);
-  EXPECT_FALSE(clocks.offset(2, 26.0).has_value());
 }
 
 // Interleaved genuine shares keep the old base: a run of far-off shares is broken by every

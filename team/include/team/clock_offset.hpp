@@ -90,8 +90,6 @@ class ClockOffsets {
   void believed(std::uint16_t robot, double sourceTime, double now, const Judgement& judgement);
   // The share judged Refuse (candidate) was refused for its time.
   void refused(std::uint16_t robot, double sourceTime, double now, const Judgement& judgement);
-  // The teammate's writer is new (liveliness regained): its clock may be too.
-  void reset(std::uint16_t robot);
 
   // The current estimate o of a teammate's offset (receiver minus sender clock), when known.
   std::optional<double> offset(std::uint16_t robot, double now) const;
