@@ -19,6 +19,7 @@
 #include <optional>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "dds/convert.hpp"
@@ -219,6 +220,10 @@ class Hostile : public ::testing::Test {
     bool maps = polesStay(teamTime(), &missing);
     EXPECT_TRUE(maps) << name << ": the pole is gone from the map of" << missing << "\n"
                       << team_->allLogs();
+    // Rates are cycle counts of statuses each up to a report period old: over a case of 2 s that
+    // is ±50 % (a fresh clone once read the world at 36 Hz, the mappers at 18). Measured over
+    // 5 s at least, it is ±20 %, inside the 60 % bound below.
+    std::this_thread::sleep_until(before.at + 5s);
     const Snapshot after = snapshot();
     std::ostringstream rss;
     for (const auto& service : kServices) {
