@@ -15,7 +15,8 @@
 // on its own), --map-encoding uint8-zstd|uint8|float32-zstd|float32 (obstacle map and team
 // coverage to the gaze: uint8 is a quarter of the octets with an error <= 1/510, float32 the
 // stage's values exactly; zstd-compressed, a frame's two samples cross a lossy link in a few
-// fragments instead of two dozen).
+// fragments instead of two dozen), --lockstep (reads the sensor topics reliably, for a world run
+// with --lockstep: a frame lost on a loaded machine would stall that run).
 #include <chrono>
 #include <iostream>
 #include <map>
@@ -37,8 +38,8 @@ namespace service = gridgaze::service;
 class MapperEdge {
  public:
   MapperEdge(service::ServiceHost& host, pipeline::MappingStage& stage,
-             gridgaze_GridEncoding encoding)
-      : host_(host), stage_(stage), encoding_(encoding) {
+             gridgaze_GridEncoding encoding, bool lockstep)
+      : host_(host), stage_(stage), encoding_(encoding), sensors_(sensorOptions(lockstep)) {
     host.on(percepts_.dataCondition(), [this] { takePercepts(); });
     host.on(balls_.dataCondition(), [this] { takeBalls(); });
     host.on(states_.dataCondition(), [this] { takeStates(); });
@@ -54,6 +55,14 @@ class MapperEdge {
   }
 
  private:
+  static gdds::ReaderOptions sensorOptions(bool lockstep) {
+    gdds::ReaderOptions options;
+    if (lockstep) {
+      options.qos = gdds::QosPreset::LockstepSensorData;
+    }
+    return options;
+  }
+
   void takePercepts() {
     service::takeValidated(percepts_, host_.status(), [this](const auto& sample) {
       if (!frames_.addPercepts(gdds::fromDds(*sample))) {
@@ -116,12 +125,13 @@ class MapperEdge {
   service::ServiceHost& host_;
   pipeline::MappingStage& stage_;
   gridgaze_GridEncoding encoding_;
+  gdds::ReaderOptions sensors_;
   gdds::Reader<gridgaze_Percepts> percepts_ =
-      gdds::makeReader<gdds::TopicId::Percepts>(host_.participant());
+      gdds::makeReader<gdds::TopicId::Percepts>(host_.participant(), sensors_);
   gdds::Reader<gridgaze_BallModel> balls_ =
-      gdds::makeReader<gdds::TopicId::Ball>(host_.participant());
+      gdds::makeReader<gdds::TopicId::Ball>(host_.participant(), sensors_);
   gdds::Reader<gridgaze_RobotState> states_ =
-      gdds::makeReader<gdds::TopicId::RobotState>(host_.participant());
+      gdds::makeReader<gdds::TopicId::RobotState>(host_.participant(), sensors_);
   std::optional<service::TeamShareReader> shares_ =
       stage_.parameters().shareWithTeam
           ? std::optional<service::TeamShareReader>(std::in_place, host_.participant())
@@ -157,7 +167,8 @@ int run(int argc, char** argv) {
        {"no-team", false, "do not share maps with teammates nor fuse theirs"},
        {"map-encoding", true,
         "obstacle map and team coverage to the gaze: uint8-zstd (default), uint8, float32-zstd, "
-        "float32"}});
+        "float32"},
+       {"lockstep", false, "read the sensor topics reliably (for gridgaze-world --lockstep)"}});
   const bool team = !options.has("no-team");
   pipeline::MappingStageParameters parameters = pipeline::loadMappingStageParameters(
       options.config.empty() ? "" : service::configPath(options.config),
@@ -179,7 +190,7 @@ int run(int argc, char** argv) {
   pipeline::MappingStage stage(parameters, {options.team, options.robot});
   service::ServiceHost host(options, "mapper", {options.team, options.robot});
   host.serveParameters(stage.parameterTables());
-  MapperEdge edge(host, stage, encoding->second);
+  MapperEdge edge(host, stage, encoding->second, options.has("lockstep"));
   host.beforeStatus([&] { edge.reportStatus(); });
   std::cerr << "gridgaze-mapper: robot " << options.robot << " of team " << options.team
             << " running\n";

@@ -230,6 +230,11 @@ int run(int argc, char** argv) {
   service::ServiceHost host(options, "world",
                             {.team = options.team, .robot = static_cast<std::uint16_t>(onlyRobot)});
   std::vector<std::unique_ptr<RobotLink>> robots;
+  // In lockstep a lost frame would stall the run until the timeout (a sanitizer build on a loaded
+  // two-core machine lost one on loopback); a reliable writer still serves best-effort readers,
+  // and a mapper started with --lockstep reads reliably.
+  const std::optional<gdds::QosPreset> sensorQos =
+      options.has("lockstep") ? std::optional(gdds::QosPreset::LockstepSensorData) : std::nullopt;
   for (std::size_t i = 0; i < simulation.robotCount(); ++i) {
     const world::RobotInfo& info = simulation.robot(i);
     if (info.team != options.team || !info.perceive ||
@@ -239,9 +244,9 @@ int run(int argc, char** argv) {
     const gdds::RobotId id{options.team, static_cast<std::uint16_t>(info.id)};
     gdds::Participant& p = host.participant();
     robots.push_back(std::make_unique<RobotLink>(
-        RobotLink{i, id, gdds::makeWriter<gdds::TopicId::Percepts>(p, id),
-                  gdds::makeWriter<gdds::TopicId::RobotState>(p, id),
-                  gdds::makeWriter<gdds::TopicId::Ball>(p, id),
+        RobotLink{i, id, gdds::makeWriter<gdds::TopicId::Percepts>(p, id, sensorQos),
+                  gdds::makeWriter<gdds::TopicId::RobotState>(p, id, sensorQos),
+                  gdds::makeWriter<gdds::TopicId::Ball>(p, id, sensorQos),
                   gdds::makeReader<gdds::TopicId::GazeCommand>(p, id)}));
     host.status().setStat("gaze_alive_robot" + std::to_string(id.robot), 0);
   }

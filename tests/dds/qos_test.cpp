@@ -114,6 +114,10 @@ TEST(Qos, PresetsSetReliabilityDurabilityHistoryAndLease) {
          second);
   expect(readerQos(QosPreset::Setpoint), DDS_RELIABILITY_RELIABLE, DDS_DURABILITY_VOLATILE, 1,
          second);
+  expect(writerQos(QosPreset::LockstepSensorData), DDS_RELIABILITY_RELIABLE,
+         DDS_DURABILITY_VOLATILE, 1, second);
+  expect(readerQos(QosPreset::LockstepSensorData), DDS_RELIABILITY_RELIABLE,
+         DDS_DURABILITY_VOLATILE, 1, second);
   expect(readerQos(QosPreset::LatestState), DDS_RELIABILITY_RELIABLE,
          DDS_DURABILITY_TRANSIENT_LOCAL, 1, second);
   expect(readerQos(QosPreset::SensorData, std::nullopt), DDS_RELIABILITY_BEST_EFFORT,

@@ -86,6 +86,9 @@ TEST(Topics, ReaderLimitsAreSizedFromTheTeam) {
   EXPECT_EQ(readerLimits(TopicId::ParamRequest, false), (ResourceLimits{kUnlimited, 64, 64}));
   EXPECT_EQ(readerLimits(TopicId::Status, false), (ResourceLimits{kUnlimited, 1, 8}));
   EXPECT_EQ(readerLimits(TopicId::Status, true), (ResourceLimits{kUnlimited, 1, 136}));
+  // A lockstep mapper's reliable sensor reader: its instances unbounded like any reliable one's.
+  EXPECT_EQ(readerLimits(TopicId::RobotState, false, QosPreset::LockstepSensorData),
+            (ResourceLimits{kUnlimited, 1, 1}));
 }
 
 }  // namespace

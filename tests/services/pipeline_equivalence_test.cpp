@@ -61,7 +61,9 @@ TEST(PipelineEquivalence, TheServicesComputeWhatOneProcessChainingTheStagesCompu
   // frame, so the bound here only catches a service that is gone.
   team.addFlags("world", {"--lockstep", "--lockstep-timeout", "30", "--seconds",
                           std::to_string(kSeconds), "--speed", "4"});
-  team.addFlags("mapper", {"--map-encoding", "float32-zstd"});
+  // Reliable sensor topics: a frame lost on loopback (a loaded sanitizer run lost one) would part
+  // the runs and stall the lockstep world.
+  team.addFlags("mapper", {"--map-encoding", "float32-zstd", "--lockstep"});
   const InProcess expected = runInProcess(team.scenarioPath());
   ASSERT_EQ(expected.obstacles.size(), static_cast<std::size_t>(kRobots));
 

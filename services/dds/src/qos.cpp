@@ -29,6 +29,7 @@ void applyPreset(dds_qos_t* qos, QosPreset preset) {
       dds_qset_history(qos, DDS_HISTORY_KEEP_LAST, kCommandDepth);
       break;
     case QosPreset::Setpoint:
+    case QosPreset::LockstepSensorData:
       dds_qset_reliability(qos, DDS_RELIABILITY_RELIABLE, DDS_MSECS(100));
       dds_qset_durability(qos, DDS_DURABILITY_VOLATILE);
       dds_qset_history(qos, DDS_HISTORY_KEEP_LAST, 1);
@@ -48,6 +49,8 @@ std::string_view presetName(QosPreset preset) {
       return "commands";
     case QosPreset::Setpoint:
       return "setpoint";
+    case QosPreset::LockstepSensorData:
+      return "lockstep-sensor-data";
   }
   return "unknown";
 }

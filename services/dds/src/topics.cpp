@@ -143,16 +143,17 @@ Endpoint teamWideEndpointFor(TopicId id, std::uint16_t team) {
   return {std::string(info.name), teamRobotsWildcard(team), info.qos};
 }
 
-ResourceLimits readerLimits(TopicId id, bool teamWide) {
+ResourceLimits readerLimits(TopicId id, bool teamWide, std::optional<QosPreset> preset) {
   const TopicInfo& info = topicInfo(id);
+  const QosPreset qos = preset.value_or(info.qos);
   const std::int32_t keysPerRobot = id == TopicId::Status ? kMaxServicesPerRobot : 1;
   const std::int32_t robots = teamWide ? std::int32_t{kMaxTeamRobots} + 1 : 1;
-  const std::int32_t depth = historyDepth(info.qos);
+  const std::int32_t depth = historyDepth(qos);
   const std::int32_t keys = robots * keysPerRobot;
   // Only a best-effort reader may have its instances bounded: a dispose of a new key passes no
   // filter (it has no data), and a reliable reader that refuses it stalls every delivery of the
   // process (qos.hpp: ResourceLimits). With keys bounded by the filter, the samples are too.
-  const bool bestEffort = info.qos == QosPreset::SensorData;
+  const bool bestEffort = qos == QosPreset::SensorData;
   return {bestEffort ? keys : DDS_LENGTH_UNLIMITED, depth, keys * depth};
 }
 

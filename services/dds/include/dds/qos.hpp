@@ -31,6 +31,11 @@ enum class QosPreset {
   // the newest never waits behind repairs of older ones; reliable still delivers the last
   // command of a burst that a lost packet would otherwise leave unanswered for good.
   Setpoint,
+  // The sensor streams of a lockstep run (gridgaze-world --lockstep, gridgaze-mapper --lockstep):
+  // reliable, volatile, keep last 1. One frame is in flight at a time and the world waits for
+  // its answer, so a frame lost on a loaded machine would stall the run and part it from one
+  // process chaining the same stages; a writer of it still serves best-effort readers.
+  LockstepSensorData,
 };
 
 std::string_view presetName(QosPreset preset);

@@ -69,6 +69,9 @@ struct ReaderOptions {
   // The reader's resource limits (readerLimits); nullopt: unlimited. makeReader and
   // makeTeamReader set them from the topic.
   std::optional<ResourceLimits> limits;
+  // The QoS preset instead of the topic's (a lockstep mapper reads the sensor topics with
+  // QosPreset::LockstepSensorData); makeReader and makeTeamReader apply it.
+  std::optional<QosPreset> qos;
   // Listener for liveliness changes, run on a Cyclone thread; must not block or throw.
   std::function<void(const LivelinessStatus&)> onLivelinessChanged;
 };
@@ -317,9 +320,11 @@ Reader<TopicType_t<Id>> makeReader(Participant& participant, RobotId who,
     options.onlyRobot = who.robot;
   }
   if (!options.limits) {
-    options.limits = readerLimits(Id, scope == Scope::Team);
+    options.limits = readerLimits(Id, scope == Scope::Team, options.qos);
   }
-  return Reader<TopicType_t<Id>>(participant, readerEndpointFor(Id, who), std::move(options));
+  Endpoint endpoint = readerEndpointFor(Id, who);
+  endpoint.qos = options.qos.value_or(endpoint.qos);
+  return Reader<TopicType_t<Id>>(participant, endpoint, std::move(options));
 }
 template <TopicId Id>
 Reader<TopicType_t<Id>> makeReader(Participant& participant, ReaderOptions options = {}) {
@@ -332,10 +337,11 @@ Reader<TopicType_t<Id>> makeTeamReader(Participant& participant, ReaderOptions o
     options.onlyTeam = participant.id().team;
   }
   if (!options.limits) {
-    options.limits = readerLimits(Id, true);
+    options.limits = readerLimits(Id, true, options.qos);
   }
-  return Reader<TopicType_t<Id>>(participant, teamWideEndpointFor(Id, participant.id().team),
-                                 std::move(options));
+  Endpoint endpoint = teamWideEndpointFor(Id, participant.id().team);
+  endpoint.qos = options.qos.value_or(endpoint.qos);
+  return Reader<TopicType_t<Id>>(participant, endpoint, std::move(options));
 }
 
 }  // namespace gridgaze::dds

@@ -115,8 +115,9 @@ Endpoint teamWideEndpointFor(TopicId id, std::uint16_t team);
 // instances of a best-effort reader (reliable ones: unbounded, see ResourceLimits); samples per
 // instance are the preset's history depth, samples in all keys x depth. Hand numbers: a mapper's
 // robot_state reader keeps 1 instance of 1 sample; its team_share reader at most 17 samples; a
-// param_request reader 64; a team's status monitor 17 x 8 = 136.
-ResourceLimits readerLimits(TopicId id, bool teamWide);
+// param_request reader 64; a team's status monitor 17 x 8 = 136. `preset`: the reader's QoS when
+// it is not the topic's (a lockstep mapper's reliable sensor readers: instances unbounded).
+ResourceLimits readerLimits(TopicId id, bool teamWide, std::optional<QosPreset> preset = {});
 
 // The generated C type of each topic.
 template <TopicId Id>

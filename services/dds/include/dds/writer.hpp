@@ -6,6 +6,7 @@
 
 #include <chrono>
 #include <cstdint>
+#include <optional>
 
 #include "dds/entity.hpp"
 #include "dds/error.hpp"
@@ -65,9 +66,13 @@ template <TopicId Id>
 Writer<TopicType_t<Id>> makeWriter(Participant& participant) {
   return Writer<TopicType_t<Id>>(participant, endpointFor(Id, participant.id()));
 }
+// `qos`: the preset instead of the topic's (a lockstep world's QosPreset::LockstepSensorData).
 template <TopicId Id>
-Writer<TopicType_t<Id>> makeWriter(Participant& participant, RobotId who) {
-  return Writer<TopicType_t<Id>>(participant, endpointFor(Id, who));
+Writer<TopicType_t<Id>> makeWriter(Participant& participant, RobotId who,
+                                   std::optional<QosPreset> qos = {}) {
+  Endpoint endpoint = endpointFor(Id, who);
+  endpoint.qos = qos.value_or(endpoint.qos);
+  return Writer<TopicType_t<Id>>(participant, endpoint);
 }
 
 }  // namespace gridgaze::dds
