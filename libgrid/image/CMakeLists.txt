@@ -6,6 +6,6 @@ add_library(grid_image
   src/map_server_export.cpp
 )
 target_include_directories(grid_image PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(grid_image PUBLIC gridgaze::grid gridgaze::opencv)
+target_link_libraries(grid_image PUBLIC gridgaze::grid gridgaze::opencv PRIVATE yaml-cpp)
 gridgaze_warnings(grid_image)
 add_library(gridgaze::grid_image ALIAS grid_image)

@@ -28,8 +28,4 @@ target_include_directories(gridgaze_dds_json PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/
 target_link_libraries(gridgaze_dds_json PUBLIC gridgaze::dds)
 gridgaze_warnings(gridgaze_dds_json)
 
-# gridgaze-inspect: lists a team's topics from DDS discovery and prints samples as JSON lines.
-add_executable(gridgaze_inspect tools/inspect_main.cpp)
-target_link_libraries(gridgaze_inspect PRIVATE gridgaze_dds_json)
-set_target_properties(gridgaze_inspect PROPERTIES OUTPUT_NAME gridgaze-inspect)
-gridgaze_warnings(gridgaze_inspect)
+# gridgaze-inspect itself is in services/tools (it uses the command line of services/common).

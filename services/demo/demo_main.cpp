@@ -6,7 +6,6 @@
 // objects) is written as a PNG with the robots' true poses. services/run-team runs the same
 // stages as separate DDS services.
 //   gridgaze-demo [--out DIR] [--scenario FILE] [--seconds S]
-#include <cstdlib>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
@@ -15,9 +14,12 @@
 
 #include "eval/world_pipeline.hpp"
 #include "grid/map_rendering.hpp"
+#include "service/command_line.hpp"
 #include "world/scenario.hpp"
 
 namespace {
+
+namespace service = gridgaze::service;
 
 struct Arguments {
   std::string out = "out/demo";
@@ -26,32 +28,20 @@ struct Arguments {
 };
 
 Arguments parse(int argc, char** argv) {
+  service::CommandLineSpec spec;
+  spec.program = "gridgaze-demo";
+  spec.flags = {{"out", true, "where the PNGs go (default out/demo)"},
+                {"scenario", true, "scenario YAML (default config/scenarios/team.yaml)"},
+                {"seconds", true, "simulated seconds, up to 3600 (default 10)"}};
+  const service::Arguments arguments = service::parseCommandLine(argc, argv, spec);
   Arguments a;
-  for (int i = 1; i + 1 < argc; i += 2) {
-    const std::string flag = argv[i];
-    if (flag == "--out") {
-      a.out = argv[i + 1];
-    } else if (flag == "--scenario") {
-      a.scenario = argv[i + 1];
-    } else if (flag == "--seconds") {
-      a.seconds = std::atof(argv[i + 1]);
-    } else {
-      throw std::invalid_argument("unknown flag " + flag +
-                                  " (gridgaze-demo [--out DIR] [--scenario FILE] [--seconds S])");
-    }
-  }
-  if (argc % 2 == 0) {
-    throw std::invalid_argument(std::string("flag ") + argv[argc - 1] + " needs a value");
-  }
-  if (!(a.seconds > 0.0)) {
-    throw std::invalid_argument("--seconds must be positive");
-  }
+  a.out = arguments.value("out").value_or(a.out);
+  a.scenario = arguments.value("scenario").value_or(a.scenario);
+  a.seconds = arguments.number("seconds", a.seconds, 0.1, 3600.0);
   return a;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) try {
+int run(int argc, char** argv) {
   const Arguments args = parse(argc, argv);
   std::filesystem::create_directories(args.out);
   world::World w(world::loadScenario(args.scenario));
@@ -87,7 +77,10 @@ int main(int argc, char** argv) try {
               << " teammates' shares fused; wrote " << path << "\n";
   }
   return total > 0 ? 0 : 1;
-} catch (const std::exception& e) {
-  std::cerr << "gridgaze-demo: " << e.what() << "\n";
-  return 2;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return service::commandLineMain("gridgaze-demo", argc, argv, run);
 }

@@ -35,13 +35,13 @@ gridgaze_warnings(gridgaze_eval)
 
 # gridgaze-eval: lands in build/bin with every other executable (CMAKE_RUNTIME_OUTPUT_DIRECTORY).
 add_executable(gridgaze_eval_main eval_main.cpp)
-target_link_libraries(gridgaze_eval_main PRIVATE gridgaze::eval)
+target_link_libraries(gridgaze_eval_main PRIVATE gridgaze::eval gridgaze::cli)
 set_target_properties(gridgaze_eval_main PROPERTIES OUTPUT_NAME gridgaze-eval)
 gridgaze_warnings(gridgaze_eval_main)
 
 # gridgaze-eval-sweep: one experiment with gaze parameters overridden, for choosing defaults on
 # the report's own runs and seeds (a developer's tool, not installed).
 add_executable(gridgaze_eval_sweep eval_sweep.cpp)
-target_link_libraries(gridgaze_eval_sweep PRIVATE gridgaze::eval)
+target_link_libraries(gridgaze_eval_sweep PRIVATE gridgaze::eval gridgaze::cli)
 set_target_properties(gridgaze_eval_sweep PROPERTIES OUTPUT_NAME gridgaze-eval-sweep)
 gridgaze_warnings(gridgaze_eval_sweep)

@@ -9,8 +9,9 @@
 // parameter of config/mapping.yaml (e.g. max-age=8000) or a team parameter of config/team.yaml
 // (the team experiment; e.g. team-gaze-weight=0.5), in the file's unit. --duration defaults
 // to the report's full runs (60 s; validity 10 s, accuracy 20 s).
-#include <cstdlib>
+#include <algorithm>
 #include <iostream>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,7 @@
 #include "gaze/gaze_parameters.hpp"
 #include "grid/mapping_parameters.hpp"
 #include "grid/parameter_table.hpp"
+#include "service/command_line.hpp"
 #include "world/scenario.hpp"
 
 namespace {
@@ -41,20 +43,52 @@ void print(const std::string& label, const std::vector<Sample>& samples) {
             << " front " << 100.0 * mean.front << "\n";
 }
 
-}  // namespace
+namespace service = gridgaze::service;
 
-int main(int argc, char** argv) {
-  if (argc < 2) {
-    std::cerr << "usage: gridgaze-eval-sweep (exp1|exp2|team|validity|accuracy) [--seeds N] "
-                 "[--duration S] [--behavior active|localization|ball_tracking|look_at_ball] "
-                 "[--solo-gaze] [key=value ...]\n";
-    return 2;
+int run(int argc, char** argv) {
+  service::CommandLineSpec spec;
+  spec.program = "gridgaze-eval-sweep";
+  spec.synopsis = "(exp1|exp2|team|validity|accuracy) [options] [key=value ...]";
+  spec.flags = {
+      {"seeds", true, "seeds, 1 to 100 (default 5)"},
+      {"duration", true, "seconds per run (default: the report's, 60; validity 10, accuracy 20)"},
+      {"behavior", true, "active (default), localization, ball_tracking or look_at_ball"},
+      {"solo-gaze", false, "the team experiment without team-aware gaze"}};
+  // The experiment and any number of key=value overrides.
+  spec.maxPositional = 1000;
+  spec.epilogue =
+      "key=value: a gaze (config/gaze.yaml), mapping (config/mapping.yaml) or team\n"
+      "(config/team.yaml) parameter in the file's unit, e.g. max-age=8000.\n";
+  const service::Arguments arguments = service::parseCommandLine(argc, argv, spec);
+  const std::vector<std::string>& positional = arguments.positional();
+  const std::vector<std::string> experiments{"exp1", "exp2", "team", "validity", "accuracy"};
+  if (positional.empty() ||
+      std::find(experiments.begin(), experiments.end(), positional[0]) == experiments.end()) {
+    throw service::UsageError(
+        "gridgaze-eval-sweep: the first argument is the experiment: exp1, "
+        "exp2, team, validity or accuracy\n" +
+        service::usageText(spec));
   }
-  const std::string experiment = argv[1];
-  int seedCount = 5;
-  double duration = experiment == "validity" ? 10.0 : experiment == "accuracy" ? 20.0 : 60.0;
-  bool soloGaze = false;
-  gaze::HeadBehavior behavior = gaze::HeadBehavior::ActiveGaze;
+  const std::string experiment = positional[0];
+  const int seedCount = static_cast<int>(arguments.integer("seeds", 5, 1, 100));
+  const double duration = arguments.number("duration",
+                                           experiment == "validity"   ? 10.0
+                                           : experiment == "accuracy" ? 20.0
+                                                                      : 60.0,
+                                           0.1, 3600.0);
+  const bool soloGaze = arguments.has("solo-gaze");
+  const std::map<std::string, gaze::HeadBehavior> behaviors{
+      {"active", gaze::HeadBehavior::ActiveGaze},
+      {"localization", gaze::HeadBehavior::LookAround},
+      {"ball_tracking", gaze::HeadBehavior::BallTracking},
+      {"look_at_ball", gaze::HeadBehavior::LookAtBall}};
+  const auto chosen = behaviors.find(arguments.value("behavior").value_or("active"));
+  if (chosen == behaviors.end()) {
+    throw service::UsageError(
+        "--behavior: expected active, localization, ball_tracking or look_at_ball, got '" +
+        *arguments.value("behavior") + "'");
+  }
+  const gaze::HeadBehavior behavior = chosen->second;
   gaze::GazeParameters parameters;
   grid::ParameterTable table;
   gaze::addGazeParameters(table, parameters);
@@ -62,40 +96,18 @@ int main(int argc, char** argv) {
   grid::ParameterTable mappingTable = grid::mappingParameterTable(mapping);
   team::TeamParameters teamParameters;
   grid::ParameterTable teamTable = team::teamParameterTable(teamParameters);
-  for (int i = 2; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "--seeds" && i + 1 < argc) {
-      seedCount = std::atoi(argv[++i]);
-    } else if (a == "--duration" && i + 1 < argc) {
-      duration = std::atof(argv[++i]);
-    } else if (a == "--solo-gaze") {
-      soloGaze = true;
-    } else if (a == "--behavior" && i + 1 < argc) {
-      const std::string b = argv[++i];
-      if (b == "active") {
-        behavior = gaze::HeadBehavior::ActiveGaze;
-      } else if (b == "localization") {
-        behavior = gaze::HeadBehavior::LookAround;
-      } else if (b == "ball_tracking") {
-        behavior = gaze::HeadBehavior::BallTracking;
-      } else if (b == "look_at_ball") {
-        behavior = gaze::HeadBehavior::LookAtBall;
-      } else {
-        std::cerr << "gridgaze-eval-sweep: unknown behavior '" << b << "'\n";
-        return 2;
-      }
-    } else if (const auto eq = a.find('='); eq != std::string::npos) {
-      const std::string key = a.substr(0, eq);
-      grid::ParameterTable& owner = mappingTable.contains(key) ? mappingTable
-                                    : teamTable.contains(key)  ? teamTable
-                                                               : table;
-      if (const auto bad = owner.setFromString(key, a.substr(eq + 1))) {
-        std::cerr << "gridgaze-eval-sweep: " << *bad << "\n";
-        return 2;
-      }
-    } else {
-      std::cerr << "gridgaze-eval-sweep: unknown argument '" << a << "'\n";
-      return 2;
+  for (std::size_t i = 1; i < positional.size(); ++i) {
+    const std::string& a = positional[i];
+    const auto eq = a.find('=');
+    if (eq == std::string::npos) {
+      throw service::UsageError("gridgaze-eval-sweep: expected key=value, got '" + a + "'");
+    }
+    const std::string key = a.substr(0, eq);
+    grid::ParameterTable& owner = mappingTable.contains(key) ? mappingTable
+                                  : teamTable.contains(key)  ? teamTable
+                                                             : table;
+    if (const auto bad = owner.setFromString(key, a.substr(eq + 1))) {
+      throw service::UsageError("gridgaze-eval-sweep: " + *bad);
     }
   }
   const std::filesystem::path dir = GRIDGAZE_SCENARIO_DIR;
@@ -189,4 +201,10 @@ int main(int argc, char** argv) {
   }
   print(experiment, samples);
   return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return service::commandLineMain("gridgaze-eval-sweep", argc, argv, run);
 }

@@ -15,8 +15,9 @@
 // on its own), --map-encoding uint8-zstd|uint8|float32-zstd|float32 (obstacle map and team
 // coverage to the gaze: uint8 is a quarter of the octets with an error <= 1/510, float32 the
 // stage's values exactly; zstd-compressed, a frame's two samples cross a lossy link in a few
-// fragments instead of two dozen), --lockstep (reads the sensor topics reliably, for a world run
-// with --lockstep: a frame lost on a loaded machine would stall that run).
+// fragments instead of two dozen), --lockstep (for a world run with --lockstep: reads the sensor
+// topics reliably and waits for the teammates' acks of each share before the frame goes on, so
+// that the services compute what one process chaining the stages computes, whatever the load).
 #include <chrono>
 #include <iostream>
 #include <map>
@@ -34,6 +35,10 @@ namespace {
 
 namespace gdds = gridgaze::dds;
 namespace service = gridgaze::service;
+
+// How long a lockstep frame waits for the teammates' acknowledgement of its share: it only
+// catches a teammate that is gone, as the world's --lockstep-timeout does.
+constexpr std::chrono::seconds kLockstepAckTimeout{30};
 
 class MapperEdge {
  public:
@@ -101,8 +106,13 @@ class MapperEdge {
       return;
     }
     host_.setSourceTime(robot.time);
-    if (out.share != nullptr) {
-      shareOut_.send(service::toDds(*out.share));
+    if (out.share != nullptr && shareOut_.send(service::toDds(*out.share)) && lockstep_ &&
+        !shareWriter_.waitForAcks(kLockstepAckTimeout)) {
+      // In lockstep the teammates' next frame must find this share (one process fuses it there):
+      // the frame's feed, hence its command and the world's next frame, wait for their acks. A
+      // packet lost on a loaded machine is then repaired in time instead of a frame late.
+      host_.status().rejected("lockstep_share_unacknowledged",
+                              "a teammate did not acknowledge the share in time");
     }
     auto map = gdds::toDds(gridgaze_GRID_OBSTACLE, *out.obstacleMap, out.obstacleValues, robot.time,
                            host_.id(), encoding_);
@@ -125,6 +135,7 @@ class MapperEdge {
   service::ServiceHost& host_;
   pipeline::MappingStage& stage_;
   gridgaze_GridEncoding encoding_;
+  bool lockstep_;
   gdds::ReaderOptions sensors_;
   gdds::Reader<gridgaze_Percepts> percepts_ =
       gdds::makeReader<gdds::TopicId::Percepts>(host_.participant(), sensors_);
@@ -174,10 +185,9 @@ int run(int argc, char** argv) {
       options.config.empty() ? "" : service::configPath(options.config),
       team ? service::configPath(options.value("team-config").value_or("team.yaml")) : "");
   parameters.shareWithTeam = team;
-  parameters.occupancyRate = options.number("occupancy-rate", parameters.occupancyRate);
-  if (!(parameters.occupancyRate > 0.0) || parameters.occupancyRate > 30.0) {
-    throw service::UsageError("--occupancy-rate must be in (0, 30] Hz");
-  }
+  // At most the camera's 30 Hz; at least one map a minute.
+  parameters.occupancyRate =
+      options.number("occupancy-rate", parameters.occupancyRate, 1.0 / 60.0, 30.0);
   const std::map<std::string, gridgaze_GridEncoding> encodings{
       {"uint8-zstd", gridgaze_GRID_ENCODING_UINT8_ZSTD},
       {"uint8", gridgaze_GRID_ENCODING_UINT8},

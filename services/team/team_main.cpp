@@ -184,18 +184,17 @@ TeamPlan parsePlan(int argc, char** argv) {
       argc, argv, "gridgaze-team",
       {{"seconds", true, "run this long (wall-clock seconds), default until Ctrl-C"},
        {"out", true, "directory for logs and final maps (default out/team)"},
-       {"robots", true, "robots in the team (default 3)"},
+       {"robots", true, "robots in the team, 1 to 16 (default 3)"},
        {"scenario", true, "scenario for gridgaze-world (default config/scenarios/team.yaml)"},
        {"mapping", true, "mapping parameters (default config/mapping.yaml)"},
        {"gaze", true, "gaze parameters (default config/gaze.yaml)"},
        {"secure", true,
-        "DDS Security: the folder services/security/make-team-certs made for this team"}});
+        "DDS Security: the folder services/security/make-team-certs made for this team"}},
+      {.team = true, .robot = false, .config = false, .domain = true});
   const gridgaze::service::ServiceOptions& options = plan.options;
-  plan.seconds = options.number("seconds", -1.0);
-  plan.robots = static_cast<int>(options.number("robots", 3.0));
-  if (plan.robots < 1 || plan.robots > 11) {
-    throw gridgaze::service::UsageError("--robots must be within [1, 11]");
-  }
+  plan.seconds = options.number("seconds", -1.0, 0.0);
+  plan.robots = static_cast<int>(options.integer("robots", 3, gridgaze::service::kMinRobotNumber,
+                                                 gridgaze::service::kMaxRobotNumber));
   plan.out = options.value("out").value_or("out/team");
   fs::create_directories(plan.out / "logs");
   plan.bin = binaryDirectory();
@@ -478,13 +477,5 @@ int run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
-    return run(argc, argv);
-  } catch (const gridgaze::service::UsageError& e) {
-    std::cerr << e.what() << "\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "gridgaze-team: " << e.what() << "\n";
-    return 1;
-  }
+  return gridgaze::service::commandLineMain("gridgaze-team", argc, argv, run);
 }

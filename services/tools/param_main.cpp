@@ -16,6 +16,7 @@
 #include "dds/sample.hpp"
 #include "dds/waitset.hpp"
 #include "dds/writer.hpp"
+#include "service/options.hpp"
 
 namespace {
 
@@ -32,45 +33,31 @@ struct Arguments {
   double timeout = 10.0;
 };
 
-const char* kUsage =
-    "usage: gridgaze-param --team T --robot R [--domain D] [--timeout S] --service "
-    "mapper|gaze NAME VALUE";
-
 Arguments parse(int argc, char** argv) {
+  gridgaze::service::CommandLineSpec spec;
+  spec.program = "gridgaze-param";
+  spec.synopsis = "--team T --robot R [--domain D] [--timeout S] --service mapper|gaze NAME VALUE";
+  spec.flags = {{"service", true, "the robot's service: mapper or gaze"},
+                {"timeout", true, "seconds to wait for the reply, up to 600 (default 10)"}};
+  spec.maxPositional = 2;
+  spec.epilogue = "Exit status: 0 accepted, 1 refused, 2 usage error or no reply in time.\n";
+  const gridgaze::service::ServiceOptions options = gridgaze::service::parseServiceOptions(
+      argc, argv, spec, {.team = true, .robot = true, .config = false, .domain = true});
   Arguments a;
-  if (const char* domain = std::getenv("GRIDGAZE_DOMAIN")) {
-    a.domain = static_cast<std::uint32_t>(std::stoul(domain));
+  a.team = options.team;
+  a.robot = options.robot;
+  a.domain = options.domain;
+  a.service = options.value("service").value_or("");
+  if (a.service != "mapper" && a.service != "gaze") {
+    throw gridgaze::service::UsageError("gridgaze-param: --service must be mapper or gaze");
   }
-  std::vector<std::string> positional;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    auto next = [&]() -> std::string {
-      if (i + 1 >= argc) {
-        throw std::invalid_argument(arg + " needs a value");
-      }
-      return argv[++i];
-    };
-    if (arg == "--team") {
-      a.team = static_cast<std::uint16_t>(std::stoul(next()));
-    } else if (arg == "--robot") {
-      a.robot = static_cast<std::uint16_t>(std::stoul(next()));
-    } else if (arg == "--domain") {
-      a.domain = static_cast<std::uint32_t>(std::stoul(next()));
-    } else if (arg == "--service") {
-      a.service = next();
-    } else if (arg == "--timeout") {
-      a.timeout = std::stod(next());
-    } else if (arg.rfind("--", 0) == 0) {
-      throw std::invalid_argument("unknown option " + arg);
-    } else {
-      positional.push_back(arg);
-    }
+  a.timeout = options.number("timeout", a.timeout, 0.1, 600.0);
+  if (options.positional().size() != 2) {
+    throw gridgaze::service::UsageError("gridgaze-param: need a parameter NAME and a VALUE\n" +
+                                        gridgaze::service::usageText(spec));
   }
-  if (positional.size() != 2 || a.service.empty()) {
-    throw std::invalid_argument("need --service, a parameter name and a value");
-  }
-  a.name = positional[0];
-  a.value = positional[1];
+  a.name = options.positional()[0];
+  a.value = options.positional()[1];
   return a;
 }
 
@@ -141,8 +128,11 @@ int main(int argc, char** argv) {
   Arguments arguments;
   try {
     arguments = parse(argc, argv);
-  } catch (const std::exception& e) {
-    std::cerr << "gridgaze-param: " << e.what() << "\n" << kUsage << "\n";
+  } catch (const gridgaze::service::InformationRequested& e) {
+    std::cout << e.what();
+    return 0;
+  } catch (const gridgaze::service::UsageError& e) {
+    std::cerr << e.what() << "\n";
     return 2;
   }
   try {

@@ -21,6 +21,7 @@
 #include <cmath>
 #include <deque>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <memory>
 #include <optional>
@@ -143,11 +144,17 @@ class Lockstep {
   std::optional<Clock::time_point> startDeadline_;
 };
 
+// How long a lockstep frame's state waits for the acks of its percepts and ball: only a mapper
+// that is gone takes that long.
+constexpr std::chrono::seconds kLockstepAckTimeout{30};
+
 // The frame's samples, in the order a robot's perception sends them: percepts, ball, then the
 // pose estimate that starts the frame at the mapper.
 // `clockOffset` (s) is added to every source time: the robot's clock, not the simulation's.
+// `lockstep`: the state, which starts the frame at the mapper, waits until the mapper acknowledged
+// the percepts and the ball, so that a repaired packet cannot make it a frame without them.
 void publishFrame(const world::World& simulation, RobotLink& robot, LatencyProbe& latency,
-                  double clockOffset) {
+                  double clockOffset, bool lockstep) {
   const world::RobotFrame& frame = simulation.frame(robot.index);
   if (frame.perceived) {
     auto percepts = gdds::toDds(frame.camera, robot.id, static_cast<std::uint32_t>(frame.frame));
@@ -158,6 +165,10 @@ void publishFrame(const world::World& simulation, RobotLink& robot, LatencyProbe
   gridgaze_BallModel ball = gdds::toDds(frame.ballModel, robot.id);
   ball.source_time += clockOffset;
   robot.ball.write(ball);
+  if (lockstep) {
+    (void)robot.percepts.waitForAcks(kLockstepAckTimeout);
+    (void)robot.ball.waitForAcks(kLockstepAckTimeout);
+  }
   gridgaze_RobotState state = gdds::toDds(frame.state, robot.id);
   state.source_time += clockOffset;
   robot.state.write(state);
@@ -175,6 +186,12 @@ void watchGaze(RobotLink& watched, gridgaze::service::StatusReporter& status) {
   }
 }
 
+// Command-line ranges: any 63-bit seed; a simulation 100 times slower or faster than real time
+// is the widest anyone has a use for.
+constexpr std::int64_t kMaxSeed = std::numeric_limits<std::int64_t>::max();
+constexpr double kMinSpeed = 0.01;
+constexpr double kMaxSpeed = 100.0;
+
 int run(int argc, char** argv) {
   namespace service = gridgaze::service;
   const service::ServiceOptions options = service::parseServiceOptions(
@@ -187,42 +204,28 @@ int run(int argc, char** argv) {
        {"lockstep-timeout", true, "seconds a lockstep frame waits at most (default 2)"},
        {"only-robot", true, "publish only this robot's percepts (one world per host)"},
        {"clock-offset", true, "seconds added to every published source time (default 0)"},
-       {"start-at", true, "UNIX time (s) of the first frame, at most 60 s ahead (default now)"}});
+       {"start-at", true, "UNIX time (s) of the first frame, at most 60 s ahead (default now)"}},
+      {.team = true, .robot = false, .config = false, .domain = true});
   const std::string scenarioPath =
       service::configPath(options.value("scenario").value_or("scenarios/team.yaml"));
   const world::Scenario scenario = world::loadScenario(scenarioPath);
   world::World simulation =
       options.value("seed")
-          ? world::World(scenario, static_cast<std::uint64_t>(options.number("seed", 0.0)))
+          ? world::World(scenario,
+                         static_cast<std::uint64_t>(options.integer("seed", 0, 0, kMaxSeed)))
           : world::World(scenario);
-  const double stopAfter = options.number("seconds", -1.0);
-  const double speed = options.number("speed", 1.0);
-  if (!(speed > 0.0)) {
-    throw service::UsageError("--speed must be positive");
-  }
-  const double lockstepTimeout = options.number("lockstep-timeout", 2.0);
-  if (!(lockstepTimeout > 0.0)) {
-    throw service::UsageError("--lockstep-timeout must be positive");
-  }
-
-  const double clockOffset = options.number("clock-offset", 0.0);
-  if (!std::isfinite(clockOffset)) {
-    throw service::UsageError("--clock-offset must be a finite number of seconds");
-  }
-  const double onlyRobot = options.number("only-robot", 0.0);
-  if (options.value("only-robot") &&
-      !(onlyRobot >= 1.0 && onlyRobot <= 65535.0 && onlyRobot == std::floor(onlyRobot))) {
-    throw service::UsageError("--only-robot must be a robot id (1 to 65535)");
-  }
+  const double stopAfter = options.number("seconds", -1.0, 0.0);
+  const double speed = options.number("speed", 1.0, kMinSpeed, kMaxSpeed);
+  const double lockstepTimeout = options.number("lockstep-timeout", 2.0, 0.001, 3600.0);
+  const double clockOffset = options.number("clock-offset", 0.0, -3600.0, 3600.0);
+  const auto onlyRobot =
+      options.integer("only-robot", 0, service::kMinRobotNumber, service::kMaxRobotNumber);
   std::optional<std::chrono::system_clock::time_point> startAt;
   if (options.value("start-at")) {
-    const double at = options.number("start-at", 0.0);
-    const double ahead =
-        at -
+    const double now =
         std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
-    if (!std::isfinite(at) || ahead > 60.0) {
-      throw service::UsageError("--start-at must be a UNIX time at most 60 s ahead");
-    }
+    // In the past is fine (the world starts at once); more than a minute ahead is a mistake.
+    const double at = options.number("start-at", 0.0, 0.0, now + 60.0);
     startAt = std::chrono::system_clock::time_point(
         std::chrono::duration_cast<std::chrono::system_clock::duration>(
             std::chrono::duration<double>(at)));
@@ -238,7 +241,7 @@ int run(int argc, char** argv) {
   for (std::size_t i = 0; i < simulation.robotCount(); ++i) {
     const world::RobotInfo& info = simulation.robot(i);
     if (info.team != options.team || !info.perceive ||
-        (onlyRobot > 0.0 && info.id != static_cast<int>(onlyRobot))) {
+        (onlyRobot > 0 && info.id != static_cast<int>(onlyRobot))) {
       continue;
     }
     const gdds::RobotId id{options.team, static_cast<std::uint16_t>(info.id)};
@@ -253,7 +256,7 @@ int run(int argc, char** argv) {
   if (robots.empty()) {
     std::cerr << "gridgaze-world: scenario " << scenarioPath << " has no perceiving robot of team "
               << options.team
-              << (onlyRobot > 0.0 ? " with id " + std::to_string(static_cast<int>(onlyRobot)) : "")
+              << (onlyRobot > 0 ? " with id " + std::to_string(static_cast<int>(onlyRobot)) : "")
               << "\n";
     return 2;
   }
@@ -297,7 +300,8 @@ int run(int argc, char** argv) {
     // One robot's failed write (counted by the host) does not keep the others' frames back; a
     // frame's sensor data are not written again, the next frame replaces them.
     for (const auto& robot : robots) {
-      host.guarded([&] { publishFrame(simulation, *robot, latency, clockOffset); });
+      host.guarded(
+          [&] { publishFrame(simulation, *robot, latency, clockOffset, options.has("lockstep")); });
     }
     lockstep.sent(simulation.time() + clockOffset, robots.size());
     host.setSourceTime(simulation.time() + clockOffset);

@@ -205,7 +205,7 @@ TEST(JsonPrint, EveryTypePrintsAsOneJsonObjectWithItsFields) {
 
   const std::vector<float> p(geometry.cellCount(), 0.2F);
   expectJson(json(*toRosMap(geometry, p, 3.0)),
-             {R"("frame_id":"world")", R"("sec":3)", R"("data":{"length":16,"prefix":[20,)"});
+             {R"("frame_id":"map")", R"("sec":3)", R"("data":{"length":16,"prefix":[20,)"});
 }
 
 TEST(JsonPrint, UnknownEnumeratorsPrintAsUnknown) {

@@ -323,7 +323,8 @@ TEST(RoundTrip, RosOccupancyGridHasTheRosTypeNameAndEveryField) {
                "nav_msgs::msg::dds_::OccupancyGrid_");
   EXPECT_EQ(DdsType<nav_msgs_msg_dds__OccupancyGrid_>::descriptor().m_nkeys, 0U);
   const grid::GridMapBase geometry = grid::GridMapBase::covering({-3.7, -2.7}, {1.0, 0.5}, 0.25);
-  const std::vector<float> p{0.0F, 0.5F, 1.0F, 0.25F, 0.75F, 0.999F, 0.001F, 0.5F};
+  // 0.52 lies between table 6.1's free (0.45) and occupied (0.55) thresholds: unknown, -1.
+  const std::vector<float> p{0.0F, 0.5F, 1.0F, 0.52F, 0.56F, 0.999F, 0.44F, 0.5F};
   ASSERT_EQ(geometry.cellCount(), p.size());
   const auto sent = toRosMap(geometry, p, 5.25);
   ASSERT_FALSE(validate(*sent));
@@ -331,7 +332,7 @@ TEST(RoundTrip, RosOccupancyGridHasTheRosTypeNameAndEveryField) {
   ASSERT_FALSE(validate(*got));
   EXPECT_EQ(got->header.stamp.sec, 5);
   EXPECT_EQ(got->header.stamp.nanosec, 250000000U);
-  EXPECT_EQ(stringOf(got->header.frame_id), "world");
+  EXPECT_EQ(stringOf(got->header.frame_id), "map");
   EXPECT_EQ(got->info.map_load_time.sec, 5);
   EXPECT_EQ(got->info.resolution, 0.25F);
   EXPECT_EQ(got->info.width, 4U);
@@ -342,7 +343,7 @@ TEST(RoundTrip, RosOccupancyGridHasTheRosTypeNameAndEveryField) {
   EXPECT_DOUBLE_EQ(got->info.origin.orientation.w, 1.0);
   EXPECT_DOUBLE_EQ(got->info.origin.orientation.z, 0.0);
   const auto cells = elements(got->data);
-  const std::vector<std::int8_t> expected{0, -1, 100, 25, 75, 100, 0, -1};
+  const std::vector<std::int8_t> expected{0, -1, 100, -1, 56, 100, 44, -1};
   EXPECT_EQ(std::vector<std::int8_t>(cells.begin(), cells.end()), expected);
 }
 

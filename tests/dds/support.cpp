@@ -32,9 +32,12 @@ int millis(std::chrono::steady_clock::duration d) {
 std::string helperPath() {
   return GRIDGAZE_DDS_TEST_HELPER;
 }
+// Only the inspect tests are built with gridgaze-inspect (services/tools).
+#ifdef GRIDGAZE_INSPECT
 std::string inspectPath() {
   return GRIDGAZE_INSPECT;
 }
+#endif
 
 Child::Child(const std::vector<std::string>& argv) {
   (void)kLoopbackConfigured;

@@ -50,6 +50,11 @@ enum Domain : dds_domainid_t {
   kStatusReporterStats,
   kStatusReporterBound,
   kStatusReporterEmptyKey,
+  kInspectHz,
+  kInspectDelay,
+  kInspectRates,
+  kInspectQos,
+  kInspectTypes,  // 199
 };
 
 using namespace std::chrono_literals;

@@ -172,47 +172,74 @@ TEST(MapServerExport, PgmAndYamlAsMapServerReadsThem) {
   EXPECT_NE(text.str().find("free_thresh: 0.45\n"), std::string::npos) << text.str();
   EXPECT_NE(text.str().find("negate: 0\n"), std::string::npos) << text.str();
 
-  std::ifstream pgm(tempDir() / "occupancy.pgm", std::ios::binary);
-  std::string magic;
-  std::string comment;
-  int width = 0;
-  int height = 0;
-  int maxval = 0;
-  pgm >> magic;
-  pgm.ignore(1);
-  std::getline(pgm, comment);
-  pgm >> width >> height >> maxval;
-  pgm.ignore(1);
-  EXPECT_EQ(magic, "P5");
-  EXPECT_EQ(width, 148);
-  EXPECT_EQ(height, 108);
-  EXPECT_EQ(maxval, 255);
-  std::vector<unsigned char> pixels(148 * 108);
-  pgm.read(reinterpret_cast<char*>(pixels.data()), static_cast<std::streamsize>(pixels.size()));
-  ASSERT_EQ(pgm.gcount(), static_cast<std::streamsize>(pixels.size()));
-  // map_server's trinary reading of every pixel gives gridgaze's classification of its cell,
-  // except within one grey level of a threshold.
+  // Read back by map_server's own rules: every cell gets gridgaze's classification (100
+  // occupied, 0 free, -1 unknown), except within one grey level of a threshold.
+  const auto loaded = loadMapServer(yamlPath);
+  ASSERT_TRUE(std::holds_alternative<MapServerMap>(loaded)) << std::get<std::string>(loaded);
+  const MapServerMap& read = std::get<MapServerMap>(loaded);
+  EXPECT_EQ(read.width, 148);
+  EXPECT_EQ(read.height, 108);
+  EXPECT_DOUBLE_EQ(read.resolution, 0.05);
+  EXPECT_DOUBLE_EQ(read.originX, -3.7);
+  EXPECT_DOUBLE_EQ(read.originY, -2.7);
   int checked = 0;
+  int occupied = 0;
+  int free = 0;
   for (int j = 0; j < 108; ++j) {
     for (int i = 0; i < 148; ++i) {
       const float p = m.occupancyMap().cell(i, j).getValue();
-      const unsigned char v = pixels[static_cast<std::size_t>((107 - j) * 148 + i)];
-      ASSERT_EQ(v, mapServerPixel(p));
-      const double occ = (255.0 - v) / 255.0;
       if (std::abs(p - 0.55F) < 1.0F / 255.0F || std::abs(p - 0.45F) < 1.0F / 255.0F) {
         continue;
       }
-      ASSERT_EQ(occ > 0.55, p > kOccupiedThreshold) << i << ", " << j;
-      ASSERT_EQ(occ < 0.45, p < kFreeThreshold) << i << ", " << j;
+      const std::int8_t expected = p > kOccupiedThreshold ? 100 : p < kFreeThreshold ? 0 : -1;
+      ASSERT_EQ(read.at(i, j), expected) << i << ", " << j << ": p = " << p;
+      occupied += expected == 100 ? 1 : 0;
+      free += expected == 0 ? 1 : 0;
       ++checked;
     }
   }
   EXPECT_GT(checked, 15000);
+  EXPECT_GT(occupied, 0);
+  EXPECT_GT(free, 100);
   EXPECT_EQ(mapServerPixel(0.5F), 128);  // (255 − 128)/255 = 0.498: unknown
   EXPECT_EQ(mapServerPixel(1.0F), 0);
   EXPECT_EQ(mapServerPixel(0.0F), 255);
   // A directory that does not exist is reported, not thrown.
   EXPECT_TRUE(saveMapServer(m.occupancyMap(), tempDir() / "missing" / "x.yaml"));
+}
+
+// map_server's rules on a hand-made 4 × 1 image, pixels 0, 100, 200, 255 (occupancy 1 − v/255 =
+// 1, 0.608, 0.216, 0; negate: v/255 = 0, 0.392, 0.784, 1), thresholds 0.65 and 0.25:
+//   trinary: 100, -1, 0, 0    negate: 0, -1, 100, 100
+//   scale:   100, rint((0.6078 − 0.25)/0.4 · 100) = rint(89.46) = 89, 0, 0
+//   raw:     round(255 · v/255) = v within 0..100: 0, 100, -1, -1
+TEST(MapServerExport, LoaderFollowsMapServersRules) {
+  const cv::Mat image = (cv::Mat_<unsigned char>(1, 4) << 0, 100, 200, 255);
+  ASSERT_TRUE(cv::imwrite((tempDir() / "rules.pgm").string(), image));
+  const auto load = [&](const std::string& mode, int negate) {
+    const std::filesystem::path yaml = tempDir() / ("rules-" + mode + ".yaml");
+    std::ofstream(yaml) << "image: rules.pgm\nmode: " << mode
+                        << "\nresolution: 0.1\norigin: [1.0, -2.0, 0.5]\nnegate: " << negate
+                        << "\noccupied_thresh: 0.65\nfree_thresh: 0.25\n";
+    const auto loaded = loadMapServer(yaml);
+    EXPECT_TRUE(std::holds_alternative<MapServerMap>(loaded));
+    return std::get<MapServerMap>(loaded).data;
+  };
+  EXPECT_EQ(load("trinary", 0), (std::vector<std::int8_t>{100, -1, 0, 0}));
+  EXPECT_EQ(load("trinary", 1), (std::vector<std::int8_t>{0, -1, 100, 100}));
+  EXPECT_EQ(load("scale", 0), (std::vector<std::int8_t>{100, 89, 0, 0}));
+  EXPECT_EQ(load("raw", 0), (std::vector<std::int8_t>{0, 100, -1, -1}));
+  // A YAML without what map_server requires, or naming no image, is refused with the reason.
+  std::ofstream(tempDir() / "bad.yaml") << "image: rules.pgm\nresolution: 0.1\n";
+  const auto bad = loadMapServer(tempDir() / "bad.yaml");
+  ASSERT_TRUE(std::holds_alternative<std::string>(bad));
+  EXPECT_NE(std::get<std::string>(bad).find("no 'origin'"), std::string::npos);
+  std::ofstream(tempDir() / "noimage.yaml")
+      << "image: none.pgm\nresolution: 0.1\norigin: [0, 0, 0]\nnegate: 0\n"
+         "occupied_thresh: 0.65\nfree_thresh: 0.25\n";
+  const auto missing = loadMapServer(tempDir() / "noimage.yaml");
+  ASSERT_TRUE(std::holds_alternative<std::string>(missing));
+  EXPECT_NE(std::get<std::string>(missing).find("none.pgm"), std::string::npos);
 }
 
 }  // namespace

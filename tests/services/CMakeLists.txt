@@ -56,6 +56,20 @@ target_link_libraries(service_host_tests PRIVATE gridgaze::service)
 target_compile_definitions(service_host_tests PRIVATE
   GRIDGAZE_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
 
+# The command-line conventions (issue 18 item 6): the parser in one process, then every binary as a
+# user runs it (none joins DDS: each stops while parsing).
+gridgaze_test(command_line_tests command_line_test.cpp)
+target_link_libraries(command_line_tests PRIVATE gridgaze::service)
+add_executable(cli_conventions_tests cli_conventions_test.cpp)
+target_link_libraries(cli_conventions_tests PRIVATE GTest::gtest GTest::gtest_main
+                      services_test_harness)
+gridgaze_warnings(cli_conventions_tests)
+add_dependencies(cli_conventions_tests gridgaze_world_service gridgaze_mapper gridgaze_gaze
+                 gridgaze_param gridgaze_team gridgaze_inspect gridgaze_eval_main
+                 gridgaze_eval_sweep gridgaze-demo)
+add_test(NAME cli_conventions COMMAND cli_conventions_tests)
+set_tests_properties(cli_conventions PROPERTIES TIMEOUT 120 LABELS unit)
+
 # The team across hosts (issue 17 item 6): a network namespace per robot on a bridge, 1 Mbit/s
 # links, separate clocks, a link outage. Needs root and iproute2 (skipped otherwise, and in
 # sanitizer builds: see the test).

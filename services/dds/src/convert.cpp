@@ -597,7 +597,8 @@ Sample<nav_msgs_msg_dds__OccupancyGrid_> toRosMap(const grid::GridMapBase& geome
   const auto nanoseconds = std::llround(sourceTime * 1e9);
   s.header.stamp.sec = static_cast<std::int32_t>(nanoseconds / 1000000000);
   s.header.stamp.nanosec = static_cast<std::uint32_t>(nanoseconds % 1000000000);
-  assignString(s.header.frame_id, "world");
+  // REP 105 calls the fixed frame of a map "map": ours is the field frame C_w (2.3).
+  assignString(s.header.frame_id, "map");
   s.info.map_load_time = s.header.stamp;
   s.info.resolution = static_cast<float>(geometry.resolution());
   s.info.width = static_cast<std::uint32_t>(geometry.sizeX());
@@ -609,9 +610,12 @@ Sample<nav_msgs_msg_dds__OccupancyGrid_> toRosMap(const grid::GridMapBase& geome
   const auto cells = resizeSequence(s.data, static_cast<std::uint32_t>(probabilities.size()));
   for (std::size_t i = 0; i < cells.size(); ++i) {
     const float p = probabilities[i];
-    cells[i] = (p == grid::kUnknown || !std::isfinite(p))
-                   ? std::int8_t{-1}
-                   : static_cast<std::int8_t>(std::lround(std::clamp(p, 0.0F, 1.0F) * 100.0F));
+    // Unknown by the thresholds of table 6.1 (a cell neither free nor occupied), not only at
+    // exactly 0.5: ROS tools then colour what gridgaze calls unknown as unknown.
+    const bool unknown =
+        !std::isfinite(p) || (p >= grid::kFreeThreshold && p <= grid::kOccupiedThreshold);
+    cells[i] = unknown ? std::int8_t{-1}
+                       : static_cast<std::int8_t>(std::lround(std::clamp(p, 0.0F, 1.0F) * 100.0F));
   }
   return sample;
 }

@@ -34,8 +34,8 @@ void takeValidated(Reader& reader, StatusReporter& status, Use&& use) {
   }
 }
 
-// main() of a service: returns run(argc, argv), or 2 for a UsageError or grid::ParameterError
-// and 1 for any other exception, printed with `program`'s name.
+// main() of a service: blocks the stop signals, then commandLineMain (--help and --version on
+// stdout with 0, 2 for a UsageError or grid::ParameterError, 1 for any other exception).
 int serviceMain(const char* program, int argc, char** argv, int (*run)(int, char**));
 
 }  // namespace gridgaze::service

@@ -99,9 +99,10 @@ Validation gridValues(const gridgaze_Grid& sample, std::vector<float>& values);
 // The same, throwing std::invalid_argument when they cannot be read (tools and tests).
 std::vector<float> gridValues(const gridgaze_Grid& sample);
 
-// nav_msgs/OccupancyGrid of a probability map for RViz2: frame "world", origin the world pose
-// of cell (0, 0)'s corner, data round(100 p); a cell still at exactly grid::kUnknown (never
-// seen) becomes -1, ROS's "unknown". sourceTime >= 0 (a validated sample's).
+// nav_msgs/OccupancyGrid of a probability map for RViz2: frame "map" (REP 105; our world frame),
+// origin the world pose of cell (0, 0)'s corner, data round(100 p); a cell unknown by table 6.1's
+// thresholds (free 0.45 <= p <= 0.55 occupied) becomes -1, ROS's "unknown". sourceTime >= 0 (a
+// validated sample's).
 Sample<nav_msgs_msg_dds__OccupancyGrid_> toRosMap(const grid::GridMapBase& geometry,
                                                   std::span<const float> probabilities,
                                                   double sourceTime);

@@ -72,6 +72,10 @@ struct ReaderOptions {
   // The QoS preset instead of the topic's (a lockstep mapper reads the sensor topics with
   // QosPreset::LockstepSensorData); makeReader and makeTeamReader apply it.
   std::optional<QosPreset> qos;
+  // History depth instead of the preset's: a tool that counts samples (gridgaze-inspect rates)
+  // keeps a burst, where a service wants only the newest. History is no requested/offered QoS,
+  // so the reader still matches the same writers.
+  std::optional<std::int32_t> historyDepth;
   // Listener for liveliness changes, run on a Cyclone thread; must not block or throw.
   std::function<void(const LivelinessStatus&)> onLivelinessChanged;
 };
@@ -112,6 +116,9 @@ class Reader {
       }
     }
     const Qos qos = readerQos(endpoint.qos, options.lease, options.limits);
+    if (options.historyDepth) {
+      dds_qset_history(qos.get(), DDS_HISTORY_KEEP_LAST, *options.historyDepth);
+    }
     dds_listener_t* listener = nullptr;
     if (callback_) {
       listener = dds_create_listener(callback_.get());

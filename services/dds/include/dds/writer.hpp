@@ -53,6 +53,13 @@ class Writer {
     return waitForMatched(writer_.get(), DDS_PUBLICATION_MATCHED_STATUS_ID, count, timeout);
   }
 
+  // Blocks until every matched reliable reader acknowledged what was written, or the timeout;
+  // returns whether they did. For lockstep runs, where the next step must find the sample there.
+  bool waitForAcks(std::chrono::nanoseconds timeout) const {
+    return dds_wait_for_acks(writer_.get(), static_cast<dds_duration_t>(timeout.count())) ==
+           DDS_RETCODE_OK;
+  }
+
   const Endpoint& endpoint() const { return endpoint_; }
   dds_entity_t handle() const { return writer_.get(); }
 
