@@ -1,0 +1,356 @@
+// gridgaze-record: records a team's DDS topics as serialized CDR into a rosbag2-compatible
+// SQLite3 bag (issue 21, item 1; bag layout in bag/bag_file.hpp, topic names in
+// bag/bag_topics.hpp).
+//
+//   gridgaze-record --out DIR [--domain D] [--team T] [--topics a,b,...] [--max-seconds S]
+//                   [--max-bytes B] [--quiet]
+//
+// One reader per topic over the team's robot partitions (the wildcard gridgaze/team<T>/robot*),
+// taking serialized samples (dds_takecdr) and writing their bytes, encapsulation header included,
+// with the writer's source timestamp: a bag's order is then the order the samples were written
+// in, which is what the services' stages go by (their sources' times), whatever the delays of
+// the recorder's own reception. Each sample's robot is its writer's partition.
+//
+// Bounded memory: nothing is queued in the recorder; the readers' histories (keep last
+// kHistoryDepth per instance) hold what arrives while a batch is written, so a recorder that
+// falls behind by more than that loses samples, which takes-vs-writes counts then show. The open
+// transaction is committed once a second and at every BagWriterOptions::batchMessages rows.
+// SIGINT / SIGTERM: takes what the readers still hold, commits, writes metadata.yaml, exit 0.
+// Reads with no liveliness lease (matches any writer); writes nothing on DDS.
+#include <dds/dds.h>
+
+#include <charconv>
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <map>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "bag/bag_file.hpp"
+#include "bag/bag_topics.hpp"
+#include "dds/ddsi/ddsi_serdata.h"
+#include "dds/error.hpp"
+#include "dds/participant.hpp"
+#include "dds/qos.hpp"
+#include "dds/reader.hpp"
+#include "dds/shutdown.hpp"
+#include "dds/topics.hpp"
+#include "dds/waitset.hpp"
+
+namespace {
+
+namespace gdds = gridgaze::dds;
+namespace bag = gridgaze::bag;
+using Clock = std::chrono::steady_clock;
+
+// Samples per instance a reader keeps between two takes: at 30 Hz, two seconds of one robot's
+// stream, far more than a commit takes (microseconds with the journal in memory).
+constexpr std::int32_t kHistoryDepth = 64;
+
+struct Options {
+  dds_domainid_t domain = DDS_DOMAIN_DEFAULT;
+  std::uint16_t team = 1;
+  std::string out;
+  std::vector<gdds::TopicId> topics;
+  double maxSeconds = 0.0;     // 0: no limit
+  std::uint64_t maxBytes = 0;  // 0: no limit
+  bool quiet = false;
+};
+
+[[noreturn]] void usage(const std::string& problem) {
+  std::cerr << "gridgaze-record: " << problem << "\n"
+            << "usage: gridgaze-record --out DIR [--domain D] [--team T] [--topics a,b,...]\n"
+            << "                       [--max-seconds S] [--max-bytes B] [--quiet]\n"
+            << "  topics (short names): percepts robot_state ball gaze_feed obstacle_map\n"
+            << "  gaze_command team_share status occupancy_map param_request param_reply\n"
+            << "  (default: percepts,robot_state,ball,gaze_feed,obstacle_map,gaze_command,\n"
+            << "  team_share,status)\n";
+  std::exit(2);
+}
+
+template <class N>
+N number(const std::string& text, const std::string& option) {
+  N value{};
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (ec != std::errc() || end != text.data() + text.size()) {
+    usage("bad value for " + option + ": " + text);
+  }
+  return value;
+}
+
+Options parse(int argc, char** argv) {
+  Options o;
+  std::string topics =
+      "percepts,robot_state,ball,gaze_feed,obstacle_map,gaze_command,team_share,status";
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    auto next = [&]() -> std::string {
+      if (i + 1 >= argc) {
+        usage(arg + " needs a value");
+      }
+      return argv[++i];
+    };
+    if (arg == "--domain") {
+      o.domain = number<dds_domainid_t>(next(), arg);
+    } else if (arg == "--team") {
+      o.team = number<std::uint16_t>(next(), arg);
+    } else if (arg == "--out") {
+      o.out = next();
+    } else if (arg == "--topics") {
+      topics = next();
+    } else if (arg == "--max-seconds") {
+      o.maxSeconds = number<double>(next(), arg);
+    } else if (arg == "--max-bytes") {
+      o.maxBytes = number<std::uint64_t>(next(), arg);
+    } else if (arg == "--quiet") {
+      o.quiet = true;
+    } else if (arg == "-h" || arg == "--help") {
+      usage("help");
+    } else {
+      usage("unknown argument " + arg);
+    }
+  }
+  if (o.out.empty()) {
+    usage("--out DIR is required");
+  }
+  std::stringstream list(topics);
+  std::string name;
+  while (std::getline(list, name, ',')) {
+    const auto id = gdds::findTopic(name);
+    if (!id || *id == gdds::TopicId::RosMap) {
+      usage("unknown topic " + name);
+    }
+    o.topics.push_back(*id);
+  }
+  if (o.topics.empty()) {
+    usage("no topic to record");
+  }
+  return o;
+}
+
+// One DDS reader and the bag topics (one per writing robot) its samples go to.
+struct TopicRecorder {
+  gdds::TopicId id;
+  gdds::Entity reader;
+  std::map<std::uint16_t, std::int64_t> bagTopics;         // robot → bag topic id
+  std::map<dds_instance_handle_t, std::uint16_t> writers;  // publication → robot
+  std::uint64_t takes = 0;                                 // valid samples taken
+  std::uint64_t unattributed = 0;  // samples of a writer in no robot partition (not recorded)
+  std::uint64_t bytes = 0;
+};
+
+class Recorder {
+ public:
+  Recorder(const Options& options, gdds::Participant& participant)
+      : options_(options), participant_(participant), bag_(options.out) {
+    const std::string partition = gdds::teamRobotsWildcard(options.team);
+    for (const gdds::TopicId id : options.topics) {
+      const gdds::TopicInfo& info = gdds::topicInfo(id);
+      gdds::Qos qos = gdds::readerQos(info.qos, std::nullopt);
+      dds_qset_history(qos.get(), DDS_HISTORY_KEEP_LAST, kHistoryDepth);
+      const dds_entity_t topic =
+          participant.topic(std::string(info.name), bag::topicDescriptor(id));
+      const dds_entity_t reader =
+          dds_create_reader(participant.subscriber(partition), topic, qos.get(), nullptr);
+      gdds::check(reader, "dds_create_reader");
+      recorders_.push_back({id, gdds::Entity(reader), {}, {}});
+    }
+  }
+
+  std::vector<dds_entity_t> readers() const {
+    std::vector<dds_entity_t> out;
+    for (const TopicRecorder& r : recorders_) {
+      out.push_back(r.reader.get());
+    }
+    return out;
+  }
+
+  void takeAll() {
+    for (TopicRecorder& r : recorders_) {
+      take(r);
+    }
+  }
+
+  void flush() { bag_.flush(); }
+  void close() { bag_.close(); }
+  std::uint64_t bytes() const { return bag_.bytes(); }
+  std::uint64_t messages() const { return bag_.messages(); }
+
+  std::string progress(double elapsed) const {
+    std::ostringstream out;
+    out.setf(std::ios::fixed);
+    out.precision(1);
+    out << "gridgaze-record: " << elapsed << " s, " << bag_.messages() << " samples, "
+        << static_cast<double>(bag_.bytes()) / 1e6 << " MB |";
+    for (const TopicRecorder& r : recorders_) {
+      out << " " << gdds::topicInfo(r.id).name.substr(9) << " " << r.takes;
+    }
+    return out.str();
+  }
+
+  // Takes per bag topic, for checking against the writers' counts.
+  void summary(std::ostream& out) const {
+    out << "gridgaze-record: takes per topic (every take was written):\n";
+    for (const TopicRecorder& r : recorders_) {
+      for (const auto& [robot, id] : r.bagTopics) {
+        out << "  " << bag::bagTopicName(r.id, {options_.team, robot}) << " "
+            << bag_.countsByTopic().at(id) << "\n";
+      }
+      if (r.unattributed > 0) {
+        out << "  " << gdds::topicInfo(r.id).name << ": " << r.unattributed
+            << " samples of writers in no robot partition, not recorded\n";
+      }
+    }
+    out << "gridgaze-record: " << bag_.messages() << " samples, " << bag_.bytes() << " bytes in "
+        << bag_.databasePath().string() << "\n";
+  }
+
+ private:
+  std::optional<std::uint16_t> robotOf(TopicRecorder& r, dds_instance_handle_t publication) {
+    if (const auto known = r.writers.find(publication); known != r.writers.end()) {
+      return known->second;
+    }
+    const auto partitions = gdds::matchedWriterPartitions(r.reader.get(), publication);
+    if (!partitions || partitions->size() != 1) {
+      return std::nullopt;
+    }
+    const auto robot = gdds::robotOfPartition(partitions->front(), options_.team);
+    if (robot) {
+      r.writers[publication] = *robot;
+    }
+    return robot;
+  }
+
+  std::int64_t bagTopic(TopicRecorder& r, std::uint16_t robot) {
+    if (const auto known = r.bagTopics.find(robot); known != r.bagTopics.end()) {
+      return known->second;
+    }
+    const gdds::TopicInfo& info = gdds::topicInfo(r.id);
+    const gdds::Qos qos = gdds::writerQos(info.qos);
+    dds_reliability_kind_t reliability{};
+    dds_durability_kind_t durability{};
+    dds_history_kind_t history{};
+    dds_liveliness_kind_t liveliness{};
+    std::int32_t depth = 1;
+    dds_duration_t lease = DDS_INFINITY;
+    dds_duration_t blocking = 0;
+    dds_qget_reliability(qos.get(), &reliability, &blocking);
+    dds_qget_durability(qos.get(), &durability);
+    dds_qget_history(qos.get(), &history, &depth);
+    dds_qget_liveliness(qos.get(), &liveliness, &lease);
+    bag::BagTopic topic;
+    topic.name = bag::bagTopicName(r.id, {options_.team, robot});
+    topic.type = std::string(info.typeName);
+    topic.offeredQosProfiles = bag::qosProfileYaml(reliability == DDS_RELIABILITY_RELIABLE,
+                                                   durability == DDS_DURABILITY_TRANSIENT_LOCAL,
+                                                   depth, lease == DDS_INFINITY ? -1 : lease);
+    const std::int64_t id = bag_.addTopic(topic);
+    r.bagTopics[robot] = id;
+    return id;
+  }
+
+  void take(TopicRecorder& r) {
+    constexpr std::uint32_t kMax = 64;
+    ddsi_serdata* data[kMax];
+    dds_sample_info_t infos[kMax];
+    for (;;) {
+      const dds_return_t n = dds_takecdr(r.reader.get(), data, kMax, infos, DDS_ANY_STATE);
+      if (n <= 0) {
+        return;
+      }
+      for (dds_return_t i = 0; i < n; ++i) {
+        if (infos[i].valid_data) {
+          ++r.takes;
+          const auto robot = robotOf(r, infos[i].publication_handle);
+          if (!robot) {
+            ++r.unattributed;
+          } else {
+            const std::size_t size = ddsi_serdata_size(data[i]);
+            buffer_.resize(size);
+            ddsi_serdata_to_ser(data[i], 0, size, buffer_.data());
+            bag_.write(bagTopic(r, *robot), infos[i].source_timestamp, buffer_);
+            r.bytes += size;
+          }
+        }
+        ddsi_serdata_unref(data[i]);
+      }
+      if (n < static_cast<dds_return_t>(kMax)) {
+        return;
+      }
+    }
+  }
+
+  const Options& options_;
+  gdds::Participant& participant_;
+  bag::BagWriter bag_;
+  std::vector<TopicRecorder> recorders_;
+  std::vector<std::uint8_t> buffer_;
+};
+
+int run(const Options& options) {
+  gdds::blockStopSignals();  // before the participant: Cyclone's threads inherit the mask
+  gdds::Participant participant(
+      {.domain = options.domain, .id = {options.team, 0}, .service = "gridgaze-record"});
+  gdds::GuardCondition stop(participant);
+  const gdds::StopOnSignal stopOnSignal(stop);
+  Recorder recorder(options, participant);
+  gdds::WaitSet waitset(participant);
+  waitset.attach(stop.handle(), 0);
+  std::vector<gdds::Entity> conditions;
+  dds_attach_t tag = 1;
+  for (const dds_entity_t reader : recorder.readers()) {
+    const dds_entity_t condition = dds_create_readcondition(reader, DDS_ANY_STATE);
+    gdds::check(condition, "dds_create_readcondition");
+    conditions.emplace_back(condition);
+    waitset.attach(condition, tag++);
+  }
+  std::cerr << "gridgaze-record: recording team " << options.team << " on domain " << options.domain
+            << " into " << options.out << "\n";
+  const auto started = Clock::now();
+  auto nextReport = started + std::chrono::seconds(1);
+  const char* why = "stopped by signal";
+  for (;;) {
+    const auto now = Clock::now();
+    const double elapsed = std::chrono::duration<double>(now - started).count();
+    if (stop.triggered()) {
+      break;
+    }
+    if (options.maxSeconds > 0.0 && elapsed >= options.maxSeconds) {
+      why = "--max-seconds reached";
+      break;
+    }
+    if (options.maxBytes > 0 && recorder.bytes() >= options.maxBytes) {
+      why = "--max-bytes reached";
+      break;
+    }
+    if (now >= nextReport) {
+      recorder.flush();
+      if (!options.quiet) {
+        std::cerr << recorder.progress(elapsed) << "\n";
+      }
+      nextReport += std::chrono::seconds(1);
+    }
+    waitset.wait(std::min<Clock::duration>(nextReport - now, std::chrono::milliseconds(200)));
+    recorder.takeAll();
+  }
+  recorder.takeAll();  // what the readers hold was taken from the network already: keep it
+  recorder.close();
+  std::cerr << "gridgaze-record: " << why << "\n";
+  recorder.summary(std::cerr);
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const Options options = parse(argc, argv);
+  try {
+    return run(options);
+  } catch (const std::exception& e) {
+    std::cerr << "gridgaze-record: " << e.what() << "\n";
+    return 1;
+  }
+}

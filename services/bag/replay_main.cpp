@@ -1,0 +1,329 @@
+// gridgaze-replay: plays a bag back (issue 21, item 2).
+//
+//   gridgaze-replay BAG --list
+//       The bag's topics (name, type, format, message count); foreign ones are marked.
+//   gridgaze-replay BAG --offline --robot R [--team T] [--no-team] [--set key=value]...
+//                   [--config mapping.yaml] [--team-config team.yaml] [--gaze-config gaze.yaml]
+//                   [--png FILE]
+//       Robot R's recorded inputs into MappingStage and GazeStage in this process, as fast as
+//       they run (bag/offline_replay.hpp); prints the comparison with the recorded outputs and
+//       the speed as a multiple of real time; --png writes figure 6.7 of the last frame's maps.
+//       Exit 0 when it ran (whether outputs differ is reported, not an error), 1 on a bad bag.
+//   gridgaze-replay BAG [--domain D] [--rate F] [--topics a,b]
+//       Publishes every recorded sample onto DDS at its recorded pace times F (default 1), each
+//       in its robot's partition with its topic's QoS preset, as if the robots were there.
+//       Samples are decoded from the bag's CDR and written as samples (Cyclone 0.10's public API
+//       offers no way to build a serdata for a writer's own type).
+#include <dds/dds.h>
+
+#include <charconv>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "bag/bag_file.hpp"
+#include "bag/bag_topics.hpp"
+#include "bag/cdr.hpp"
+#include "bag/offline_replay.hpp"
+#include "dds/error.hpp"
+#include "dds/participant.hpp"
+#include "dds/qos.hpp"
+#include "dds/shutdown.hpp"
+#include "dds/waitset.hpp"
+#include "grid/map_rendering.hpp"
+#include "service/options.hpp"
+
+namespace {
+
+namespace gdds = gridgaze::dds;
+namespace bag = gridgaze::bag;
+
+struct Options {
+  std::string bag;
+  bool list = false;
+  bool offline = false;
+  std::uint16_t team = 1;
+  std::uint16_t robot = 0;
+  bool noTeam = false;
+  std::vector<std::pair<std::string, std::string>> overrides;
+  std::string config = "mapping.yaml";
+  std::string teamConfig = "team.yaml";
+  std::string gazeConfig = "gaze.yaml";
+  std::string png;
+  dds_domainid_t domain = DDS_DOMAIN_DEFAULT;
+  double rate = 1.0;
+  std::vector<gdds::TopicId> topics;  // empty: all
+};
+
+[[noreturn]] void usage(const std::string& problem) {
+  std::cerr << "gridgaze-replay: " << problem << "\n"
+            << "usage: gridgaze-replay BAG --list\n"
+            << "       gridgaze-replay BAG --offline --robot R [--team T] [--no-team] "
+               "[--set key=value]...\n"
+            << "                       [--config F] [--team-config F] [--gaze-config F] "
+               "[--png FILE]\n"
+            << "       gridgaze-replay BAG [--domain D] [--rate F] [--topics a,b,...]\n";
+  std::exit(2);
+}
+
+template <class N>
+N number(const std::string& text, const std::string& option) {
+  N value{};
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (ec != std::errc() || end != text.data() + text.size()) {
+    usage("bad value for " + option + ": " + text);
+  }
+  return value;
+}
+
+Options parse(int argc, char** argv) {
+  Options o;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    auto next = [&]() -> std::string {
+      if (i + 1 >= argc) {
+        usage(arg + " needs a value");
+      }
+      return argv[++i];
+    };
+    if (arg == "--list") {
+      o.list = true;
+    } else if (arg == "--offline") {
+      o.offline = true;
+    } else if (arg == "--team") {
+      o.team = number<std::uint16_t>(next(), arg);
+    } else if (arg == "--robot") {
+      o.robot = number<std::uint16_t>(next(), arg);
+    } else if (arg == "--no-team") {
+      o.noTeam = true;
+    } else if (arg == "--set") {
+      const std::string kv = next();
+      const auto eq = kv.find('=');
+      if (eq == std::string::npos || eq == 0) {
+        usage("--set needs key=value, got " + kv);
+      }
+      o.overrides.emplace_back(kv.substr(0, eq), kv.substr(eq + 1));
+    } else if (arg == "--config") {
+      o.config = next();
+    } else if (arg == "--team-config") {
+      o.teamConfig = next();
+    } else if (arg == "--gaze-config") {
+      o.gazeConfig = next();
+    } else if (arg == "--png") {
+      o.png = next();
+    } else if (arg == "--domain") {
+      o.domain = number<dds_domainid_t>(next(), arg);
+    } else if (arg == "--rate") {
+      o.rate = number<double>(next(), arg);
+      if (!(o.rate > 0.0)) {
+        usage("--rate must be > 0");
+      }
+    } else if (arg == "--topics") {
+      std::stringstream list(next());
+      std::string name;
+      while (std::getline(list, name, ',')) {
+        const auto id = gdds::findTopic(name);
+        if (!id) {
+          usage("unknown topic " + name);
+        }
+        o.topics.push_back(*id);
+      }
+    } else if (arg == "-h" || arg == "--help") {
+      usage("help");
+    } else if (arg.starts_with("--") || !o.bag.empty()) {
+      usage("unknown argument " + arg);
+    } else {
+      o.bag = arg;
+    }
+  }
+  if (o.bag.empty()) {
+    usage("no BAG");
+  }
+  if (o.offline && o.robot == 0) {
+    usage("--offline needs --robot R");
+  }
+  return o;
+}
+
+int list(bag::BagReader& reader) {
+  std::map<std::int64_t, std::uint64_t> counts;
+  reader.forEach([&](const bag::BagMessage& m) {
+    ++counts[m.topicId];
+    return true;
+  });
+  std::printf("%s (schema %d)\n", reader.databasePath().c_str(), reader.schemaVersion());
+  for (const bag::BagTopic& t : reader.topics()) {
+    const auto parsed = bag::parseBagTopicName(t.name);
+    const bool ours = parsed && t.serializationFormat == "cdr" &&
+                      t.type == gdds::topicInfo(parsed->topic).typeName;
+    std::printf("%-42s %-26s %-4s %8llu%s\n", t.name.c_str(), t.type.c_str(),
+                t.serializationFormat.c_str(), static_cast<unsigned long long>(counts[t.id]),
+                ours ? "" : "  (foreign: not replayed)");
+  }
+  if (reader.skipped() > 0) {
+    std::printf("%llu rows of no listed topic skipped\n",
+                static_cast<unsigned long long>(reader.skipped()));
+  }
+  return 0;
+}
+
+int offline(const Options& o, bag::BagReader& reader) {
+  namespace service = gridgaze::service;
+  bag::OfflineReplay replay({.team = o.team,
+                             .robot = o.robot,
+                             .teamSharing = !o.noTeam,
+                             .mappingYaml = service::configPath(o.config),
+                             .teamYaml = service::configPath(o.teamConfig),
+                             .gazeYaml = service::configPath(o.gazeConfig),
+                             .overrides = o.overrides});
+  const bag::OfflineReplayReport r = replay.run(reader);
+  for (const std::string& t : r.foreignTopics) {
+    std::printf("foreign topic, not replayed: %s\n", t.c_str());
+  }
+  for (const std::string& p : r.problems) {
+    std::printf("skipped: %s\n", p.c_str());
+  }
+  std::printf(
+      "robot %u: %llu frames (%llu rejected), %llu percepts, %llu balls, %llu shares, %llu gaze "
+      "decisions; skipped %llu undecodable, %llu invalid, %llu orphan rows\n",
+      static_cast<unsigned>(o.robot), static_cast<unsigned long long>(r.frames),
+      static_cast<unsigned long long>(r.rejected), static_cast<unsigned long long>(r.percepts),
+      static_cast<unsigned long long>(r.balls), static_cast<unsigned long long>(r.shares),
+      static_cast<unsigned long long>(r.decisions), static_cast<unsigned long long>(r.undecodable),
+      static_cast<unsigned long long>(r.invalid), static_cast<unsigned long long>(r.skippedRows));
+  std::printf(
+      "obstacle maps: %llu compared, %llu differ (%llu cells), %llu recorded without a "
+      "replayed frame\n",
+      static_cast<unsigned long long>(r.mapsCompared),
+      static_cast<unsigned long long>(r.mapsDiffering),
+      static_cast<unsigned long long>(r.cellsDiffering),
+      static_cast<unsigned long long>(r.mapsUnmatched));
+  std::printf("gaze commands: %llu compared, %llu differ\n",
+              static_cast<unsigned long long>(r.commandsCompared),
+              static_cast<unsigned long long>(r.commandsDiffering));
+  if (r.firstDifference) {
+    std::printf("first difference at source time %.3f s\n", *r.firstDifference);
+  }
+  std::printf("%.2f s of recorded frames replayed in %.3f s: %.1f x real time\n", r.recordedSeconds,
+              r.wallSeconds, r.wallSeconds > 0.0 ? r.recordedSeconds / r.wallSeconds : 0.0);
+  if (!o.png.empty()) {
+    if (!grid::writeImage(grid::renderFigure67(replay.mapping().modeling()), o.png)) {
+      std::cerr << "gridgaze-replay: cannot write " << o.png << "\n";
+      return 1;
+    }
+    std::printf("maps written to %s\n", o.png.c_str());
+  }
+  return 0;
+}
+
+// A writer per bag topic (topic and robot), created on first use.
+class Publisher {
+ public:
+  explicit Publisher(gdds::Participant& participant) : participant_(participant) {}
+  dds_entity_t writer(const bag::BagTopicName& name) {
+    const auto key = std::make_pair(static_cast<int>(name.topic), name.robot.robot);
+    if (const auto known = writers_.find(key); known != writers_.end()) {
+      return known->second.get();
+    }
+    const gdds::TopicInfo& info = gdds::topicInfo(name.topic);
+    const gdds::Endpoint endpoint = gdds::endpointFor(name.topic, name.robot);
+    const gdds::Qos qos = gdds::writerQos(info.qos);
+    const dds_entity_t topic = participant_.topic(endpoint.topic, bag::topicDescriptor(name.topic));
+    const dds_entity_t w =
+        dds_create_writer(participant_.publisher(endpoint.partition), topic, qos.get(), nullptr);
+    gdds::check(w, "dds_create_writer");
+    return writers_.emplace(key, gdds::Entity(w)).first->second.get();
+  }
+
+ private:
+  gdds::Participant& participant_;
+  std::map<std::pair<int, std::uint16_t>, gdds::Entity> writers_;
+};
+
+int publish(const Options& o, bag::BagReader& reader) {
+  gdds::blockStopSignals();
+  gdds::Participant participant(
+      {.domain = o.domain, .id = {o.team, 0}, .service = "gridgaze-replay"});
+  gdds::GuardCondition stop(participant);
+  const gdds::StopOnSignal stopOnSignal(stop);
+  gdds::WaitSet waitset(participant);
+  waitset.attach(stop.handle(), 0);
+  Publisher publisher(participant);
+  std::map<std::int64_t, bag::BagTopicName> known;
+  for (const bag::BagTopic& t : reader.topics()) {
+    const auto parsed = bag::parseBagTopicName(t.name);
+    const bool wanted = o.topics.empty() ||
+                        std::find(o.topics.begin(), o.topics.end(),
+                                  parsed ? parsed->topic : gdds::TopicId::RosMap) != o.topics.end();
+    if (parsed && wanted && t.type == gdds::topicInfo(parsed->topic).typeName) {
+      known[t.id] = *parsed;
+    } else if (!parsed || t.type != gdds::topicInfo(parsed->topic).typeName) {
+      std::cerr << "gridgaze-replay: foreign topic, not published: " << t.name << "\n";
+    }
+  }
+  std::uint64_t written = 0;
+  std::uint64_t undecodable = 0;
+  std::optional<std::int64_t> first;
+  const auto started = std::chrono::steady_clock::now();
+  std::vector<std::uint64_t> buffer;
+  reader.forEach([&](const bag::BagMessage& m) {
+    const auto t = known.find(m.topicId);
+    if (t == known.end()) {
+      return true;
+    }
+    if (!first) {
+      first = m.timestamp;
+    }
+    const auto due = started + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                   std::chrono::duration<double>(
+                                       static_cast<double>(m.timestamp - *first) * 1e-9 / o.rate));
+    while (!stop.triggered() && std::chrono::steady_clock::now() < due) {
+      waitset.wait(due - std::chrono::steady_clock::now());
+    }
+    if (stop.triggered()) {
+      return false;
+    }
+    const dds_topic_descriptor_t& descriptor = bag::topicDescriptor(t->second.topic);
+    buffer.assign(descriptor.m_size / sizeof(std::uint64_t) + 1, 0);
+    void* sample = buffer.data();
+    if (const auto error = bag::decodeCdr(m.data, descriptor, sample)) {
+      ++undecodable;
+      std::cerr << "gridgaze-replay: message " << m.id << " skipped: " << *error << "\n";
+      return true;
+    }
+    const dds_return_t rc = dds_write(publisher.writer(t->second), sample);
+    dds_sample_free(sample, &descriptor, DDS_FREE_CONTENTS);
+    if (rc == DDS_RETCODE_OK) {
+      ++written;
+    }
+    return true;
+  });
+  std::cerr << "gridgaze-replay: " << written << " samples published, " << undecodable
+            << " undecodable skipped\n";
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const Options options = parse(argc, argv);
+  try {
+    bag::BagReader reader(options.bag);
+    if (options.list) {
+      return list(reader);
+    }
+    if (options.offline) {
+      return offline(options, reader);
+    }
+    return publish(options, reader);
+  } catch (const std::exception& e) {
+    std::cerr << "gridgaze-replay: " << e.what() << "\n";
+    return 1;
+  }
+}
