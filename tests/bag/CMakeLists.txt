@@ -3,7 +3,7 @@
 gridgaze_test(bag_tests bag_file_test.cpp cdr_test.cpp)
 target_link_libraries(bag_tests PRIVATE gridgaze::bag)
 
-# Record a two-robot lockstep team run, replay it offline, compare (domain 110).
+# Record a three-robot lockstep team run, replay it offline, compare (domain 110).
 add_executable(bag_record_replay_tests record_replay_test.cpp)
 target_link_libraries(bag_record_replay_tests PRIVATE GTest::gtest GTest::gtest_main
                                                       services_test_harness gridgaze::bag)

@@ -1,4 +1,4 @@
-// Record a team run, replay it offline (issue 21, item 3): gridgaze-record takes a two-robot
+// Record a team run, replay it offline (issue 21, item 3): gridgaze-record takes a three-robot
 // team's traffic (lockstep world, mappers sharing maps, gazes) into a bag; OfflineReplay feeds
 // each robot's recorded inputs and teammates' shares into the stages in one process and must
 // reproduce every recorded ObstacleGridMap cell and gaze command of the frames it replayed.
@@ -32,7 +32,7 @@ using namespace std::chrono_literals;
 namespace fs = std::filesystem;
 
 constexpr std::uint32_t kDomain = 110;
-constexpr int kRobots = 2;
+constexpr int kRobots = 3;
 constexpr double kSeconds = 3.0;
 
 TEST(RecordReplay, OfflineReplayReproducesTheRecordedMapsAndGazeTargets) {
@@ -104,7 +104,8 @@ TEST(RecordReplay, OfflineReplayReproducesTheRecordedMapsAndGazeTargets) {
                                .teamSharing = true,
                                .mappingYaml = (kConfig / "mapping.yaml").string(),
                                .teamYaml = (kConfig / "team.yaml").string(),
-                               .gazeYaml = (kConfig / "gaze.yaml").string()});
+                               .gazeYaml = (kConfig / "gaze.yaml").string(),
+                               .overrides = {}});
     const bag::OfflineReplayReport report = replay.run(reader);
     std::cout << "robot " << r << ": " << report.frames << " frames, " << report.shares
               << " shares, " << report.mapsCompared << " maps compared (" << report.mapsDiffering
