@@ -2,12 +2,14 @@
 //
 //   gridgaze-replay BAG --list
 //       The bag's topics (name, type, format, message count); foreign ones are marked.
-//   gridgaze-replay BAG --offline --robot R [--team T] [--no-team] [--set key=value]...
+//   gridgaze-replay BAG --offline --robot R [--team T] [--no-team] [--every-frame]
+//                   [--set key=value]...
 //                   [--config mapping.yaml] [--team-config team.yaml] [--gaze-config gaze.yaml]
 //                   [--png FILE]
 //       Robot R's recorded inputs into MappingStage and GazeStage in this process, as fast as
 //       they run (bag/offline_replay.hpp); prints the comparison with the recorded outputs and
 //       the speed as a multiple of real time; --png writes figure 6.7 of the last frame's maps.
+//       Only frames the live mapper published a map of are stepped (--every-frame: all).
 //       Exit 0 when it ran (whether outputs differ is reported, not an error), 1 on a bad bag.
 //   gridgaze-replay BAG [--domain D] [--rate F] [--topics a,b]
 //       Publishes every recorded sample onto DDS at its recorded pace times F (default 1), each
@@ -51,6 +53,7 @@ struct Options {
   std::uint16_t team = 1;
   std::uint16_t robot = 0;
   bool noTeam = false;
+  bool everyFrame = false;
   std::vector<std::pair<std::string, std::string>> overrides;
   std::string config = "mapping.yaml";
   std::string teamConfig = "team.yaml";
@@ -62,13 +65,14 @@ struct Options {
 };
 
 [[noreturn]] void usage(const std::string& problem) {
-  std::cerr << "gridgaze-replay: " << problem << "\n"
-            << "usage: gridgaze-replay BAG --list\n"
-            << "       gridgaze-replay BAG --offline --robot R [--team T] [--no-team] "
-               "[--set key=value]...\n"
-            << "                       [--config F] [--team-config F] [--gaze-config F] "
-               "[--png FILE]\n"
-            << "       gridgaze-replay BAG [--domain D] [--rate F] [--topics a,b,...]\n";
+  std::cerr
+      << "gridgaze-replay: " << problem << "\n"
+      << "usage: gridgaze-replay BAG --list\n"
+      << "       gridgaze-replay BAG --offline --robot R [--team T] [--no-team] [--every-frame] "
+         "[--set key=value]...\n"
+      << "                       [--config F] [--team-config F] [--gaze-config F] "
+         "[--png FILE]\n"
+      << "       gridgaze-replay BAG [--domain D] [--rate F] [--topics a,b,...]\n";
   std::exit(2);
 }
 
@@ -102,6 +106,8 @@ Options parse(int argc, char** argv) {
       o.robot = number<std::uint16_t>(next(), arg);
     } else if (arg == "--no-team") {
       o.noTeam = true;
+    } else if (arg == "--every-frame") {
+      o.everyFrame = true;
     } else if (arg == "--set") {
       const std::string kv = next();
       const auto eq = kv.find('=');
@@ -178,6 +184,7 @@ int offline(const Options& o, bag::BagReader& reader) {
   bag::OfflineReplay replay({.team = o.team,
                              .robot = o.robot,
                              .teamSharing = !o.noTeam,
+                             .onlyRecordedFrames = !o.everyFrame,
                              .mappingYaml = service::configPath(o.config),
                              .teamYaml = service::configPath(o.teamConfig),
                              .gazeYaml = service::configPath(o.gazeConfig),
@@ -190,13 +197,15 @@ int offline(const Options& o, bag::BagReader& reader) {
     std::printf("skipped: %s\n", p.c_str());
   }
   std::printf(
-      "robot %u: %llu frames (%llu rejected), %llu percepts, %llu balls, %llu shares, %llu gaze "
+      "robot %u: %llu frames (%llu rejected, %llu not stepped live), %llu percepts, %llu balls, "
+      "%llu shares, %llu gaze "
       "decisions; skipped %llu undecodable, %llu invalid, %llu orphan rows\n",
       static_cast<unsigned>(o.robot), static_cast<unsigned long long>(r.frames),
-      static_cast<unsigned long long>(r.rejected), static_cast<unsigned long long>(r.percepts),
-      static_cast<unsigned long long>(r.balls), static_cast<unsigned long long>(r.shares),
-      static_cast<unsigned long long>(r.decisions), static_cast<unsigned long long>(r.undecodable),
-      static_cast<unsigned long long>(r.invalid), static_cast<unsigned long long>(r.skippedRows));
+      static_cast<unsigned long long>(r.rejected), static_cast<unsigned long long>(r.framesSkipped),
+      static_cast<unsigned long long>(r.percepts), static_cast<unsigned long long>(r.balls),
+      static_cast<unsigned long long>(r.shares), static_cast<unsigned long long>(r.decisions),
+      static_cast<unsigned long long>(r.undecodable), static_cast<unsigned long long>(r.invalid),
+      static_cast<unsigned long long>(r.skippedRows));
   std::printf(
       "obstacle maps: %llu compared, %llu differ (%llu cells), %llu recorded without a "
       "replayed frame\n",

@@ -102,6 +102,7 @@ TEST(RecordReplay, OfflineReplayReproducesTheRecordedMapsAndGazeTargets) {
     bag::OfflineReplay replay({.team = 1,
                                .robot = static_cast<std::uint16_t>(r),
                                .teamSharing = true,
+                               .onlyRecordedFrames = true,
                                .mappingYaml = (kConfig / "mapping.yaml").string(),
                                .teamYaml = (kConfig / "team.yaml").string(),
                                .gazeYaml = (kConfig / "gaze.yaml").string(),

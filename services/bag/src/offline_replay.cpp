@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <deque>
+#include <set>
 #include <stdexcept>
 
 #include "bag/bag_topics.hpp"
@@ -88,7 +89,10 @@ OfflineReplayReport OfflineReplay::run(BagReader& bag) {
   };
   // The encoding the live mapper sent its maps in (its --map-encoding): the gaze saw the values
   // through it, so the replay's gaze must too.
+  // And the frames it stepped (onlyRecordedFrames).
   gridgaze_GridEncoding encoding = gridgaze_GRID_ENCODING_UINT8_ZSTD;
+  std::set<double> mappedTimes;
+  bool anyMap = false;
   bag.forEach([&](const BagMessage& m) {
     const auto t = known.find(m.topicId);
     if (t == known.end() || t->second.topic != gdds::TopicId::ObstacleMap ||
@@ -99,9 +103,14 @@ OfflineReplayReport OfflineReplay::run(BagReader& bag) {
     if (decodeCdr(m.data, grid)) {
       return true;
     }
-    encoding = grid->encoding;
-    return false;
+    if (!anyMap) {
+      encoding = grid->encoding;
+      anyMap = true;
+    }
+    mappedTimes.insert(grid->source_time);
+    return options_.onlyRecordedFrames;
   });
+  const bool follow = options_.onlyRecordedFrames && anyMap;
 
   service::FrameAssembly frames;
   std::optional<grid::BallModel> ball;
@@ -177,6 +186,12 @@ OfflineReplayReport OfflineReplay::run(BagReader& bag) {
         return true;
       }
       const grid::RobotState robot = gdds::fromDds(*s);
+      if (follow && mappedTimes.count(robot.time) == 0) {
+        // The live mapper did not step this frame: its percepts wait in the frame assembly and
+        // are dropped by the next state, the shares go with the next frame, as they did live.
+        ++report.framesSkipped;
+        return true;
+      }
       const std::optional<grid::CameraFrame> camera = frames.takeFor(robot.time);
       const pipeline::MappingOutputs out =
           mapping_->step({robot,

@@ -31,6 +31,10 @@ struct OfflineReplayOptions {
   std::uint16_t robot = 1;
   // Fuse the teammates' recorded shares (as a mapper without --no-team).
   bool teamSharing = true;
+  // Step only the frames whose obstacle map the live mapper published: a frame the recorder got
+  // but the live mapper lost (best effort) would otherwise be stepped here only and part the runs.
+  // Without any recorded obstacle_map of the robot every frame is stepped.
+  bool onlyRecordedFrames = true;
   // The YAML files the services load (empty: the stage's defaults).
   std::string mappingYaml;
   std::string teamYaml;
@@ -40,8 +44,9 @@ struct OfflineReplayOptions {
 };
 
 struct OfflineReplayReport {
-  std::uint64_t frames = 0;    // robot_state samples stepped
-  std::uint64_t rejected = 0;  // frames the mapping stage rejected
+  std::uint64_t frames = 0;         // robot_state samples stepped
+  std::uint64_t framesSkipped = 0;  // not stepped: the live mapper published no map of them
+  std::uint64_t rejected = 0;       // frames the mapping stage rejected
   std::uint64_t percepts = 0;
   std::uint64_t balls = 0;
   std::uint64_t shares = 0;                // teammates' shares handed to the stage
