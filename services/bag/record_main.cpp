@@ -12,11 +12,12 @@
 // the recorder's own reception. Each sample's robot is its writer's partition.
 //
 // Bounded memory: nothing is queued in the recorder; the readers' histories (keep last
-// kHistoryDepth per instance) hold what arrives while a batch is written, so a recorder that
-// falls behind by more than that loses samples, which takes-vs-writes counts then show. The open
-// transaction is committed once a second and at every BagWriterOptions::batchMessages rows.
-// SIGINT / SIGTERM: takes what the readers still hold, commits, writes metadata.yaml, exit 0.
-// Reads with no liveliness lease (matches any writer); writes nothing on DDS.
+// kHistoryDepth per instance) hold what arrives between two takes (every kTakePeriod), so a
+// recorder that falls behind by more than that loses samples, which takes-vs-writes counts then
+// show. The open transaction is committed once a second and at every
+// BagWriterOptions::batchMessages rows. SIGINT / SIGTERM: takes what the readers still hold,
+// commits, writes metadata.yaml, exit 0. Reads with no liveliness lease (matches any writer);
+// writes nothing on DDS.
 #include <dds/dds.h>
 
 #include <charconv>
@@ -49,6 +50,10 @@ using Clock = std::chrono::steady_clock;
 // Samples per instance a reader keeps between two takes: at 30 Hz, two seconds of one robot's
 // stream, far more than a commit takes (microseconds with the journal in memory).
 constexpr std::int32_t kHistoryDepth = 64;
+// How often the readers are taken. Waking at every sample (a read condition per reader) cost
+// 2.7 % of a core for a 3-robot team (550 samples/s); a batch every 50 ms holds 1-2 samples per
+// instance at 30 Hz, far below kHistoryDepth.
+constexpr auto kTakePeriod = std::chrono::milliseconds(50);
 
 struct Options {
   dds_domainid_t domain = DDS_DOMAIN_DEFAULT;
@@ -158,14 +163,6 @@ class Recorder {
       gdds::check(reader, "dds_create_reader");
       recorders_.push_back({id, gdds::Entity(reader), {}, {}});
     }
-  }
-
-  std::vector<dds_entity_t> readers() const {
-    std::vector<dds_entity_t> out;
-    for (const TopicRecorder& r : recorders_) {
-      out.push_back(r.reader.get());
-    }
-    return out;
   }
 
   void takeAll() {
@@ -297,16 +294,9 @@ int run(const Options& options) {
   gdds::GuardCondition stop(participant);
   const gdds::StopOnSignal stopOnSignal(stop);
   Recorder recorder(options, participant);
+  // Woken by the stop guard only: the readers are taken every kTakePeriod, not at every sample.
   gdds::WaitSet waitset(participant);
   waitset.attach(stop.handle(), 0);
-  std::vector<gdds::Entity> conditions;
-  dds_attach_t tag = 1;
-  for (const dds_entity_t reader : recorder.readers()) {
-    const dds_entity_t condition = dds_create_readcondition(reader, DDS_ANY_STATE);
-    gdds::check(condition, "dds_create_readcondition");
-    conditions.emplace_back(condition);
-    waitset.attach(condition, tag++);
-  }
   std::cerr << "gridgaze-record: recording team " << options.team << " on domain " << options.domain
             << " into " << options.out << "\n";
   const auto started = Clock::now();
@@ -333,7 +323,7 @@ int run(const Options& options) {
       }
       nextReport += std::chrono::seconds(1);
     }
-    waitset.wait(std::min<Clock::duration>(nextReport - now, std::chrono::milliseconds(200)));
+    waitset.wait(std::min<Clock::duration>(nextReport - now, kTakePeriod));
     recorder.takeAll();
   }
   recorder.takeAll();  // what the readers hold was taken from the network already: keep it

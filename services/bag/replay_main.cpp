@@ -216,6 +216,13 @@ int offline(const Options& o, bag::BagReader& reader) {
   std::printf("gaze commands: %llu compared, %llu differ\n",
               static_cast<unsigned long long>(r.commandsCompared),
               static_cast<unsigned long long>(r.commandsDiffering));
+  if (r.mapsUnmatched > 0) {
+    std::printf(
+        "warning: %llu recorded maps are of frames whose inputs the bag lacks (the "
+        "recording started after the live mapper, or lost a frame it got): the maps after "
+        "such a frame cannot match\n",
+        static_cast<unsigned long long>(r.mapsUnmatched));
+  }
   if (r.firstDifference) {
     std::printf("first difference at source time %.3f s\n", *r.firstDifference);
   }
