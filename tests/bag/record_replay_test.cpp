@@ -40,14 +40,8 @@ TEST(RecordReplay, OfflineReplayReproducesTheRecordedMapsAndGazeTargets) {
   const fs::path bagDir =
       fs::temp_directory_path() / ("gridgaze-bag-run-" + std::to_string(::getpid()));
   fs::remove_all(bagDir);
-  // The world's first frame a few seconds ahead: its writers exist from its start, so the
-  // recorder has matched them before the first frame is sent.
-  const double startAt =
-      std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count() +
-      4.0;
-  team.addFlags("world",
-                {"--lockstep", "--lockstep-timeout", "30", "--seconds", std::to_string(kSeconds),
-                 "--speed", "4", "--start-at", std::to_string(startAt)});
+  team.addFlags("world", {"--lockstep", "--lockstep-timeout", "30", "--seconds",
+                          std::to_string(kSeconds), "--speed", "4"});
   team.addFlags("mapper", {"--lockstep"});
   ChildProcess recorder(
       "record",
@@ -70,6 +64,13 @@ TEST(RecordReplay, OfflineReplayReproducesTheRecordedMapsAndGazeTargets) {
     }
     return true;
   })) << team.allLogs();
+  // The world's first frame a few seconds ahead: its writers exist from its start, so the
+  // recorder has matched them before the first frame is sent (a frame the mappers get and the
+  // recorder misses would part the runs for good).
+  const double startAt =
+      std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count() +
+      3.0;
+  team.addFlags("world", {"--start-at", std::to_string(startAt)});
   ChildProcess& world = team.start("world");
   // The world stops by itself after kSeconds of simulated time.
   const auto deadline = std::chrono::steady_clock::now() + 90s;
