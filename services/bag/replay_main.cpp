@@ -226,6 +226,21 @@ int offline(const Options& o, bag::BagReader& reader) {
   if (r.firstDifference) {
     std::printf("first difference at source time %.3f s\n", *r.firstDifference);
   }
+  const double frames = r.frames > 0 ? static_cast<double>(r.frames) : 1.0;
+  std::printf("runtime: mapping %.3f ms mean, %.3f ms max; gaze %.3f ms mean, %.3f ms max\n",
+              1e3 * r.mappingSeconds / frames, 1e3 * r.mappingMaxSeconds,
+              1e3 * r.gazeSeconds / frames, 1e3 * r.gazeMaxSeconds);
+  std::printf(
+      "shares fused: %llu, payload %.0f B mean, %llu B max; gaze: %llu new targets\n",
+      static_cast<unsigned long long>(r.shares),
+      r.shares > 0 ? static_cast<double>(r.sharePayloadBytes) / static_cast<double>(r.shares) : 0.0,
+      static_cast<unsigned long long>(r.sharePayloadMax),
+      static_cast<unsigned long long>(r.newTargets));
+  std::printf("last obstacle map: %llu cells, %llu not at the prior 0.5: %llu above, %llu below\n",
+              static_cast<unsigned long long>(r.mapCells),
+              static_cast<unsigned long long>(r.mapKnown),
+              static_cast<unsigned long long>(r.mapOccupied),
+              static_cast<unsigned long long>(r.mapKnown - r.mapOccupied));
   std::printf("%.2f s of recorded frames replayed in %.3f s: %.1f x real time\n", r.recordedSeconds,
               r.wallSeconds, r.wallSeconds > 0.0 ? r.recordedSeconds / r.wallSeconds : 0.0);
   if (!o.png.empty()) {

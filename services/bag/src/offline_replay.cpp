@@ -193,6 +193,7 @@ OfflineReplayReport OfflineReplay::run(BagReader& bag) {
         return true;
       }
       const std::optional<grid::CameraFrame> camera = frames.takeFor(robot.time);
+      const auto mapStart = std::chrono::steady_clock::now();
       const pipeline::MappingOutputs out =
           mapping_->step({robot,
                           camera ? &*camera : nullptr,
@@ -200,6 +201,15 @@ OfflineReplayReport OfflineReplay::run(BagReader& bag) {
                           shares,
                           {},
                           static_cast<double>(m.timestamp) * 1e-9});
+      const double mapTook =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - mapStart).count();
+      report.mappingSeconds += mapTook;
+      report.mappingMaxSeconds = std::max(report.mappingMaxSeconds, mapTook);
+      for (const team::TeamShare& share : shares) {
+        report.sharePayloadBytes += share.payload.size();
+        report.sharePayloadMax =
+            std::max<std::uint64_t>(report.sharePayloadMax, share.payload.size());
+      }
       report.shares += shares.size();
       shares.clear();
       ++report.frames;
@@ -214,6 +224,7 @@ OfflineReplayReport OfflineReplay::run(BagReader& bag) {
         firstTime = robot.time;
       }
       lastTime = robot.time;
+      lastRaw_.assign(out.obstacleValues.begin(), out.obstacleValues.end());
       auto map = gdds::toDds(gridgaze_GRID_OBSTACLE, *out.obstacleMap, out.obstacleValues,
                              robot.time, self, encoding);
       FrameResult result;
@@ -225,10 +236,16 @@ OfflineReplayReport OfflineReplay::run(BagReader& bag) {
       const auto feedSample = gdds::toDds(*out.gaze, *map, self, encoding);
       if (!gdds::gridValues(feedSample->obstacle_map, feedValues) &&
           !gdds::fromDds(*feedSample, feed)) {
+        const auto gazeStart = std::chrono::steady_clock::now();
         const pipeline::GazeOutputs decided =
             gaze_->step({gdds::gridGeometry(feedSample->obstacle_map), feedValues, &feed});
+        const double gazeTook =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - gazeStart).count();
+        report.gazeSeconds += gazeTook;
+        report.gazeMaxSeconds = std::max(report.gazeMaxSeconds, gazeTook);
         if (decided.decision != nullptr) {
           ++report.decisions;
+          report.newTargets += decided.decision->newTarget ? 1 : 0;
           result.command = gdds::toDds(*decided.decision, self, feed.time, sequence++);
         }
       }
@@ -282,6 +299,16 @@ OfflineReplayReport OfflineReplay::run(BagReader& bag) {
     return true;
   });
   report.skippedRows = bag.skipped();
+  report.mapCells = lastRaw_.size();
+  // The stage's own values (the encoded ones move the prior 0.5 to 128/255).
+  std::vector<float> raw;
+  if (report.frames > report.rejected) {
+    raw.assign(lastRaw_.begin(), lastRaw_.end());
+  }
+  for (const float v : raw) {
+    report.mapKnown += v != 0.5F ? 1 : 0;
+    report.mapOccupied += v > 0.5F ? 1 : 0;
+  }
   report.recordedSeconds = firstTime ? lastTime - *firstTime : 0.0;
   report.wallSeconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();

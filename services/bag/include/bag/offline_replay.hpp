@@ -63,9 +63,20 @@ struct OfflineReplayReport {
   std::uint64_t commandsCompared = 0;
   std::uint64_t commandsDiffering = 0;    // target, pan or tilt not equal
   std::optional<double> firstDifference;  // s, source time of the first differing output
-  double recordedSeconds = 0.0;           // source time span of the frames
-  double wallSeconds = 0.0;               // time the replay took
-  std::vector<std::string> problems;      // first few skipped samples, named
+  // Metrics that need no ground truth (issue 21 item 4, in place of gridgaze-eval --bag):
+  double mappingSeconds = 0.0;     // summed MappingStage::step time
+  double mappingMaxSeconds = 0.0;  // the slowest step
+  double gazeSeconds = 0.0;        // summed GazeStage::step time
+  double gazeMaxSeconds = 0.0;
+  std::uint64_t sharePayloadBytes = 0;  // zstd payload of the teammates' shares fused
+  std::uint64_t sharePayloadMax = 0;
+  std::uint64_t newTargets = 0;       // gaze decisions that chose a new target
+  std::uint64_t mapCells = 0;         // the last obstacle map: cells,
+  std::uint64_t mapKnown = 0;         // of them not at the prior 0.5,
+  std::uint64_t mapOccupied = 0;      // and above it (evidence of an obstacle)
+  double recordedSeconds = 0.0;       // source time span of the frames
+  double wallSeconds = 0.0;           // time the replay took
+  std::vector<std::string> problems;  // first few skipped samples, named
 };
 
 class OfflineReplay {
@@ -88,6 +99,7 @@ class OfflineReplay {
   std::unique_ptr<pipeline::MappingStage> mapping_;
   std::unique_ptr<pipeline::GazeStage> gaze_;
   std::vector<float> values_;
+  std::vector<float> lastRaw_;  // the last frame's obstacle values as the stage computed them
 };
 
 }  // namespace gridgaze::bag
