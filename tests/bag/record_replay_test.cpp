@@ -43,12 +43,12 @@ TEST(RecordReplay, OfflineReplayReproducesTheRecordedMapsAndGazeTargets) {
   team.addFlags("world", {"--lockstep", "--lockstep-timeout", "30", "--seconds",
                           std::to_string(kSeconds), "--speed", "4"});
   team.addFlags("mapper", {"--lockstep"});
-  ChildProcess recorder(
-      "record",
-      {(kBin / "gridgaze-record").string(), "--domain", std::to_string(kDomain), "--team", "1",
-       "--out", bagDir.string()},
-      (fs::temp_directory_path() / ("gridgaze-bag-record-" + std::to_string(::getpid()) + ".log"))
-          .string());
+  const fs::path recorderLogPath =
+      fs::temp_directory_path() / ("gridgaze-bag-record-" + std::to_string(::getpid()) + ".log");
+  ChildProcess recorder("record",
+                        {(kBin / "gridgaze-record").string(), "--domain", std::to_string(kDomain),
+                         "--team", "1", "--out", bagDir.string()},
+                        recorderLogPath.string());
   for (int r = 1; r <= kRobots; ++r) {
     team.start("mapper", r);
     team.start("gaze", r);
@@ -130,6 +130,7 @@ TEST(RecordReplay, OfflineReplayReproducesTheRecordedMapsAndGazeTargets) {
     EXPECT_EQ(report.commandsDiffering, 0U) << "first at " << report.firstDifference.value_or(-1);
   }
   fs::remove_all(bagDir);
+  fs::remove(recorderLogPath);
 }
 
 }  // namespace
