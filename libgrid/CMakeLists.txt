@@ -21,3 +21,4 @@ add_library(gridgaze::grid_yaml ALIAS grid_yaml)
 
 include(mapping.cmake)
 add_subdirectory(image)
+add_subdirectory(planning)

@@ -1,0 +1,424 @@
+#include "grid/path_planner.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <opencv2/imgproc.hpp>
+
+#include "grid/bresenham.hpp"
+
+namespace grid {
+
+namespace {
+
+constexpr double kSqrt2 = 1.4142135623730951;
+
+struct Step {
+  int dx;
+  int dy;
+  double length;  // cells
+};
+constexpr Step kSteps[8] = {{1, 0, 1.0},    {-1, 0, 1.0},    {0, 1, 1.0},     {0, -1, 1.0},
+                            {1, 1, kSqrt2}, {1, -1, kSqrt2}, {-1, 1, kSqrt2}, {-1, -1, kSqrt2}};
+
+// Octile distance in cells: the 8-connected length with no obstacle, A*'s heuristic (admissible
+// since no cell costs less than a free one, 1 per metre).
+double octile(const CellIndex& a, const CellIndex& b) {
+  const int dx = std::abs(a.x() - b.x());
+  const int dy = std::abs(a.y() - b.y());
+  return (kSqrt2 - 1.0) * std::min(dx, dy) + std::max(dx, dy);
+}
+
+double distancePointSegment(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
+                            const Eigen::Vector2d& b) {
+  const Eigen::Vector2d ab = b - a;
+  const double l2 = ab.squaredNorm();
+  const double t = l2 > 0.0 ? std::clamp((p - a).dot(ab) / l2, 0.0, 1.0) : 0.0;
+  return (a + t * ab - p).norm();
+}
+
+}  // namespace
+
+std::string planStatusName(PlanStatus status) {
+  switch (status) {
+    case PlanStatus::Planned:
+      return "planned";
+    case PlanStatus::Kept:
+      return "kept";
+    case PlanStatus::GoalReached:
+      return "goal-reached";
+    case PlanStatus::NoPath:
+      return "no-path";
+    case PlanStatus::LocalMinimum:
+      return "local-minimum";
+    case PlanStatus::StartBlocked:
+      return "start-blocked";
+    case PlanStatus::GoalBlocked:
+      return "goal-blocked";
+    case PlanStatus::OutsideMap:
+      return "outside-map";
+    case PlanStatus::BadInput:
+      return "bad-input";
+  }
+  return "unknown";
+}
+
+void CostMap::build(const OccupancyGridMap& map, const PlanningParameters& p) {
+  sizeX_ = map.sizeX();
+  sizeY_ = map.sizeY();
+  resolution_ = map.resolution();
+  const std::size_t n = map.cellCount();
+  cost_.resize(n);
+  clearance_.resize(n);
+  unknown_.resize(n);
+  occupiedImage_.resize(n);
+  distance_.resize(n);
+  const auto cells = map.cells();
+  bool anyOccupied = false;
+  for (std::size_t i = 0; i < n; ++i) {
+    const bool occupied = cells[i].isOccupied();
+    anyOccupied = anyOccupied || occupied;
+    occupiedImage_[i] = occupied ? 0 : 255;
+    // Neither free nor occupied, NaN included: unknown, so a broken cell never reads as free.
+    unknown_[i] = !occupied && !cells[i].isFree() ? 1 : 0;
+  }
+  // Distance (cells) of each cell centre to the nearest occupied cell centre; the precise mask
+  // is exact Euclidean (Felzenszwalb), so a straight wall's distances are whole cells.
+  cv::Mat image(sizeY_, sizeX_, CV_8U, occupiedImage_.data());
+  cv::Mat distance(sizeY_, sizeX_, CV_32F, distance_.data());
+  if (anyOccupied) {
+    cv::distanceTransform(image, distance, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
+  }
+  const auto res = static_cast<float>(resolution_);
+  const auto radius = static_cast<float>(p.robotRadius);
+  const auto margin = static_cast<float>(p.inflationMargin);
+  const auto proximity = static_cast<float>(p.proximityCost);
+  const auto unknownCost = static_cast<float>(p.unknownCost);
+  for (std::size_t i = 0; i < n; ++i) {
+    // The occupied cell's near edge lies half a cell before its centre.
+    const float c = anyOccupied ? (distance_[i] - 0.5F) * res : kBlocked;
+    clearance_[i] = c;
+    if (occupiedImage_[i] == 0 || c < radius) {
+      cost_[i] = kBlocked;
+      continue;
+    }
+    float cost = unknown_[i] != 0 ? unknownCost : 1.0F;
+    if (margin > 0.0F && c - radius < margin) {
+      cost += proximity * (1.0F - (c - radius) / margin);
+    }
+    cost_[i] = cost;
+  }
+}
+
+double CostMap::lineCost(const CellIndex& from, const CellIndex& to) const {
+  double sum = 0.0;
+  for (BresenhamLine line(from, to); !line.done(); line.next()) {
+    const CellIndex c = line.cell();
+    if (blocked(c.x(), c.y())) {
+      return std::numeric_limits<double>::infinity();
+    }
+    sum += cost(c.x(), c.y());
+  }
+  const BresenhamLine line(from, to);
+  return (to - from).cast<double>().norm() * resolution_ * sum / line.size();
+}
+
+PathPlanner::PathPlanner(const PlanningParameters& parameters) : parameters_(parameters) {}
+
+PlanStatus PathPlanner::searchAStar(const CellIndex& start, const CellIndex& goal) {
+  const int nx = costMap_.sizeX();
+  const std::size_t n = static_cast<std::size_t>(nx) * static_cast<std::size_t>(costMap_.sizeY());
+  if (g_.size() != n) {
+    g_.assign(n, 0.0F);
+    parent_.assign(n, -1);
+    seen_.assign(n, 0);
+    closed_.assign(n, 0);
+    stamp_ = 0;
+  }
+  if (++stamp_ == 0) {  // wrapped after 2^32 calls: clear the stamps once
+    std::fill(seen_.begin(), seen_.end(), 0);
+    std::fill(closed_.begin(), closed_.end(), 0);
+    stamp_ = 1;
+  }
+  const auto res = static_cast<float>(costMap_.resolution());
+  const auto startIndex = static_cast<std::int32_t>(costMap_.index(start.x(), start.y()));
+  const auto goalIndex = static_cast<std::int32_t>(costMap_.index(goal.x(), goal.y()));
+  heap_.clear();
+  g_[startIndex] = 0.0F;
+  parent_[startIndex] = -1;
+  seen_[startIndex] = stamp_;
+  heap_.emplace_back(static_cast<float>(octile(start, goal)) * res, startIndex);
+  const auto greater = std::greater<>();
+  int expanded = 0;
+  bool found = false;
+  while (!heap_.empty()) {
+    std::pop_heap(heap_.begin(), heap_.end(), greater);
+    const std::int32_t current = heap_.back().second;
+    heap_.pop_back();
+    if (closed_[current] == stamp_) {
+      continue;  // a stale entry: the cell was reached more cheaply since
+    }
+    closed_[current] = stamp_;
+    ++expanded;
+    if (current == goalIndex) {
+      found = true;
+      break;
+    }
+    const int cx = current % nx;
+    const int cy = current / nx;
+    for (const Step& s : kSteps) {
+      const int x = cx + s.dx;
+      const int y = cy + s.dy;
+      if (costMap_.blocked(x, y)) {
+        continue;
+      }
+      // No corner cutting: a diagonal step needs both cells beside it free of obstacles.
+      if (s.dx != 0 && s.dy != 0 &&
+          (costMap_.blocked(cx + s.dx, cy) || costMap_.blocked(cx, cy + s.dy))) {
+        continue;
+      }
+      const auto next = static_cast<std::int32_t>(costMap_.index(x, y));
+      if (closed_[next] == stamp_) {
+        continue;
+      }
+      const float g = g_[current] + static_cast<float>(s.length) * res * costMap_.cost(x, y);
+      if (seen_[next] != stamp_ || g < g_[next]) {
+        seen_[next] = stamp_;
+        g_[next] = g;
+        parent_[next] = current;
+        heap_.emplace_back(g + static_cast<float>(octile({x, y}, goal)) * res, next);
+        std::push_heap(heap_.begin(), heap_.end(), greater);
+      }
+    }
+  }
+  result_.expandedCells = expanded;
+  if (!found) {
+    return PlanStatus::NoPath;
+  }
+  cells_.clear();
+  cellCosts_.clear();
+  for (std::int32_t i = goalIndex; i >= 0; i = parent_[i]) {
+    cells_.emplace_back(i % nx, i / nx);
+    cellCosts_.push_back(g_[i]);
+  }
+  std::reverse(cells_.begin(), cells_.end());
+  std::reverse(cellCosts_.begin(), cellCosts_.end());
+  return PlanStatus::Planned;
+}
+
+PlanStatus PathPlanner::descendPotential(const CellIndex& start, const CellIndex& goal,
+                                         const Eigen::Vector2d& goalWorld) {
+  const double res = costMap_.resolution();
+  const double radius = parameters_.robotRadius;
+  const double range = parameters_.repulsiveRange;
+  const double gain = parameters_.repulsiveGain;
+  // U = distance to the goal (m) + the repulsion inside repulsive-range beyond the robot's
+  // radius; +inf on blocked cells.
+  const auto potential = [&](const CellIndex& c) {
+    if (costMap_.blocked(c.x(), c.y())) {
+      return std::numeric_limits<double>::infinity();
+    }
+    double u = (geometry_.cellCentreToWorld(c) - goalWorld).norm();
+    const double clearance = static_cast<double>(costMap_.clearance(c.x(), c.y())) - radius;
+    if (clearance < range) {
+      const double r = 1.0 - clearance / range;
+      u += gain * r * r;
+    }
+    return u;
+  };
+  cells_.assign(1, start);
+  cellCosts_.assign(1, 0.0);
+  CellIndex current = start;
+  double u = potential(current);
+  int expanded = 1;
+  // U falls strictly on every step, so no cell repeats; the bound is a guard only.
+  const std::size_t maxSteps = static_cast<std::size_t>(costMap_.sizeX()) * costMap_.sizeY();
+  while (current != goal && cells_.size() < maxSteps) {
+    if ((geometry_.cellCentreToWorld(current) - goalWorld).norm() <= parameters_.goalTolerance) {
+      break;  // arrived: the last waypoint is the goal itself
+    }
+    CellIndex best = current;
+    double bestU = u;
+    double bestLength = 0.0;
+    for (const Step& s : kSteps) {
+      const CellIndex next(current.x() + s.dx, current.y() + s.dy);
+      if (s.dx != 0 && s.dy != 0 &&
+          (costMap_.blocked(current.x() + s.dx, current.y()) ||
+           costMap_.blocked(current.x(), current.y() + s.dy))) {
+        continue;
+      }
+      const double un = potential(next);
+      ++expanded;
+      if (un < bestU) {
+        bestU = un;
+        best = next;
+        bestLength = s.length;
+      }
+    }
+    if (best == current) {
+      result_.expandedCells = expanded;
+      return PlanStatus::LocalMinimum;
+    }
+    current = best;
+    u = bestU;
+    cells_.push_back(current);
+    cellCosts_.push_back(cellCosts_.back() +
+                         bestLength * res * costMap_.cost(current.x(), current.y()));
+  }
+  result_.expandedCells = expanded;
+  return PlanStatus::Planned;
+}
+
+std::vector<CellIndex> PathPlanner::smooth() const {
+  std::vector<CellIndex> kept;
+  if (cells_.empty()) {
+    return kept;
+  }
+  kept.push_back(cells_.front());
+  std::size_t anchor = 0;
+  while (anchor + 1 < cells_.size()) {
+    std::size_t best = anchor + 1;
+    for (std::size_t j = anchor + 2; j < cells_.size(); ++j) {
+      const double stretch = cellCosts_[j] - cellCosts_[anchor];
+      // The relative slack absorbs float rounding of the cumulative costs.
+      if (costMap_.lineCost(cells_[anchor], cells_[j]) <= stretch * (1.0 + 1e-6)) {
+        best = j;
+      } else {
+        break;  // string pulling: the first refused segment ends the stretch
+      }
+    }
+    kept.push_back(cells_[best]);
+    anchor = best;
+  }
+  // String pulling stops at the first refused segment, which may leave a corner just past an
+  // obstacle (a line of the cell path can clip the obstacle where a later one would not): a
+  // waypoint goes when the segment over it is clear and no dearer than the two it replaces.
+  for (std::size_t i = 0; i + 2 < kept.size();) {
+    const double direct = costMap_.lineCost(kept[i], kept[i + 2]);
+    if (direct <=
+        (costMap_.lineCost(kept[i], kept[i + 1]) + costMap_.lineCost(kept[i + 1], kept[i + 2])) *
+            (1.0 + 1e-6)) {
+      kept.erase(kept.begin() + static_cast<std::ptrdiff_t>(i) + 1);
+    } else {
+      ++i;
+    }
+  }
+  return kept;
+}
+
+double PathPlanner::polylineCost(const std::vector<Eigen::Vector2d>& points) const {
+  double cost = 0.0;
+  for (std::size_t i = 0; i + 1 < points.size(); ++i) {
+    const CellIndex a = geometry_.worldToCell(points[i]);
+    const CellIndex b = geometry_.worldToCell(points[i + 1]);
+    if (!geometry_.contains(a) || !geometry_.contains(b)) {
+      return std::numeric_limits<double>::infinity();
+    }
+    cost += costMap_.lineCost(a, b);
+  }
+  return cost;
+}
+
+std::vector<Eigen::Vector2d> PathPlanner::remainingPrevious(const Eigen::Vector2d& robot) const {
+  std::vector<Eigen::Vector2d> rest;
+  if (previous_.size() < 2) {
+    return rest;
+  }
+  std::size_t nearest = 0;
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i + 1 < previous_.size(); ++i) {
+    const double d = distancePointSegment(robot, previous_[i], previous_[i + 1]);
+    if (d < best) {
+      best = d;
+      nearest = i;
+    }
+  }
+  rest.push_back(robot);
+  rest.insert(rest.end(), previous_.begin() + static_cast<std::ptrdiff_t>(nearest) + 1,
+              previous_.end());
+  return rest;
+}
+
+const PlannedPath& PathPlanner::plan(const OccupancyGridMap& map, const Eigen::Vector2d& robot,
+                                     const Eigen::Vector2d& goal) {
+  result_ = PlannedPath{};
+  if (!robot.allFinite() || !goal.allFinite()) {
+    result_.status = PlanStatus::BadInput;
+    return result_;
+  }
+  geometry_ = static_cast<const GridMapBase&>(map);
+  costMap_.build(map, parameters_);
+  const CellIndex start = map.worldToCell(robot);
+  const CellIndex goalCell = map.worldToCell(goal);
+  if (!map.contains(start) || !map.contains(goalCell)) {
+    result_.status = PlanStatus::OutsideMap;
+    return result_;
+  }
+  if (costMap_.blocked(start.x(), start.y())) {
+    result_.status = PlanStatus::StartBlocked;
+    return result_;
+  }
+  if (costMap_.blocked(goalCell.x(), goalCell.y())) {
+    result_.status = PlanStatus::GoalBlocked;
+    return result_;
+  }
+  if (start == goalCell) {
+    result_.status = PlanStatus::GoalReached;
+    result_.waypoints = {robot, goal};
+    result_.length = (goal - robot).norm();
+    result_.cost = result_.length * costMap_.cost(start.x(), start.y());
+    previous_.clear();
+    return result_;
+  }
+  const PlanStatus status = parameters_.planner == PlanningParameters::Planner::AStar
+                                ? searchAStar(start, goalCell)
+                                : descendPotential(start, goalCell, goal);
+  std::vector<Eigen::Vector2d> fresh;
+  if (status == PlanStatus::Planned || status == PlanStatus::LocalMinimum) {
+    result_.rawCost = cellCosts_.back();
+    result_.rawCells = static_cast<int>(cells_.size());
+    const std::vector<CellIndex> kept = smooth();
+    fresh.push_back(robot);
+    for (std::size_t i = 1; i + 1 < kept.size(); ++i) {
+      fresh.push_back(map.cellCentreToWorld(kept[i]));
+    }
+    fresh.push_back(status == PlanStatus::Planned ? goal : map.cellCentreToWorld(kept.back()));
+  }
+  // Hysteresis: the previous path to the same goal stays while it is clear and the new one is
+  // not cheaper by replan-margin, so that two nearly equal routes do not alternate.
+  const bool sameGoal =
+      !previous_.empty() && (goal - previousGoal_).norm() <= parameters_.goalTolerance;
+  if (sameGoal) {
+    std::vector<Eigen::Vector2d> rest = remainingPrevious(robot);
+    const double oldCost = polylineCost(rest);
+    if (std::isfinite(oldCost)) {
+      const double newCost = status == PlanStatus::Planned
+                                 ? polylineCost(fresh)
+                                 : std::numeric_limits<double>::infinity();
+      if (!(newCost < oldCost * (1.0 - parameters_.replanMargin))) {
+        result_.status = PlanStatus::Kept;
+        result_.waypoints = std::move(rest);
+        result_.cost = oldCost;
+      }
+    } else {
+      result_.replanBlocked = true;
+    }
+  }
+  if (result_.status != PlanStatus::Kept) {
+    result_.status = status;
+    result_.waypoints = std::move(fresh);
+    result_.cost = polylineCost(result_.waypoints);
+  }
+  for (std::size_t i = 0; i + 1 < result_.waypoints.size(); ++i) {
+    result_.length += (result_.waypoints[i + 1] - result_.waypoints[i]).norm();
+  }
+  if (hasPath(result_.status)) {
+    previous_ = result_.waypoints;
+    previousGoal_ = goal;
+  } else {
+    previous_.clear();
+  }
+  return result_;
+}
+
+}  // namespace grid
