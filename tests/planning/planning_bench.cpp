@@ -89,11 +89,17 @@ void BM_BaselineDistanceTransform(benchmark::State& state) {
   }
   cv::Mat distance(map.sizeY(), map.sizeX(), CV_32F);
   for (auto _ : state) {
-    cv::distanceTransform(image, distance, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
+    cv::distanceTransform(image, distance, cv::DIST_L2, static_cast<int>(state.range(0)), CV_32F);
     benchmark::DoNotOptimize(distance.data);
   }
 }
-BENCHMARK(BM_BaselineDistanceTransform)->Unit(benchmark::kMicrosecond);
+// The planner uses the exact mask (0: precise, Felzenszwalb); the 5 × 5 chamfer (5) is here
+// because one would expect it faster: measured here it is not (about 2× slower).
+BENCHMARK(BM_BaselineDistanceTransform)
+    ->Arg(cv::DIST_MASK_5)
+    ->Arg(cv::DIST_MASK_PRECISE)
+    ->ArgNames({"mask"})
+    ->Unit(benchmark::kMicrosecond);
 
 // Baseline 2: a plain 4-connected BFS over every non-occupied cell from the robot's cell.
 void BM_BaselineBreadthFirst(benchmark::State& state) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <functional>
 #include <opencv2/imgproc.hpp>
 
@@ -20,14 +21,6 @@ struct Step {
 };
 constexpr Step kSteps[8] = {{1, 0, 1.0},    {-1, 0, 1.0},    {0, 1, 1.0},     {0, -1, 1.0},
                             {1, 1, kSqrt2}, {1, -1, kSqrt2}, {-1, 1, kSqrt2}, {-1, -1, kSqrt2}};
-
-// Octile distance in cells: the 8-connected length with no obstacle, A*'s heuristic (admissible
-// since no cell costs less than a free one, 1 per metre).
-double octile(const CellIndex& a, const CellIndex& b) {
-  const int dx = std::abs(a.x() - b.x());
-  const int dy = std::abs(a.y() - b.y());
-  return (kSqrt2 - 1.0) * std::min(dx, dy) + std::max(dx, dy);
-}
 
 double distancePointSegment(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
                             const Eigen::Vector2d& b) {
@@ -127,38 +120,52 @@ PathPlanner::PathPlanner(const PlanningParameters& parameters) : parameters_(par
 
 PlanStatus PathPlanner::searchAStar(const CellIndex& start, const CellIndex& goal) {
   const int nx = costMap_.sizeX();
-  const std::size_t n = static_cast<std::size_t>(nx) * static_cast<std::size_t>(costMap_.sizeY());
-  if (g_.size() != n) {
-    g_.assign(n, 0.0F);
-    parent_.assign(n, -1);
-    seen_.assign(n, 0);
-    closed_.assign(n, 0);
+  const int ny = costMap_.sizeY();
+  const std::size_t n = static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny);
+  if (nodes_.size() != n) {
+    nodes_.assign(n, Node{});
     stamp_ = 0;
   }
-  if (++stamp_ == 0) {  // wrapped after 2^32 calls: clear the stamps once
-    std::fill(seen_.begin(), seen_.end(), 0);
-    std::fill(closed_.begin(), closed_.end(), 0);
-    stamp_ = 1;
+  if (stamp_ >= std::numeric_limits<std::uint32_t>::max() - 2) {  // wrapped: clear once
+    std::fill(nodes_.begin(), nodes_.end(), Node{});
+    stamp_ = 0;
   }
-  const auto res = static_cast<float>(costMap_.resolution());
+  // Two stamps per call: seen (open or closed) and closed, so that no pass clears the arrays.
+  stamp_ += 2;
+  const std::uint32_t open = stamp_ - 1;
+  const std::uint32_t closed = stamp_;
+  const float* cost = costMap_.costs();
+  // Costs in cells (step length · cost per metre / resolution); scaled to metres at the end.
+  const auto heuristic = [&](int x, int y) {
+    const int dx = std::abs(x - goal.x());
+    const int dy = std::abs(y - goal.y());
+    return static_cast<float>(kSqrt2 - 1.0) * static_cast<float>(std::min(dx, dy)) +
+           static_cast<float>(std::max(dx, dy));
+  };
+  // A key orders by f, then by cell index: non-negative floats order as their bit patterns.
+  const auto key = [](float f, std::int32_t index) {
+    std::uint32_t bits = 0;
+    std::memcpy(&bits, &f, sizeof bits);
+    return (static_cast<std::uint64_t>(bits) << 32U) | static_cast<std::uint32_t>(index);
+  };
   const auto startIndex = static_cast<std::int32_t>(costMap_.index(start.x(), start.y()));
   const auto goalIndex = static_cast<std::int32_t>(costMap_.index(goal.x(), goal.y()));
   heap_.clear();
-  g_[startIndex] = 0.0F;
-  parent_[startIndex] = -1;
-  seen_[startIndex] = stamp_;
-  heap_.emplace_back(static_cast<float>(octile(start, goal)) * res, startIndex);
+  nodes_[startIndex] = Node{0.0F, -1, open};
+  heap_.push_back(key(heuristic(start.x(), start.y()), startIndex));
+  const std::int32_t offsets[8] = {1, -1, nx, -nx, nx + 1, -nx + 1, nx - 1, -nx - 1};
   const auto greater = std::greater<>();
   int expanded = 0;
   bool found = false;
   while (!heap_.empty()) {
     std::pop_heap(heap_.begin(), heap_.end(), greater);
-    const std::int32_t current = heap_.back().second;
+    const auto current = static_cast<std::int32_t>(heap_.back() & 0xffffffffU);
     heap_.pop_back();
-    if (closed_[current] == stamp_) {
+    Node& node = nodes_[current];
+    if (node.stamp == closed) {
       continue;  // a stale entry: the cell was reached more cheaply since
     }
-    closed_[current] = stamp_;
+    node.stamp = closed;
     ++expanded;
     if (current == goalIndex) {
       found = true;
@@ -166,27 +173,30 @@ PlanStatus PathPlanner::searchAStar(const CellIndex& start, const CellIndex& goa
     }
     const int cx = current % nx;
     const int cy = current / nx;
-    for (const Step& s : kSteps) {
-      const int x = cx + s.dx;
-      const int y = cy + s.dy;
-      if (costMap_.blocked(x, y)) {
+    const bool interior = cx > 0 && cy > 0 && cx + 1 < nx && cy + 1 < ny;
+    for (int k = 0; k < 8; ++k) {
+      const Step& s = kSteps[k];
+      if (!interior && !costMap_.contains(cx + s.dx, cy + s.dy)) {
         continue;
       }
-      // No corner cutting: a diagonal step needs both cells beside it free of obstacles.
-      if (s.dx != 0 && s.dy != 0 &&
-          (costMap_.blocked(cx + s.dx, cy) || costMap_.blocked(cx, cy + s.dy))) {
+      const std::int32_t next = current + offsets[k];
+      if (cost[next] == CostMap::kBlocked) {
         continue;
       }
-      const auto next = static_cast<std::int32_t>(costMap_.index(x, y));
-      if (closed_[next] == stamp_) {
+      // No corner cutting: a diagonal step needs both cells beside it unblocked (they are
+      // inside the map when the diagonal one is).
+      if (k >= 4 && (cost[current + s.dx] == CostMap::kBlocked ||
+                     cost[current + s.dy * nx] == CostMap::kBlocked)) {
         continue;
       }
-      const float g = g_[current] + static_cast<float>(s.length) * res * costMap_.cost(x, y);
-      if (seen_[next] != stamp_ || g < g_[next]) {
-        seen_[next] = stamp_;
-        g_[next] = g;
-        parent_[next] = current;
-        heap_.emplace_back(g + static_cast<float>(octile({x, y}, goal)) * res, next);
+      Node& to = nodes_[next];
+      if (to.stamp == closed) {
+        continue;
+      }
+      const float g = node.g + static_cast<float>(s.length) * cost[next];
+      if (to.stamp != open || g < to.g) {
+        to = Node{g, current, open};
+        heap_.push_back(key(g + heuristic(cx + s.dx, cy + s.dy), next));
         std::push_heap(heap_.begin(), heap_.end(), greater);
       }
     }
@@ -197,9 +207,10 @@ PlanStatus PathPlanner::searchAStar(const CellIndex& start, const CellIndex& goa
   }
   cells_.clear();
   cellCosts_.clear();
-  for (std::int32_t i = goalIndex; i >= 0; i = parent_[i]) {
+  const double res = costMap_.resolution();
+  for (std::int32_t i = goalIndex; i >= 0; i = nodes_[i].parent) {
     cells_.emplace_back(i % nx, i / nx);
-    cellCosts_.push_back(g_[i]);
+    cellCosts_.push_back(static_cast<double>(nodes_[i].g) * res);
   }
   std::reverse(cells_.begin(), cells_.end());
   std::reverse(cellCosts_.begin(), cellCosts_.end());

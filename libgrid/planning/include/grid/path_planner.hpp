@@ -30,6 +30,7 @@ class CostMap {
   double resolution() const { return resolution_; }
   bool contains(int x, int y) const { return x >= 0 && y >= 0 && x < sizeX_ && y < sizeY_; }
   float cost(int x, int y) const { return cost_[index(x, y)]; }
+  const float* costs() const { return cost_.data(); }  // row-major, as the map
   bool blocked(int x, int y) const { return !contains(x, y) || cost(x, y) == kBlocked; }
   bool unknown(int x, int y) const { return unknown_[index(x, y)] != 0; }
   // Distance (m) from the cell centre to the nearest edge of an occupied cell (+inf without any).
@@ -126,13 +127,15 @@ class PathPlanner {
 
   std::vector<CellIndex> cells_;
   std::vector<double> cellCosts_;
-  // A* scratch, reused between calls; a stamp per cell marks this call's entries.
-  std::vector<float> g_;
-  std::vector<std::int32_t> parent_;
-  std::vector<std::uint32_t> seen_;
-  std::vector<std::uint32_t> closed_;
+  // A* scratch, reused between calls; the stamp marks this call's open and closed cells.
+  struct Node {
+    float g = 0.0F;  // cells · cost
+    std::int32_t parent = -1;
+    std::uint32_t stamp = 0;
+  };
+  std::vector<Node> nodes_;
   std::uint32_t stamp_ = 0;
-  std::vector<std::pair<float, std::int32_t>> heap_;
+  std::vector<std::uint64_t> heap_;  // f's bits << 32 | cell index
 };
 
 }  // namespace grid
