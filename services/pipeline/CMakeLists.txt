@@ -8,9 +8,11 @@ add_library(gridgaze_pipeline
   src/gaze_stage.cpp
   src/robot_pipeline.cpp
   src/time_base.cpp
+  src/planning_stage.cpp
 )
 target_include_directories(gridgaze_pipeline PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(gridgaze_pipeline PUBLIC gridgaze::grid gridgaze::gaze gridgaze::team
+target_link_libraries(gridgaze_pipeline PUBLIC gridgaze::grid gridgaze::grid_planning gridgaze::gaze
+                                        gridgaze::team
                                         PRIVATE gridgaze::grid_yaml)
 gridgaze_warnings(gridgaze_pipeline)
 add_library(gridgaze::pipeline ALIAS gridgaze_pipeline)
