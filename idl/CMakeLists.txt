@@ -14,6 +14,7 @@ set(GRIDGAZE_IDL_FILES
   param.idl
   status.idl
   ros_map.idl
+  path.idl
 )
 idlc_generate(TARGET gridgaze_idl_generated FILES ${GRIDGAZE_IDL_FILES}
               INCLUDES ${CMAKE_CURRENT_SOURCE_DIR})

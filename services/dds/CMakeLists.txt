@@ -2,6 +2,7 @@
 # QoS presets, partitions, waitsets) and the conversions between DDS samples and library types.
 add_library(gridgaze_dds
   src/convert.cpp
+  src/path_convert.cpp
   src/gaze_command.cpp
   src/gaze_feed.cpp
   src/grid_codec.cpp

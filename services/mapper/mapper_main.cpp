@@ -10,21 +10,29 @@
 //               gridgaze/obstacle_map  every frame, the same map for tools
 //               gridgaze/occupancy_map and rt/team<T>/robot<R>/map (nav_msgs/OccupancyGrid) at
 //                                      occupancy-rate
+//               gridgaze/path and rt/team<T>/robot<R>/plan (nav_msgs/Path), with --plan-goal:
+//                                      the PlanningStage's path on each composed OccupancyGridMap
 //               gridgaze/status        once a second (service "mapper")
 // Flags: --occupancy-rate HZ, --team-config PATH (default config/team.yaml), --no-team (a robot
 // on its own), --map-encoding uint8-zstd|uint8|float32-zstd|float32 (obstacle map and team
 // coverage to the gaze: uint8 is a quarter of the octets with an error <= 1/510, float32 the
 // stage's values exactly; zstd-compressed, a frame's two samples cross a lossy link in a few
 // fragments instead of two dozen), --lockstep (reads the sensor topics reliably, for a world run
-// with --lockstep: a frame lost on a loaded machine would stall that run).
+// with --lockstep: a frame lost on a loaded machine would stall that run), --plan-goal
+// ball|x,y (plan to the own ball model or a field position, m; the mapper plans because it holds
+// the OccupancyGridMap: no map crosses DDS for it), --planning-config PATH (default
+// config/planning.yaml).
 #include <chrono>
+#include <cmath>
 #include <iostream>
 #include <map>
 
 #include "dds/convert.hpp"
 #include "dds/gaze_feed.hpp"
+#include "dds/path_convert.hpp"
 #include "dds/writer.hpp"
 #include "pipeline/mapping_stage.hpp"
+#include "pipeline/planning_stage.hpp"
 #include "service/frame_assembly.hpp"
 #include "service/intake.hpp"
 #include "service/service_host.hpp"
@@ -38,8 +46,18 @@ namespace service = gridgaze::service;
 class MapperEdge {
  public:
   MapperEdge(service::ServiceHost& host, pipeline::MappingStage& stage,
-             gridgaze_GridEncoding encoding, bool lockstep)
-      : host_(host), stage_(stage), encoding_(encoding), sensors_(sensorOptions(lockstep)) {
+             gridgaze_GridEncoding encoding, bool lockstep, pipeline::PlanningStage* planning)
+      : host_(host),
+        stage_(stage),
+        planning_(planning),
+        encoding_(encoding),
+        sensors_(sensorOptions(lockstep)) {
+    if (planning_ != nullptr) {
+      pathWriter_.emplace(gdds::makeWriter<gdds::TopicId::Path>(host_.participant()));
+      rosPlanWriter_.emplace(gdds::makeWriter<gdds::TopicId::RosPlan>(host_.participant()));
+      pathOut_.emplace(host_, *pathWriter_);
+      rosPlanOut_.emplace(host_, *rosPlanWriter_);
+    }
     host.on(percepts_.dataCondition(), [this] { takePercepts(); });
     host.on(balls_.dataCondition(), [this] { takeBalls(); });
     host.on(states_.dataCondition(), [this] { takeStates(); });
@@ -51,6 +69,9 @@ class MapperEdge {
   // The stage's counters, and how many teammates read the robot's share (their mappers).
   void reportStatus() {
     host_.report(stage_.statistics());
+    if (planning_ != nullptr) {
+      host_.report(planning_->statistics());
+    }
     host_.status().setStat("share_readers_matched", shareWriter_.matchedReaders());
   }
 
@@ -117,13 +138,37 @@ class MapperEdge {
       occupancyMapOut_.send(
           gdds::toDds(gridgaze_GRID_OCCUPANCY, *out.occupancyMap, values_, robot.time, host_.id()));
       rosMapOut_.send(gdds::toRosMap(*out.occupancyMap, values_, robot.time));
+      plan(*out.occupancyMap, robot);
     }
     host_.status().cycle(
         std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
   }
 
+  // The path on the map just composed; a failed plan is published too (no waypoints, its
+  // status), so that a follower stops rather than walking an old path.
+  void plan(const grid::OccupancyGridMap& map, const grid::RobotState& robot) {
+    if (planning_ == nullptr) {
+      return;
+    }
+    const pipeline::PlanningOutputs planned = planning_->step({&map, robot, ball_});
+    host_.report(planned.rejections);
+    if (planned.path == nullptr) {
+      return;
+    }
+    const grid::PlannedPath& path = *planned.path;
+    gdds::PathSummary summary;
+    summary.status = static_cast<std::uint8_t>(path.status);
+    summary.planner = static_cast<std::uint8_t>(planning_->parameters().planning.planner);
+    summary.goal = path.waypoints.empty() ? Eigen::Vector2d::Zero() : path.waypoints.back();
+    summary.length = path.length;
+    summary.cost = std::isfinite(path.cost) ? path.cost : -1.0;
+    pathOut_->send(gdds::toDdsPath(path.waypoints, summary, robot.time, host_.id()));
+    rosPlanOut_->send(gdds::toRosPath(path.waypoints, robot.time));
+  }
+
   service::ServiceHost& host_;
   pipeline::MappingStage& stage_;
+  pipeline::PlanningStage* planning_;
   gridgaze_GridEncoding encoding_;
   gdds::ReaderOptions sensors_;
   gdds::Reader<gridgaze_Percepts> percepts_ =
@@ -153,6 +198,11 @@ class MapperEdge {
   service::Outbox<gridgaze_Grid> obstacleMapOut_{host_, obstacleMapWriter_};
   service::Outbox<gridgaze_Grid> occupancyMapOut_{host_, occupancyMapWriter_};
   service::Outbox<nav_msgs_msg_dds__OccupancyGrid_> rosMapOut_{host_, rosMapWriter_};
+  // With --plan-goal only.
+  std::optional<gdds::Writer<gridgaze_Path>> pathWriter_;
+  std::optional<gdds::Writer<nav_msgs_msg_dds__Path_>> rosPlanWriter_;
+  std::optional<service::Outbox<gridgaze_Path>> pathOut_;
+  std::optional<service::Outbox<nav_msgs_msg_dds__Path_>> rosPlanOut_;
   service::FrameAssembly frames_;
   std::optional<grid::BallModel> ball_;
   service::TeamIntake intake_;
@@ -168,7 +218,10 @@ int run(int argc, char** argv) {
        {"map-encoding", true,
         "obstacle map and team coverage to the gaze: uint8-zstd (default), uint8, float32-zstd, "
         "float32"},
-       {"lockstep", false, "read the sensor topics reliably (for gridgaze-world --lockstep)"}});
+       {"lockstep", false, "read the sensor topics reliably (for gridgaze-world --lockstep)"},
+       {"plan-goal", true,
+        "plan a path to 'ball' or 'x,y' (m, world) on each composed OccupancyGridMap"},
+       {"planning-config", true, "planning parameters (default config/planning.yaml)"}});
   const bool team = !options.has("no-team");
   pipeline::MappingStageParameters parameters = pipeline::loadMappingStageParameters(
       options.config.empty() ? "" : service::configPath(options.config),
@@ -187,10 +240,27 @@ int run(int argc, char** argv) {
   if (encoding == encodings.end()) {
     throw service::UsageError("--map-encoding must be uint8-zstd, uint8, float32-zstd or float32");
   }
+  std::optional<pipeline::PlanningStage> planning;
+  if (const auto goalText = options.value("plan-goal")) {
+    std::string error;
+    const auto goal = pipeline::parsePlanGoal(*goalText, &error);
+    if (!goal) {
+      throw service::UsageError("--plan-goal: " + error);
+    }
+    pipeline::PlanningStageParameters planningParameters = pipeline::loadPlanningStageParameters(
+        service::configPath(options.value("planning-config").value_or("planning.yaml")));
+    planningParameters.goal = *goal;
+    planning.emplace(planningParameters);
+  }
   pipeline::MappingStage stage(parameters, {options.team, options.robot});
   service::ServiceHost host(options, "mapper", {options.team, options.robot});
-  host.serveParameters(stage.parameterTables());
-  MapperEdge edge(host, stage, encoding->second, options.has("lockstep"));
+  std::vector<grid::ParameterTable*> tables = stage.parameterTables();
+  if (planning) {
+    tables.push_back(&planning->parameterTable());
+  }
+  host.serveParameters(tables);
+  MapperEdge edge(host, stage, encoding->second, options.has("lockstep"),
+                  planning ? &*planning : nullptr);
   host.beforeStatus([&] { edge.reportStatus(); });
   std::cerr << "gridgaze-mapper: robot " << options.robot << " of team " << options.team
             << " running\n";

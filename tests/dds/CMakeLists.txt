@@ -20,6 +20,7 @@ gridgaze_test(dds_tests
   gaze_feed_test.cpp
   inspect_test.cpp
   json_print_test.cpp
+  path_convert_test.cpp
 )
 target_link_libraries(dds_tests PRIVATE gridgaze::dds gridgaze_dds_json)
 target_compile_definitions(dds_tests PRIVATE

@@ -14,7 +14,9 @@ TEST(Topics, NamesAndTypeNamesAreUniqueAndMatchTheGeneratedTypes) {
     EXPECT_TRUE(names.insert(info.name).second) << info.name;
     EXPECT_EQ(&topicInfo(info.id), &info);
   }
-  EXPECT_EQ(names.size(), 12U);
+  EXPECT_EQ(names.size(), 14U);
+  EXPECT_STREQ(DdsType<TopicType_t<TopicId::RosPlan>>::descriptor().m_typename,
+               std::string(topicInfo(TopicId::RosPlan).typeName).c_str());
   EXPECT_STREQ(DdsType<TopicType_t<TopicId::GazeFeed>>::descriptor().m_typename,
                std::string(topicInfo(TopicId::GazeFeed).typeName).c_str());
   EXPECT_STREQ(DdsType<TopicType_t<TopicId::Status>>::descriptor().m_typename,
@@ -49,6 +51,9 @@ TEST(Topics, EndpointsPutRobotTopicsTeamTopicsAndTheRosMapInTheirPartitions) {
   EXPECT_EQ(teamWideEndpointFor(TopicId::Status, 3).partition, "gridgaze/team3/robot*");
   EXPECT_EQ(teamWideEndpointFor(TopicId::TeamShare, 3).partition, "gridgaze/team3/robot*");
   EXPECT_THROW(teamWideEndpointFor(TopicId::RosMap, 3), std::invalid_argument);
+  EXPECT_EQ(endpointFor(TopicId::RosPlan, who).topic, "rt/team3/robot2/plan");
+  EXPECT_EQ(endpointFor(TopicId::RosPlan, who).partition, "");
+  EXPECT_EQ(endpointFor(TopicId::Path, who).partition, "gridgaze/team3/robot2");
 }
 
 TEST(Topics, RobotOfPartitionAcceptsOnlyTheCanonicalRobotPartitionOfTheTeam) {
@@ -72,6 +77,8 @@ TEST(Topics, FindTopicAcceptsFullShortAndRosNames) {
   EXPECT_EQ(robot, (RobotId{4, 3}));
   EXPECT_FALSE(findTopic("rt/team4/robot/map"));
   EXPECT_FALSE(findTopic("rt/team4/robot3/mapx"));
+  EXPECT_EQ(findTopic("rt/team4/robot3/plan", &robot), TopicId::RosPlan);
+  EXPECT_EQ(findTopic("path"), TopicId::Path);
   EXPECT_FALSE(findTopic("gridgaze/nothing"));
 }
 

@@ -315,6 +315,38 @@ TEST(PotentialField, StopsInALocalMinimumWhereAStarFindsTheWayOut) {
   EXPECT_EQ(astar.plan(map, centre(22, 20), centre(45, 20)).status, PlanStatus::Planned);
 }
 
+// Wall x = 10 (all rows) in a 30 × 20 map, robot radius 200 mm (4 cells): cells x 6..14 are
+// blocked ((d − 0.5) · 5 cm < 0.2 for d ≤ 4). A robot at (12, 10), 2 cells right of the wall,
+// stands inside the inflation: it steps out to the nearest unblocked cell, (15, 10) (3 cells
+// away, nearer than any other: (15, 9) is √10), then walks on to the goal (25, 10): waypoints
+// robot, (15, 10), goal; length 3 + 10 cells = 0.65 m. A goal at (8, 5), left of the wall and
+// inside its inflation, is approached as near as the robot fits: the search ends at (5, 5), 3
+// cells away.
+TEST(PathPlanner, StepsOutOfAnObstaclesInflationAndApproachesAGoalInside) {
+  OccupancyGridMap map = freeMap(30, 20);
+  fill(map, 10, 0, 11, 20, kOccupied);
+  PlanningParameters p;
+  p.robotRadius = 0.2;
+  p.inflationMargin = 0.0;
+  PathPlanner planner(p);
+  const PlannedPath& out = planner.plan(map, centre(12, 10), centre(25, 10));
+  ASSERT_EQ(out.status, PlanStatus::Planned) << planStatusName(out.status);
+  EXPECT_TRUE(out.startMoved);
+  ASSERT_EQ(out.waypoints.size(), 3U);
+  EXPECT_TRUE(out.waypoints[1].isApprox(centre(15, 10)));
+  EXPECT_NEAR(out.length, 13.0 * kRes, 1e-9);
+  EXPECT_TRUE(std::isfinite(out.cost));
+  // The same call again keeps that path (its cost is finite although it starts blocked).
+  EXPECT_EQ(planner.plan(map, centre(12, 10), centre(25, 10)).status, PlanStatus::Kept);
+
+  PathPlanner approach(p);
+  const PlannedPath& near = approach.plan(map, centre(2, 5), centre(8, 5));
+  ASSERT_EQ(near.status, PlanStatus::Planned) << planStatusName(near.status);
+  EXPECT_TRUE(near.goalMoved);
+  EXPECT_TRUE(near.waypoints.back().isApprox(centre(5, 5)));
+  EXPECT_NEAR(near.length, 3.0 * kRes, 1e-9);
+}
+
 TEST(PathPlanner, RefusesBadInputWithItsReason) {
   OccupancyGridMap map = freeMap(20, 20);
   map.cell(15, 15).setValue(kOccupied);

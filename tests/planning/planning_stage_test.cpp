@@ -72,9 +72,12 @@ TEST(PlanningStage, PlansToTheBallWhileItIsValidAndKeepsThePath) {
   EXPECT_EQ(first.path->status, grid::PlanStatus::Planned);
   EXPECT_NEAR(first.path->length, 1.5, 1e-9);
   EXPECT_EQ(stage.step(in).path->status, grid::PlanStatus::Kept);
-  // A ball below min-ball-validity (0.3) is no goal.
+  // A ball below min-ball-validity (0.3) is no goal: the stage says so (the robot stops).
   in.ball = ballAt(1.725, 0.225, 0.2);
-  EXPECT_EQ(stage.step(in).path, nullptr);
+  const PlanningOutputs lost = stage.step(in);
+  ASSERT_NE(lost.path, nullptr);
+  EXPECT_EQ(lost.path->status, grid::PlanStatus::NoGoal);
+  EXPECT_TRUE(lost.path->waypoints.empty());
   EXPECT_EQ(statistic(stage, "plans"), 2U);
   EXPECT_EQ(statistic(stage, "plans_replaced"), 1U);
   EXPECT_EQ(statistic(stage, "plans_kept"), 1U);

@@ -52,6 +52,8 @@ std::string planStatusName(PlanStatus status) {
       return "outside-map";
     case PlanStatus::BadInput:
       return "bad-input";
+    case PlanStatus::NoGoal:
+      return "no-goal";
   }
   return "unknown";
 }
@@ -325,9 +327,37 @@ double PathPlanner::polylineCost(const std::vector<Eigen::Vector2d>& points) con
     if (!geometry_.contains(a) || !geometry_.contains(b)) {
       return std::numeric_limits<double>::infinity();
     }
+    if (i == 0 && a != b && costMap_.blocked(a.x(), a.y()) && !costMap_.occupied(a.x(), a.y()) &&
+        !costMap_.blocked(b.x(), b.y()) &&
+        (points[1] - points[0]).norm() <= parameters_.robotRadius + 2.0 * geometry_.resolution()) {
+      // The robot stepping out of an obstacle's inflation: that first segment is unavoidable,
+      // charged at the dearest unblocked cost.
+      cost += (points[1] - points[0]).norm() * (1.0 + parameters_.proximityCost);
+      continue;
+    }
     cost += costMap_.lineCost(a, b);
   }
   return cost;
+}
+
+std::optional<CellIndex> PathPlanner::nearestUnblocked(const CellIndex& cell) const {
+  if (costMap_.occupied(cell.x(), cell.y())) {
+    return std::nullopt;  // the map has an obstacle here: nothing to step out of
+  }
+  const int reach =
+      static_cast<int>(std::ceil(parameters_.robotRadius / costMap_.resolution())) + 1;
+  std::optional<CellIndex> best;
+  int bestSquared = reach * reach + 1;
+  for (int dy = -reach; dy <= reach; ++dy) {
+    for (int dx = -reach; dx <= reach; ++dx) {
+      const int squared = dx * dx + dy * dy;
+      if (squared < bestSquared && !costMap_.blocked(cell.x() + dx, cell.y() + dy)) {
+        bestSquared = squared;
+        best = CellIndex(cell.x() + dx, cell.y() + dy);
+      }
+    }
+  }
+  return best;
 }
 
 std::vector<Eigen::Vector2d> PathPlanner::remainingPrevious(const Eigen::Vector2d& robot) const {
@@ -359,41 +389,58 @@ const PlannedPath& PathPlanner::plan(const OccupancyGridMap& map, const Eigen::V
   }
   geometry_ = static_cast<const GridMapBase&>(map);
   costMap_.build(map, parameters_);
-  const CellIndex start = map.worldToCell(robot);
-  const CellIndex goalCell = map.worldToCell(goal);
+  CellIndex start = map.worldToCell(robot);
+  CellIndex goalCell = map.worldToCell(goal);
   if (!map.contains(start) || !map.contains(goalCell)) {
     result_.status = PlanStatus::OutsideMap;
     return result_;
   }
+  // A robot within robot-radius of an obstacle steps out first (the cell path starts at the
+  // nearest unblocked cell); a goal there is approached as near as the robot fits.
   if (costMap_.blocked(start.x(), start.y())) {
-    result_.status = PlanStatus::StartBlocked;
-    return result_;
+    const std::optional<CellIndex> out = nearestUnblocked(start);
+    if (!out) {
+      result_.status = PlanStatus::StartBlocked;
+      return result_;
+    }
+    start = *out;
+    result_.startMoved = true;
   }
+  Eigen::Vector2d target = goal;
   if (costMap_.blocked(goalCell.x(), goalCell.y())) {
-    result_.status = PlanStatus::GoalBlocked;
-    return result_;
+    const std::optional<CellIndex> near = nearestUnblocked(goalCell);
+    if (!near) {
+      result_.status = PlanStatus::GoalBlocked;
+      return result_;
+    }
+    goalCell = *near;
+    target = map.cellCentreToWorld(goalCell);
+    result_.goalMoved = true;
   }
   if (start == goalCell) {
     result_.status = PlanStatus::GoalReached;
-    result_.waypoints = {robot, goal};
-    result_.length = (goal - robot).norm();
+    result_.waypoints = {robot, target};
+    result_.length = (target - robot).norm();
     result_.cost = result_.length * costMap_.cost(start.x(), start.y());
     previous_.clear();
     return result_;
   }
   const PlanStatus status = parameters_.planner == PlanningParameters::Planner::AStar
                                 ? searchAStar(start, goalCell)
-                                : descendPotential(start, goalCell, goal);
+                                : descendPotential(start, goalCell, target);
   std::vector<Eigen::Vector2d> fresh;
   if (status == PlanStatus::Planned || status == PlanStatus::LocalMinimum) {
     result_.rawCost = cellCosts_.back();
     result_.rawCells = static_cast<int>(cells_.size());
     const std::vector<CellIndex> kept = smooth();
     fresh.push_back(robot);
+    if (result_.startMoved && kept.size() > 1) {
+      fresh.push_back(map.cellCentreToWorld(kept.front()));  // out of the inflated zone first
+    }
     for (std::size_t i = 1; i + 1 < kept.size(); ++i) {
       fresh.push_back(map.cellCentreToWorld(kept[i]));
     }
-    fresh.push_back(status == PlanStatus::Planned ? goal : map.cellCentreToWorld(kept.back()));
+    fresh.push_back(status == PlanStatus::Planned ? target : map.cellCentreToWorld(kept.back()));
   }
   // Hysteresis: the previous path to the same goal stays while it is clear and the new one is
   // not cheaper by replan-margin, so that two nearly equal routes do not alternate.

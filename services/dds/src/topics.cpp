@@ -10,7 +10,7 @@ namespace {
 
 constexpr std::string_view kPrefix = "gridgaze/";
 
-constexpr std::array<TopicInfo, 12> kTopics{{
+constexpr std::array<TopicInfo, 14> kTopics{{
     {TopicId::Percepts, "gridgaze/percepts", "gridgaze::Percepts", QosPreset::SensorData,
      Scope::Robot},
     {TopicId::RobotState, "gridgaze/robot_state", "gridgaze::RobotState", QosPreset::SensorData,
@@ -34,6 +34,8 @@ constexpr std::array<TopicInfo, 12> kTopics{{
      Scope::Team},
     {TopicId::RosMap, "map", "nav_msgs::msg::dds_::OccupancyGrid_", QosPreset::LatestState,
      Scope::Ros},
+    {TopicId::Path, "gridgaze/path", "gridgaze::Path", QosPreset::LatestState, Scope::Robot},
+    {TopicId::RosPlan, "plan", "nav_msgs::msg::dds_::Path_", QosPreset::LatestState, Scope::Ros},
 }};
 
 // Parses "<word><number>" at the front of `text`, advancing it past the number.
@@ -78,6 +80,9 @@ std::optional<TopicId> findTopic(std::string_view name, RobotId* robot) {
   if (name == "map" || name == "ros_map") {
     return TopicId::RosMap;
   }
+  if (name == "plan" || name == "ros_plan") {
+    return TopicId::RosPlan;
+  }
   // rt/team<T>/robot<R>/map
   std::string_view rest = name;
   if (!rest.starts_with("rt/")) {
@@ -90,13 +95,13 @@ std::optional<TopicId> findTopic(std::string_view name, RobotId* robot) {
   }
   rest.remove_prefix(1);
   const auto number = parseNumbered(rest, "robot");
-  if (!number || rest != "/map") {
+  if (!number || (rest != "/map" && rest != "/plan")) {
     return std::nullopt;
   }
   if (robot != nullptr) {
     *robot = RobotId{*team, *number};
   }
-  return TopicId::RosMap;
+  return rest == "/map" ? TopicId::RosMap : TopicId::RosPlan;
 }
 
 std::string teamPartition(std::uint16_t team) {
@@ -115,6 +120,10 @@ std::string rosMapTopicName(std::uint16_t team, std::uint16_t robot) {
   return "rt/team" + std::to_string(team) + "/robot" + std::to_string(robot) + "/map";
 }
 
+std::string rosPlanTopicName(std::uint16_t team, std::uint16_t robot) {
+  return "rt/team" + std::to_string(team) + "/robot" + std::to_string(robot) + "/plan";
+}
+
 Endpoint endpointFor(TopicId id, RobotId who) {
   const TopicInfo& info = topicInfo(id);
   switch (info.scope) {
@@ -122,7 +131,9 @@ Endpoint endpointFor(TopicId id, RobotId who) {
     case Scope::Team:
       return {std::string(info.name), robotPartition(who.team, who.robot), info.qos};
     case Scope::Ros:
-      return {rosMapTopicName(who.team, who.robot), std::string(), info.qos};
+      return {id == TopicId::RosPlan ? rosPlanTopicName(who.team, who.robot)
+                                     : rosMapTopicName(who.team, who.robot),
+              std::string(), info.qos};
   }
   throw std::invalid_argument("unknown Scope");
 }

@@ -383,8 +383,8 @@ int echo(const Options& o, Participant& participant, GuardCondition& stop) {
   if (!id) {
     usage("unknown topic " + o.topic);
   }
-  if (*id == TopicId::RosMap && rosRobot.robot == 0) {
-    usage("the ROS map needs a robot: rt/team<T>/robot<R>/map or --robot R");
+  if ((*id == TopicId::RosMap || *id == TopicId::RosPlan) && rosRobot.robot == 0) {
+    usage("a ROS topic needs a robot: rt/team<T>/robot<R>/map (or /plan) or --robot R");
   }
   switch (*id) {
     case TopicId::Percepts:
@@ -411,6 +411,10 @@ int echo(const Options& o, Participant& participant, GuardCondition& stop) {
       return echo<TopicId::TeamShare>(o, participant, stop, rosRobot);
     case TopicId::RosMap:
       return echo<TopicId::RosMap>(o, participant, stop, rosRobot);
+    case TopicId::Path:
+      return echo<TopicId::Path>(o, participant, stop, rosRobot);
+    case TopicId::RosPlan:
+      return echo<TopicId::RosPlan>(o, participant, stop, rosRobot);
   }
   return 1;
 }

@@ -406,4 +406,31 @@ void print(Json& j, const nav_msgs_msg_dds__OccupancyGrid_& s) {
   j.endObject();
 }
 
+void print(Json& j, const gridgaze_Path& s) {
+  j.beginObject();
+  printKey(j, s);
+  j.key("source_time").value(s.source_time);
+  j.key("status").value(static_cast<std::int64_t>(s.status));
+  j.key("planner").value(static_cast<std::int64_t>(s.planner));
+  vector(j, "goal", s.goal);
+  j.key("length").value(s.length).key("cost").value(s.cost);
+  sequence(j, "waypoints", s.waypoints, [&](const gridgaze_Vector2& v) {
+    j.beginObject().key("x").value(v.x).key("y").value(v.y).endObject();
+  });
+  j.endObject();
+}
+
+void print(Json& j, const nav_msgs_msg_dds__Path_& s) {
+  j.beginObject();
+  j.key("header").beginObject();
+  j.key("stamp").beginObject().key("sec").value(s.header.stamp.sec);
+  j.key("nanosec").value(s.header.stamp.nanosec).endObject();
+  j.key("frame_id").value(stringOf(s.header.frame_id)).endObject();
+  sequence(j, "poses", s.poses, [&](const geometry_msgs_msg_dds__PoseStamped_& p) {
+    j.beginObject().key("x").value(p.pose.position.x).key("y").value(p.pose.position.y);
+    j.endObject();
+  });
+  j.endObject();
+}
+
 }  // namespace gridgaze::dds::inspect

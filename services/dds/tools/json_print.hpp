@@ -53,6 +53,8 @@ void print(Json& json, const gridgaze_ParamRequest& s);
 void print(Json& json, const gridgaze_ParamReply& s);
 void print(Json& json, const gridgaze_ServiceStatus& s);
 void print(Json& json, const nav_msgs_msg_dds__OccupancyGrid_& s);
+void print(Json& json, const gridgaze_Path& s);
+void print(Json& json, const nav_msgs_msg_dds__Path_& s);
 
 // The key fields only (what an invalid sample, the notice of an instance's end, carries).
 template <class T>

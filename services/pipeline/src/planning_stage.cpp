@@ -57,6 +57,8 @@ PlanningOutputs PlanningStage::step(const PlanningInputs& inputs) {
       planner_.reset();  // the ball is lost: a path to where it was is no plan to keep
     }
     hadGoal_ = false;
+    noGoal_.status = grid::PlanStatus::NoGoal;
+    out.path = &noGoal_;
     return out;
   }
   hadGoal_ = true;
@@ -69,7 +71,7 @@ PlanningOutputs PlanningStage::step(const PlanningInputs& inputs) {
     ++kept_;
   } else if (path.status == grid::PlanStatus::Planned) {
     ++replaced_;
-  } else if (!grid::hasPath(path.status)) {
+  } else if (!grid::hasPath(path.status)) {  // GoalReached has one
     ++failed_;
     std::string key = "plan_" + grid::planStatusName(path.status);
     for (char& c : key) {

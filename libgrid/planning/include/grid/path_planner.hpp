@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -33,6 +34,7 @@ class CostMap {
   const float* costs() const { return cost_.data(); }  // row-major, as the map
   bool blocked(int x, int y) const { return !contains(x, y) || cost(x, y) == kBlocked; }
   bool unknown(int x, int y) const { return unknown_[index(x, y)] != 0; }
+  bool occupied(int x, int y) const { return occupiedImage_[index(x, y)] == 0; }
   // Distance (m) from the cell centre to the nearest edge of an occupied cell (+inf without any).
   float clearance(int x, int y) const { return clearance_[index(x, y)]; }
   std::size_t index(int x, int y) const {
@@ -60,10 +62,11 @@ enum class PlanStatus {
   GoalReached,   // robot and goal in one cell: a path of the two points
   NoPath,        // A*: no route of unblocked cells
   LocalMinimum,  // potential field: stuck before the goal (waypoints end there)
-  StartBlocked,  // the robot's cell is blocked (within robot-radius of an obstacle)
-  GoalBlocked,   // the goal's cell is blocked
+  StartBlocked,  // the robot's cell is occupied, or no unblocked cell within robot-radius
+  GoalBlocked,   // the same for the goal's cell
   OutsideMap,    // robot or goal outside the map
   BadInput,      // robot or goal not finite
+  NoGoal,        // (PlanningStage) no goal this step, e.g. the ball lost: stop
 };
 std::string planStatusName(PlanStatus status);
 // Whether `status` carries a path to follow.
@@ -83,6 +86,10 @@ struct PlannedPath {
   int rawCells = 0;      // cells of that path
   int expandedCells = 0;
   bool replanBlocked = false;  // the previous path became blocked this call
+  // The robot stood within robot-radius of an obstacle (start) or the goal lay there (goal): the
+  // search started / ended at the nearest unblocked cell instead.
+  bool startMoved = false;
+  bool goalMoved = false;
 };
 
 class PathPlanner {
@@ -114,6 +121,9 @@ class PathPlanner {
   // it is clear and no dearer than that stretch.
   std::vector<CellIndex> smooth() const;
   double polylineCost(const std::vector<Eigen::Vector2d>& points) const;
+  // The nearest unblocked cell within robot-radius plus a cell of a blocked, unoccupied cell
+  // (a robot next to an obstacle, a ball beside a goal post), or nothing.
+  std::optional<CellIndex> nearestUnblocked(const CellIndex& cell) const;
   // The previous path from the robot on: the robot, then the waypoints after the segment
   // nearest to it.
   std::vector<Eigen::Vector2d> remainingPrevious(const Eigen::Vector2d& robot) const;

@@ -9,8 +9,8 @@
 //     use is what DDS Security's permissions grant per robot certificate, so a share's
 //     partition proves its sender, and a receiver refuses a share whose robot field names
 //     another robot than its writer's partition (robotOfPartition);
-//   - the ROS map lives in the default partition (ROS 2 uses no partitions), isolated by its
-//     name "rt/team<T>/robot<R>/map".
+//   - the ROS map and plan live in the default partition (ROS 2 uses no partitions), isolated
+//     by their names "rt/team<T>/robot<R>/map" and ".../plan".
 // Partitions are matched at discovery, so data of another robot or team is never even sent to
 // a reader (no bandwidth on the robots' WiFi for percepts nobody of them reads), unlike a
 // content filter, which Cyclone evaluates at the reader. On top of that, every gridgaze type
@@ -31,6 +31,8 @@
 // | gridgaze/status        | gridgaze::ServiceStatus            | latest-state | robot     |
 // | gridgaze/team_share    | gridgaze::TeamShare                | latest-state | robot (w) |
 // | rt/team<T>/robot<R>/map| nav_msgs::msg::dds_::OccupancyGrid_| latest-state | default   |
+// | gridgaze/path          | gridgaze::Path                     | latest-state | robot     |
+// | rt/team<T>/robot<R>/plan| nav_msgs::msg::dds_::Path_        | latest-state | default   |
 #pragma once
 
 #include <cstdint>
@@ -57,6 +59,8 @@ enum class TopicId {
   Status,
   TeamShare,
   RosMap,
+  Path,
+  RosPlan,
 };
 
 // Which partition a topic's endpoints join. Robot: readers and writers in the robot's own
@@ -65,7 +69,7 @@ enum class Scope { Robot, Team, Ros };
 
 struct TopicInfo {
   TopicId id;
-  std::string_view name;  // DDS topic name; for RosMap the ROS leaf name ("map")
+  std::string_view name;  // DDS topic name; for ROS topics the leaf name ("map", "plan")
   std::string_view typeName;
   QosPreset qos;
   Scope scope;
@@ -81,14 +85,16 @@ struct RobotId {
 
 std::span<const TopicInfo> allTopics();
 const TopicInfo& topicInfo(TopicId id);
-// Accepts a full name ("gridgaze/ball"), a short one ("ball"), or a ROS map name
-// ("rt/team1/robot2/map", also filling *robot when given).
+// Accepts a full name ("gridgaze/ball"), a short one ("ball"), or a ROS name
+// ("rt/team1/robot2/map", ".../plan", also filling *robot when given).
 std::optional<TopicId> findTopic(std::string_view name, RobotId* robot = nullptr);
 
 std::string teamPartition(std::uint16_t team);                         // "gridgaze/team<T>"
 std::string robotPartition(std::uint16_t team, std::uint16_t robot);   // ".../robot<R>"
 std::string teamRobotsWildcard(std::uint16_t team);                    // ".../robot*"
 std::string rosMapTopicName(std::uint16_t team, std::uint16_t robot);  // "rt/team<T>/robot<R>/map"
+// "rt/team<T>/robot<R>/plan"
+std::string rosPlanTopicName(std::uint16_t team, std::uint16_t robot);
 // R when `partition` is exactly robotPartition(team, R), nullopt otherwise (another team, a
 // wildcard, the team partition, trailing text).
 std::optional<std::uint16_t> robotOfPartition(std::string_view partition, std::uint16_t team);
@@ -169,6 +175,14 @@ struct TopicTypeOf<TopicId::TeamShare> {
 template <>
 struct TopicTypeOf<TopicId::RosMap> {
   using type = nav_msgs_msg_dds__OccupancyGrid_;
+};
+template <>
+struct TopicTypeOf<TopicId::Path> {
+  using type = gridgaze_Path;
+};
+template <>
+struct TopicTypeOf<TopicId::RosPlan> {
+  using type = nav_msgs_msg_dds__Path_;
 };
 template <TopicId Id>
 using TopicType_t = typename TopicTypeOf<Id>::type;

@@ -9,6 +9,7 @@
 #include "gaze_feed.h"
 #include "grid.h"
 #include "param.h"
+#include "path.h"
 #include "percepts.h"
 #include "robot_state.h"
 #include "ros_map.h"
@@ -38,6 +39,8 @@ GRIDGAZE_DDS_TYPE(gridgaze_ParamRequest);
 GRIDGAZE_DDS_TYPE(gridgaze_ParamReply);
 GRIDGAZE_DDS_TYPE(gridgaze_ServiceStatus);
 GRIDGAZE_DDS_TYPE(nav_msgs_msg_dds__OccupancyGrid_);
+GRIDGAZE_DDS_TYPE(gridgaze_Path);
+GRIDGAZE_DDS_TYPE(nav_msgs_msg_dds__Path_);
 
 #undef GRIDGAZE_DDS_TYPE
 

@@ -51,8 +51,8 @@ struct PlanningInputs {
 };
 
 struct PlanningOutputs {
-  // The plan of this step (its status says whether it holds a path), or null when nothing was
-  // planned (no map this step, or no goal).
+  // The plan of this step (its status says whether it holds a path; NoGoal without a goal,
+  // e.g. the ball lost), or null when there was no map this step.
   const grid::PlannedPath* path = nullptr;
   std::span<const Rejection> rejections;
 };
@@ -76,6 +76,7 @@ class PlanningStage {
   grid::ParameterTable table_;
   grid::PathPlanner planner_;
   Rejections rejections_;
+  grid::PlannedPath noGoal_;
   std::uint64_t plans_ = 0;
   std::uint64_t kept_ = 0;
   std::uint64_t replaced_ = 0;
