@@ -24,12 +24,16 @@
             <topic>gridgaze/param_reply</topic>
             <topic>gridgaze/status</topic>
             <topic>gridgaze/team_share</topic>
+            <topic>gridgaze/path</topic>
           </topics>
           <partitions><partition>gridgaze/team@TEAM@/robot@ROBOT@</partition></partitions>
         </publish>
         <publish>
           <!-- ROS 2 uses the default partition (the empty name); the topic name is the robot's. -->
-          <topics><topic>rt/team@TEAM@/robot@ROBOT@/map</topic></topics>
+          <topics>
+            <topic>rt/team@TEAM@/robot@ROBOT@/map</topic>
+            <topic>rt/team@TEAM@/robot@ROBOT@/plan</topic>
+          </topics>
           <partitions><partition></partition></partitions>
         </publish>
         <subscribe>

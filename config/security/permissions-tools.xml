@@ -20,7 +20,10 @@
           <partitions><partition>gridgaze/team@TEAM@/robot*</partition></partitions>
         </subscribe>
         <subscribe>
-          <topics><topic>rt/team@TEAM@/robot*/map</topic></topics>
+          <topics>
+            <topic>rt/team@TEAM@/robot*/map</topic>
+            <topic>rt/team@TEAM@/robot*/plan</topic>
+          </topics>
           <partitions><partition></partition></partitions>
         </subscribe>
       </allow_rule>
