@@ -22,11 +22,12 @@ planning:
   # when shorter than three times the unknown stretch it avoids; unknown space stays passable.
   unknown-cost: 3
   # [0;1] [0, 1]; the previous path is kept unless a new one is cheaper by this fraction of its
-  # cost (or it became blocked, or the goal moved). Default 0.1: two routes around an obstacle
-  # differ by a cell or two as the robot walks.
+  # cost (or it became blocked). Default 0.1: two routes around an obstacle differ by a cell or
+  # two as the robot walks.
   replan-margin: 0.1
-  # mm [0, 5000]; a goal that moved farther drops the previous path; the potential field counts
-  # as arrived this close. Default 100 (two cells).
+  # mm [0, 5000]; a goal that moved farther retargets the previous path (its last waypoint
+  # becomes the new goal) before it competes with the new one; the potential field counts as
+  # arrived this close. Default 100 (two cells).
   goal-tolerance: 100
   # mm [0, 100000]; potential-field repulsion at the blocked edge, in metres of path to the goal.
   # Default 300.

@@ -252,6 +252,25 @@ TEST(PathPlanner, HysteresisKeepsThePathAgainstASlightlyCheaperRoute) {
   EXPECT_NE(goesOver(noHysteresis.plan(map, moved, centre(55, 20))), over);
 }
 
+// The ball rolls 4 cells (0.2 m, beyond goal-tolerance 0.1 m) from (55, 20) towards the side the
+// path takes, to (55, 16) or (55, 24): the previous path with its end moved there is no dearer
+// than before (its last leg shortens from √(10² + 10²) = 14.1 to √(10² + 6²) = 11.7 cells), and
+// no new path is 10 % cheaper than about 55 cells: it is kept, retargeted.
+TEST(PathPlanner, AMovingGoalRetargetsTheKeptPath) {
+  const OccupancyGridMap map = twoRoutes();
+  PathPlanner planner(bare());
+  const bool over = goesOver(planner.plan(map, centre(5, 20), centre(55, 20)));
+  const Eigen::Vector2d rolled = centre(55, over ? 24 : 16);
+  const PlannedPath& moved = planner.plan(map, centre(5, 20), rolled);
+  EXPECT_EQ(moved.status, PlanStatus::Kept);
+  EXPECT_EQ(goesOver(moved), over);
+  EXPECT_TRUE(moved.waypoints.back().isApprox(rolled));
+  // A goal that jumps behind the robot: the retargeted old path is far dearer than the new.
+  const PlannedPath& jumped = planner.plan(map, centre(5, 20), centre(2, 20));
+  EXPECT_EQ(jumped.status, PlanStatus::Planned);
+  EXPECT_NEAR(jumped.length, 3.0 * kRes, 1e-9);
+}
+
 TEST(PathPlanner, ReplansWhenTheOldPathIsBlockedOrBeatenByTheMargin) {
   OccupancyGridMap map = twoRoutes();
   PathPlanner planner(bare());

@@ -444,10 +444,14 @@ const PlannedPath& PathPlanner::plan(const OccupancyGridMap& map, const Eigen::V
   }
   // Hysteresis: the previous path to the same goal stays while it is clear and the new one is
   // not cheaper by replan-margin, so that two nearly equal routes do not alternate.
-  const bool sameGoal =
-      !previous_.empty() && (goal - previousGoal_).norm() <= parameters_.goalTolerance;
-  if (sameGoal) {
+  // A goal that moved farther than goal-tolerance (a rolling ball) retargets the previous path:
+  // its last waypoint becomes the new goal, and that path competes as the old one does.
+  if (!previous_.empty()) {
+    const bool sameGoal = (goal - previousGoal_).norm() <= parameters_.goalTolerance;
     std::vector<Eigen::Vector2d> rest = remainingPrevious(robot);
+    if (!sameGoal && !rest.empty()) {
+      rest.back() = target;
+    }
     const double oldCost = polylineCost(rest);
     if (std::isfinite(oldCost)) {
       const double newCost = status == PlanStatus::Planned
@@ -459,7 +463,7 @@ const PlannedPath& PathPlanner::plan(const OccupancyGridMap& map, const Eigen::V
         result_.cost = oldCost;
       }
     } else {
-      result_.replanBlocked = true;
+      result_.replanBlocked = sameGoal;
     }
   }
   if (result_.status != PlanStatus::Kept) {

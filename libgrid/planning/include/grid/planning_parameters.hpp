@@ -35,13 +35,13 @@ struct PlanningParameters {
   // since most of the field is unknown before the gaze has swept it.
   double unknownCost = 3.0;
   // replan-margin: the path of the previous call is kept unless the new one is cheaper by this
-  // fraction of the old one's cost (or the old one became blocked, or the goal moved). 0.1: two
+  // fraction of the old one's cost (or the old one became blocked). 0.1: two
   // routes around an obstacle differ by a cell or two (2-3 %) as the robot walks; a real
   // shortcut (an obstacle gone) saves far more.
   double replanMargin = 0.1;  // [0;1]
-  // goal-tolerance: a goal cell farther than this from the goal's cell centre moves the goal
-  // (the previous path is not kept); the potential field also counts as arrived this close.
-  // 100 mm: two cells.
+  // goal-tolerance: a goal that moved farther than this since the previous call retargets the
+  // previous path (its last waypoint becomes the new goal) before it competes with the new one;
+  // the potential field counts as arrived this close. 100 mm: two cells.
   double goalTolerance = 0.1;  // m
   // repulsive-gain: potential at the blocked edge of the potential field, in metres of path to
   // the goal (U = distance to goal + gain (1 - c/range)^2 for a clearance c < range beyond
