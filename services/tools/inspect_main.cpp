@@ -545,6 +545,10 @@ int withTopic(TopicId id, F&& f) {
       return f.template operator()<TopicId::TeamShare>();
     case TopicId::RosMap:
       return f.template operator()<TopicId::RosMap>();
+    case TopicId::Path:
+      return f.template operator()<TopicId::Path>();
+    case TopicId::RosPlan:
+      return f.template operator()<TopicId::RosPlan>();
   }
   return 1;
 }
@@ -556,9 +560,10 @@ TopicId topicOf(const Options& o, RobotId& rosRobot) {
   if (!id) {
     throw service::UsageError("gridgaze-inspect: unknown topic '" + o.topic + "'");
   }
-  if (*id == TopicId::RosMap && rosRobot.robot == 0) {
+  if (topicInfo(*id).scope == Scope::Ros && rosRobot.robot == 0) {
     throw service::UsageError(
-        "gridgaze-inspect: the ROS map needs a robot: rt/team<T>/robot<R>/map or --robot R");
+        "gridgaze-inspect: a ROS topic needs a robot: rt/team<T>/robot<R>/map (or /plan) or "
+        "--robot R");
   }
   return *id;
 }

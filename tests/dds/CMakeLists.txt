@@ -19,6 +19,7 @@ gridgaze_test(dds_tests
   validation_test.cpp
   gaze_feed_test.cpp
   json_print_test.cpp
+  path_convert_test.cpp
 )
 target_link_libraries(dds_tests PRIVATE gridgaze::dds gridgaze_dds_json)
 target_compile_definitions(dds_tests PRIVATE
