@@ -19,6 +19,7 @@
           <topics>
             <topic>gridgaze/obstacle_map</topic>
             <topic>gridgaze/occupancy_map</topic>
+            <topic>gridgaze/entropy_map</topic>
             <topic>gridgaze/gaze_feed</topic>
             <topic>gridgaze/gaze_command</topic>
             <topic>gridgaze/param_reply</topic>

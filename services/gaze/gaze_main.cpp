@@ -4,14 +4,20 @@
 //               ObstacleGridMap and GazeFeed, one decision per frame
 //               gridgaze/param_request (live parameters: gaze.yaml's keys)
 //   publishes   gridgaze/gaze_command  every frame: the head angles and the ranked candidates
+//               gridgaze/entropy_map   at --entropy-rate HZ (default 2, the occupancy map's): the
+//                                      EntropyGridMap the decision was made on (GRID_ENTROPY,
+//                                      bits / kEntropyMapFullScale as UINT8 in one zstd frame,
+//                                      dds/entropy_map.hpp), for tools such as gridgaze-view
 //               gridgaze/status        once a second (service "gaze")
 // Teammates, opponents, the ball and the team coverage come with the feed: the robot's one team
 // fusion is its mapper's.
 #include <chrono>
 #include <iostream>
+#include <limits>
 #include <optional>
 
 #include "dds/convert.hpp"
+#include "dds/entropy_map.hpp"
 #include "dds/gaze_command.hpp"
 #include "dds/gaze_feed.hpp"
 #include "dds/writer.hpp"
@@ -26,7 +32,8 @@ namespace service = gridgaze::service;
 
 class GazeEdge {
  public:
-  GazeEdge(service::ServiceHost& host, pipeline::GazeStage& stage) : host_(host), stage_(stage) {
+  GazeEdge(service::ServiceHost& host, pipeline::GazeStage& stage, double entropyRate)
+      : host_(host), stage_(stage), entropyPeriod_(1.0 / entropyRate) {
     host.on(feeds_.dataCondition(), [this] { takeFeeds(); });
   }
 
@@ -65,19 +72,46 @@ class GazeEdge {
       return;
     }
     commandOut_.send(gdds::toDds(*out.decision, host_.id(), feed_.time, sequence_++));
+    publishEntropyMap();
     host_.setSourceTime(feed_.time);
     host_.status().cycle(
         std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
   }
 
+  // At the entropy rate by source time; a clock that went back (a restarted world) starts over.
+  void publishEntropyMap() {
+    const gaze::ActiveGazeControl* control = stage_.control();
+    if (control == nullptr ||
+        (feed_.time >= lastEntropy_ && feed_.time - lastEntropy_ < entropyPeriod_ - 1e-9)) {
+      return;
+    }
+    lastEntropy_ = feed_.time;
+    const gaze::EntropyGridMap& map = control->entropyMap();
+    const auto cells = map.cells();
+    bits_.resize(cells.size());
+    for (std::size_t i = 0; i < cells.size(); ++i) {
+      bits_[i] = cells[i].getValue();
+    }
+    gdds::entropyCellValues(bits_, entropyValues_);
+    entropyOut_.send(gdds::toDds(gridgaze_GRID_ENTROPY, map, entropyValues_, feed_.time, host_.id(),
+                                 gridgaze_GRID_ENCODING_UINT8_ZSTD));
+  }
+
   service::ServiceHost& host_;
   pipeline::GazeStage& stage_;
+  double entropyPeriod_;  // s
+  double lastEntropy_ = -std::numeric_limits<double>::infinity();
+  std::vector<float> bits_;
+  std::vector<float> entropyValues_;
   gdds::Reader<gridgaze_GazeFeed> feeds_ =
       gdds::makeReader<gdds::TopicId::GazeFeed>(host_.participant());
   gdds::Writer<gridgaze_GazeCommand> commands_ =
       gdds::makeWriter<gdds::TopicId::GazeCommand>(host_.participant());
   // A failed write is tried again at the next cycle, unless a newer command replaced it.
   service::Outbox<gridgaze_GazeCommand> commandOut_{host_, commands_};
+  gdds::Writer<gridgaze_Grid> entropyWriter_ =
+      gdds::makeWriter<gdds::TopicId::EntropyMap>(host_.participant());
+  service::Outbox<gridgaze_Grid> entropyOut_{host_, entropyWriter_};
   std::optional<grid::GridMapBase> geometry_;
   std::vector<float> values_;
   pipeline::GazeFeed feed_;
@@ -85,15 +119,20 @@ class GazeEdge {
 };
 
 int run(int argc, char** argv) {
-  const service::ServiceOptions options =
-      service::parseServiceOptions(argc, argv, "gridgaze-gaze", {});
-  pipeline::GazeStage stage(pipeline::loadGazeStageParameters(
-                                options.config.empty() ? "" : service::configPath(options.config)),
-                            {options.team, options.robot});
+  const service::ServiceOptions options = service::parseServiceOptions(
+      argc, argv, "gridgaze-gaze",
+      {{"entropy-rate", true, "EntropyGridMap publication rate in Hz (default 2)"}});
+  const pipeline::GazeStageParameters parameters = pipeline::loadGazeStageParameters(
+      options.config.empty() ? "" : service::configPath(options.config));
+  const double entropyRate = options.number("entropy-rate", parameters.entropyRate);
+  if (!(entropyRate > 0.0) || entropyRate > 30.0) {
+    throw service::UsageError("--entropy-rate must be in (0, 30] Hz");
+  }
+  pipeline::GazeStage stage(parameters, {options.team, options.robot});
   service::ServiceHost host(options, "gaze", {options.team, options.robot});
   host.serveParameters(stage.parameterTables());
   host.beforeStatus([&] { host.report(stage.statistics()); });
-  GazeEdge edge(host, stage);
+  GazeEdge edge(host, stage, entropyRate);
   std::cerr << "gridgaze-gaze: robot " << options.robot << " of team " << options.team
             << " running\n";
   host.run();

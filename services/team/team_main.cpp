@@ -3,7 +3,9 @@
 // config/cyclonedds-loopback.xml. Shows progress once a second (time, each robot's cycle rates
 // and map state), stops after --seconds or on Ctrl-C, ends every process it started (SIGTERM,
 // then SIGKILL after a grace period) and leaves logs and the final maps as PNGs in --out.
-//   subscribes  gridgaze/status and gridgaze/occupancy_map of every robot of the team
+//   subscribes  gridgaze/status, gridgaze/occupancy_map, gridgaze/entropy_map, gridgaze/gaze_feed
+//               and gridgaze/gaze_command of every robot of the team (the last three for the
+//               pictures: entropy map, pose estimate, ball, teammates, opponents, gaze target)
 // Flags: --seconds N, --out DIR (default out/team), --robots N (default 3), --scenario FILE,
 // --mapping FILE, --gaze FILE, --team T, --domain D, --secure DIR.
 // --secure DIR runs the team with DDS Security, DIR made by services/security/make-team-certs:
@@ -30,9 +32,12 @@
 #include <vector>
 
 #include "dds/convert.hpp"
+#include "dds/entropy_map.hpp"
+#include "dds/gaze_feed.hpp"
 #include "dds/reader.hpp"
 #include "dds/shutdown.hpp"
 #include "dds/waitset.hpp"
+#include "grid/map_rendering.hpp"
 #include "service/options.hpp"
 
 namespace {
@@ -303,6 +308,9 @@ struct LauncherDds {
                      .service = "team"}),
         statuses(gdds::makeTeamReader<gdds::TopicId::Status>(participant)),
         maps(gdds::makeTeamReader<gdds::TopicId::OccupancyMap>(participant)),
+        entropyMaps(gdds::makeTeamReader<gdds::TopicId::EntropyMap>(participant)),
+        feeds(gdds::makeTeamReader<gdds::TopicId::GazeFeed>(participant)),
+        commands(gdds::makeTeamReader<gdds::TopicId::GazeCommand>(participant)),
         stop(participant),
         stopOnSignal(stop),
         waitset(participant) {
@@ -312,30 +320,48 @@ struct LauncherDds {
   gdds::Participant participant;
   gdds::Reader<gridgaze_ServiceStatus> statuses;
   gdds::Reader<gridgaze_Grid> maps;
+  gdds::Reader<gridgaze_Grid> entropyMaps;
+  gdds::Reader<gridgaze_GazeFeed> feeds;
+  gdds::Reader<gridgaze_GazeCommand> commands;
   gdds::GuardCondition stop;
   gdds::StopOnSignal stopOnSignal;
   gdds::WaitSet waitset;
 };
 
-bool writeMapPng(const gridgaze_Grid& sample, const fs::path& path) {
+// A robot's last map as a picture (issue 18 item 4): the OccupancyGridMap in grey or the
+// EntropyGridMap in inferno colours (0 to 1.5 bits: an unknown cell's 1 bit is orange, the
+// objects' peaks saturate), at 4 pixels per cell, with the field lines, the robot's pose
+// estimate, ball, gaze target, teammates and opponents as its gaze last knew them (the world
+// publishes no truth), a 1 m scale bar, a caption and a legend with the colour bar.
+bool writeMapPng(const gridgaze_Grid& sample, const grid::RobotOverlay& overlay,
+                 const fs::path& path) {
   std::vector<float> values;
   if (gdds::validate(sample) || gdds::gridValues(sample, values)) {
     return false;
   }
-  const int width = static_cast<int>(sample.width);
-  const int height = static_cast<int>(sample.height);
-  cv::Mat image(height, width, CV_8UC1);
-  for (int y = 0; y < height; ++y) {
-    for (int x = 0; x < width; ++x) {
-      const float p = values[static_cast<std::size_t>(y) * static_cast<std::size_t>(width) +
-                             static_cast<std::size_t>(x)];
-      image.at<unsigned char>(height - 1 - y, x) =
-          static_cast<unsigned char>(255.0F * (1.0F - std::clamp(p, 0.0F, 1.0F)));
+  const bool entropy = sample.kind == gridgaze_GRID_ENTROPY;
+  constexpr float kEntropyBarBits = 1.5F;
+  const grid::GridMapBase geometry = gdds::gridGeometry(sample);
+  grid::MapImage image = [&] {
+    if (!entropy) {
+      return grid::renderValues(values, geometry);
     }
-  }
-  cv::Mat scaled;
-  cv::resize(image, scaled, cv::Size(), 4.0, 4.0, cv::INTER_NEAREST);
-  return cv::imwrite(path.string(), scaled);
+    for (float& v : values) {
+      v *= static_cast<float>(gdds::kEntropyMapFullScale);  // back to bits
+    }
+    return grid::renderValuesColour(values, geometry, kEntropyBarBits);
+  }();
+  grid::drawFieldLines(image, grid::FieldGeometry{});
+  grid::drawRobotOverlay(image, overlay);
+  grid::drawScaleBar(image);
+  std::ostringstream caption;
+  caption << "robot " << sample.robot << (entropy ? " EntropyGridMap" : " OccupancyGridMap")
+          << ", t = " << std::fixed << std::setprecision(1) << sample.source_time << " s";
+  grid::drawCaption(image, caption.str());
+  return grid::writeImage(
+      grid::withLegend(image, entropy ? grid::ColourBar::Entropy : grid::ColourBar::Occupancy,
+                       kEntropyBarBits, overlay),
+      path.string());
 }
 
 // What the launcher knows of the team: per robot (0: the world) the cycle counts and stats of
@@ -357,11 +383,48 @@ class TeamView {
     }
   }
 
-  void takeMaps(gdds::Reader<gridgaze_Grid>& reader) {
+  void takeMaps(gdds::Reader<gridgaze_Grid>& reader, bool entropy = false) {
     for (auto& received : reader.take(16)) {
       if (received.valid()) {
         const int robot = received.sample->robot;
-        lastMaps_.insert_or_assign(robot, std::move(received.sample));
+        (entropy ? lastEntropyMaps_ : lastMaps_)
+            .insert_or_assign(robot, std::move(received.sample));
+      }
+    }
+  }
+
+  // What the pictures draw over the maps: the newest feed's pose, ball and objects, the newest
+  // command's target.
+  void takeOverlays(gdds::Reader<gridgaze_GazeFeed>& feeds,
+                    gdds::Reader<gridgaze_GazeCommand>& commands) {
+    for (auto& received : feeds.take(64)) {
+      if (!received.valid() || gdds::validate(*received.sample)) {
+        continue;
+      }
+      const gridgaze_GazeFeed& f = *received.sample;
+      grid::RobotOverlay& o = overlays_[f.robot];
+      o.estimate =
+          grid::Pose2{f.robot_state.pose.x, f.robot_state.pose.y, f.robot_state.pose.theta};
+      o.ball.reset();
+      if (f.ball.validity > 0.0) {
+        o.ball = Eigen::Vector2d(f.ball.position.x, f.ball.position.y);
+      }
+      o.teammates.clear();
+      o.opponents.clear();
+      for (const auto& object : gdds::elements(f.objects)) {
+        const grid::MapObjectKind kind = grid::guidKind(object.guid);
+        const Eigen::Vector2d at(object.position.x, object.position.y);
+        if (kind == grid::MapObjectKind::Teammate) {
+          o.teammates.push_back(at);
+        } else if (kind == grid::MapObjectKind::Opponent) {
+          o.opponents.push_back(at);
+        }
+      }
+    }
+    for (auto& received : commands.take(64)) {
+      if (received.valid() && !gdds::validate(*received.sample)) {
+        overlays_[received.sample->robot].gazeTarget =
+            Eigen::Vector2d(received.sample->target.x, received.sample->target.y);
       }
     }
   }
@@ -386,12 +449,17 @@ class TeamView {
     return line.str();
   }
 
-  // Writes each robot's last map into `out` as robot<R>-occupancy.png.
+  // Writes each robot's last maps into `out` as robot<R>-occupancy.png and robot<R>-entropy.png.
   void writeMaps(const fs::path& out) const {
-    for (const auto& [robot, sample] : lastMaps_) {
-      const fs::path png = out / ("robot" + std::to_string(robot) + "-occupancy.png");
-      if (writeMapPng(*sample, png)) {
-        std::cout << "gridgaze-team: wrote " << png.string() << "\n";
+    for (const bool entropy : {false, true}) {
+      for (const auto& [robot, sample] : entropy ? lastEntropyMaps_ : lastMaps_) {
+        const fs::path png =
+            out / ("robot" + std::to_string(robot) + (entropy ? "-entropy.png" : "-occupancy.png"));
+        const auto overlay = overlays_.find(robot);
+        if (writeMapPng(*sample,
+                        overlay != overlays_.end() ? overlay->second : grid::RobotOverlay{}, png)) {
+          std::cout << "gridgaze-team: wrote " << png.string() << "\n";
+        }
       }
     }
   }
@@ -416,6 +484,8 @@ class TeamView {
 
   std::map<int, RobotView> robots_;
   std::map<int, gdds::Sample<gridgaze_Grid>> lastMaps_;
+  std::map<int, gdds::Sample<gridgaze_Grid>> lastEntropyMaps_;
+  std::map<int, grid::RobotOverlay> overlays_;
 };
 
 // Watches the team until --seconds passed or a stop signal came, printing a progress line a
@@ -436,6 +506,8 @@ int superviseTeam(const TeamPlan& plan, LauncherDds& dds, std::vector<Child>& ch
     }
     view.takeStatuses(dds.statuses);
     view.takeMaps(dds.maps);
+    view.takeMaps(dds.entropyMaps, true);
+    view.takeOverlays(dds.feeds, dds.commands);
     if (now >= nextReport) {
       std::cout << view.progressLine(std::chrono::duration<double>(now - started).count())
                 << std::endl;

@@ -14,7 +14,7 @@ TEST(Topics, NamesAndTypeNamesAreUniqueAndMatchTheGeneratedTypes) {
     EXPECT_TRUE(names.insert(info.name).second) << info.name;
     EXPECT_EQ(&topicInfo(info.id), &info);
   }
-  EXPECT_EQ(names.size(), 12U);
+  EXPECT_EQ(names.size(), 13U);
   EXPECT_STREQ(DdsType<TopicType_t<TopicId::GazeFeed>>::descriptor().m_typename,
                std::string(topicInfo(TopicId::GazeFeed).typeName).c_str());
   EXPECT_STREQ(DdsType<TopicType_t<TopicId::Status>>::descriptor().m_typename,

@@ -215,5 +215,48 @@ TEST(MapServerExport, PgmAndYamlAsMapServerReadsThem) {
   EXPECT_TRUE(saveMapServer(m.occupancyMap(), tempDir() / "missing" / "x.yaml"));
 }
 
+TEST(MapRendering, InfernoColourMapAtItsStopsAndBetween) {
+  // Stops (RGB) 0: (0, 0, 4), 7: (252, 255, 164); t = 0.5 is u = 3.5, half way between stop 3
+  // (159, 42, 99) and stop 4 (212, 72, 66): (185.5, 57, 82.5) -> lround (186, 57, 83). BGR out.
+  EXPECT_EQ(infernoColour(0.0F), cv::Vec3b(4, 0, 0));
+  EXPECT_EQ(infernoColour(1.0F), cv::Vec3b(164, 255, 252));
+  EXPECT_EQ(infernoColour(0.5F), cv::Vec3b(83, 57, 186));
+  EXPECT_EQ(infernoColour(-1.0F), infernoColour(0.0F));  // clamped
+  EXPECT_EQ(infernoColour(std::nanf("")), infernoColour(0.0F));
+}
+
+TEST(MapRendering, EntropyPictureScaleBarAndLegend) {
+  // 2 x 1 cells of 0.25 m: 0 bits and 3 bits, drawn up to 1.5 bits (3 clamps to the top colour).
+  const GridMapBase geometry(2, 1, 0.25, Eigen::Isometry2d::Identity());
+  const std::vector<float> bits{0.0F, 3.0F};
+  MapImage image = renderValuesColour(bits, geometry, 1.5F, 40);
+  ASSERT_EQ(image.image().cols, 80);
+  ASSERT_EQ(image.image().rows, 40);
+  EXPECT_EQ(image.image().at<cv::Vec3b>(20, 10), infernoColour(0.0F));
+  EXPECT_EQ(image.image().at<cv::Vec3b>(20, 70), infernoColour(1.0F));
+  EXPECT_EQ(
+      renderValuesColour(std::vector<float>{1.0F}, geometry, 1.5F, 1).image().at<cv::Vec3b>(0, 0),
+      cv::Vec3b(255, 0, 255));  // one value for two cells: magenta
+  // 40 pixels per 0.25 m cell: 160 pixels per metre; a 0.25 m bar is 40 pixels from x = 10, its
+  // white core on row rows - 10.
+  drawScaleBar(image, 0.25);
+  EXPECT_EQ(image.image().at<cv::Vec3b>(30, 30), cv::Vec3b(255, 255, 255));
+  EXPECT_EQ(image.image().at<cv::Vec3b>(30, 50), cv::Vec3b(255, 255, 255));
+  EXPECT_EQ(image.image().at<cv::Vec3b>(30, 9), cv::Vec3b(0, 0, 0));  // its black border
+  RobotOverlay overlay;
+  overlay.gazeTarget = Eigen::Vector2d(0.25, 0.125);
+  drawRobotOverlay(image, overlay);
+  // The cross's centre: world (0.25, 0.125) is pixel (40, 20); green (anti-aliased).
+  const cv::Vec3b centre = image.image().at<cv::Vec3b>(20, 40);
+  EXPECT_GT(centre[1], 150);
+  EXPECT_LT(centre[2], 80);
+  const cv::Mat legend = withLegend(image, ColourBar::Entropy, 1.5F, overlay);
+  EXPECT_EQ(legend.rows, 40 + 44);  // the strip below the picture
+  EXPECT_EQ(legend.cols, 360);      // at least wide enough for the bar and the key
+  // The bar: 128 pixels from x = 40, 4 pixels below the picture; its left end is t = 0.
+  EXPECT_EQ(legend.at<cv::Vec3b>(40 + 5, 40), infernoColour(0.0F));
+  EXPECT_EQ(legend.at<cv::Vec3b>(40 + 5, 40 + 127), infernoColour(1.0F));
+}
+
 }  // namespace
 }  // namespace grid

@@ -1,9 +1,11 @@
 #include "grid/map_rendering.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <sstream>
 
 #include "grid/maps.hpp"
 #include "grid/obstacle_map_modeling.hpp"
@@ -52,6 +54,48 @@ MapImage renderValues(std::span<const float> values, const GridMapBase& geometry
   }
   cv::Mat image;
   cv::resize(grey, image, cv::Size(width * ppc, height * ppc), 0.0, 0.0, cv::INTER_NEAREST);
+  return MapImage(geometry, ppc, image);
+}
+
+cv::Vec3b infernoColour(float t) {
+  // Eight stops of matplotlib's inferno (RGB), linearly interpolated.
+  static constexpr std::array<std::array<float, 3>, 8> kStops{{{0, 0, 4},
+                                                               {40, 11, 84},
+                                                               {101, 21, 110},
+                                                               {159, 42, 99},
+                                                               {212, 72, 66},
+                                                               {245, 125, 21},
+                                                               {250, 193, 39},
+                                                               {252, 255, 164}}};
+  const float u = (std::isfinite(t) ? std::clamp(t, 0.0F, 1.0F) : 0.0F) * (kStops.size() - 1);
+  const std::size_t i = std::min<std::size_t>(static_cast<std::size_t>(u), kStops.size() - 2);
+  const float f = u - static_cast<float>(i);
+  auto channel = [&](std::size_t c) {
+    return static_cast<unsigned char>(
+        std::lround(kStops[i][c] + f * (kStops[i + 1][c] - kStops[i][c])));
+  };
+  return {channel(2), channel(1), channel(0)};
+}
+
+MapImage renderValuesColour(std::span<const float> values, const GridMapBase& geometry,
+                            float maxValue, int pixelsPerCell) {
+  const int ppc = std::max(pixelsPerCell, 1);
+  const int width = geometry.sizeX();
+  const int height = geometry.sizeY();
+  cv::Mat cells(height, width, CV_8UC3, cv::Scalar(255, 0, 255));
+  if (values.size() == geometry.cellCount() && maxValue > 0.0F) {
+    for (int y = 0; y < height; ++y) {
+      auto* row = cells.ptr<cv::Vec3b>(height - 1 - y);
+      for (int x = 0; x < width; ++x) {
+        const float v = values[geometry.linearIndex(x, y)];
+        if (std::isfinite(v)) {
+          row[x] = infernoColour(v / maxValue);
+        }
+      }
+    }
+  }
+  cv::Mat image;
+  cv::resize(cells, image, cv::Size(width * ppc, height * ppc), 0.0, 0.0, cv::INTER_NEAREST);
   return MapImage(geometry, ppc, image);
 }
 
@@ -168,6 +212,123 @@ void drawCaption(MapImage& image, const std::string& text) {
               3, cv::LINE_AA);
   cv::putText(image.image(), text, origin, cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(0, 0, 0), 1,
               cv::LINE_AA);
+}
+
+void drawBall(MapImage& image, const Eigen::Vector2d& world, const cv::Scalar& colour,
+              bool filled) {
+  const int r = std::max(3, static_cast<int>(std::lround(image.toPixels(0.5 * kBallDiameter))));
+  cv::circle(image.image(), rounded(image.toPixel(world)), r, colour, filled ? cv::FILLED : 2,
+             cv::LINE_AA);
+}
+
+void drawGazeTarget(MapImage& image, const Eigen::Vector2d& world, const cv::Scalar& colour) {
+  const double d = 0.1;
+  drawRay(image, world + Eigen::Vector2d(-d, -d), world + Eigen::Vector2d(d, d), colour, 2);
+  drawRay(image, world + Eigen::Vector2d(-d, d), world + Eigen::Vector2d(d, -d), colour, 2);
+}
+
+void drawScaleBar(MapImage& image, double metres) {
+  const int length = static_cast<int>(std::lround(image.toPixels(metres)));
+  const int y = image.image().rows - 10;
+  cv::rectangle(image.image(), cv::Point(8, y - 3), cv::Point(12 + length, y + 3),
+                cv::Scalar(0, 0, 0), cv::FILLED);
+  cv::rectangle(image.image(), cv::Point(10, y - 1), cv::Point(10 + length, y + 1),
+                cv::Scalar(255, 255, 255), cv::FILLED);
+  std::ostringstream label;
+  label << metres << " m";
+  cv::putText(image.image(), label.str(), cv::Point(18 + length, y + 5), cv::FONT_HERSHEY_SIMPLEX,
+              0.45, cv::Scalar(0, 0, 0), 3, cv::LINE_AA);
+  cv::putText(image.image(), label.str(), cv::Point(18 + length, y + 5), cv::FONT_HERSHEY_SIMPLEX,
+              0.45, cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
+}
+
+void drawRobotOverlay(MapImage& image, const RobotOverlay& overlay) {
+  for (const Eigen::Vector2d& t : overlay.teammates) {
+    drawCircle(image, t, 0.2, colours::kTeammate, 2);
+  }
+  for (const Eigen::Vector2d& o : overlay.opponents) {
+    drawCircle(image, o, 0.2, colours::kOpponent, 2);
+  }
+  if (overlay.truth) {
+    drawRobot(image, *overlay.truth, 0.2, colours::kTruth);
+  }
+  if (overlay.estimate) {
+    drawRobot(image, *overlay.estimate, 0.2, colours::kRobot);
+  }
+  if (overlay.ballTruth) {
+    drawBall(image, *overlay.ballTruth, colours::kTruth, false);
+  }
+  if (overlay.ball) {
+    drawBall(image, *overlay.ball);
+  }
+  if (overlay.gazeTarget) {
+    drawGazeTarget(image, *overlay.gazeTarget);
+  }
+}
+
+cv::Mat withLegend(const MapImage& image, ColourBar bar, float maxValue,
+                   const RobotOverlay& overlay) {
+  const cv::Mat& picture = image.image();
+  constexpr int kStrip = 44;
+  cv::Mat out(picture.rows + kStrip, std::max(picture.cols, 360), CV_8UC3,
+              cv::Scalar(255, 255, 255));
+  picture.copyTo(out(cv::Rect(0, 0, picture.cols, picture.rows)));
+  const int top = picture.rows + 4;
+  const cv::Scalar ink(0, 0, 0);
+  auto text = [&](const std::string& s, int x, int y) {
+    cv::putText(out, s, cv::Point(x, y), cv::FONT_HERSHEY_SIMPLEX, 0.4, ink, 1, cv::LINE_AA);
+  };
+  // The colour bar, 128 pixels, and its end values.
+  constexpr int kBar = 128;
+  for (int x = 0; x < kBar; ++x) {
+    const float t = static_cast<float>(x) / (kBar - 1);
+    cv::Vec3b c;
+    if (bar == ColourBar::Occupancy) {
+      const auto g = static_cast<unsigned char>(std::lround(255.0F * (1.0F - t)));
+      c = {g, g, g};
+    } else {
+      c = infernoColour(t);
+    }
+    cv::line(out, cv::Point(40 + x, top), cv::Point(40 + x, top + 10),
+             cv::Scalar(c[0], c[1], c[2]));
+  }
+  cv::rectangle(out, cv::Point(39, top - 1), cv::Point(40 + kBar, top + 11), ink);
+  std::ostringstream high;
+  if (bar == ColourBar::Occupancy) {
+    high << "1 occupied (0.5 unknown)";
+  } else {
+    high << maxValue << " bits and more";
+  }
+  text(bar == ColourBar::Occupancy ? "free 0" : "0", 4, top + 10);
+  text(high.str(), 46 + kBar, top + 10);
+  // The key of the overlays that are drawn.
+  int x = 4;
+  const int y = top + 30;
+  auto key = [&](const cv::Scalar& colour, const std::string& label) {
+    cv::circle(out, cv::Point(x + 5, y - 4), 5, colour, cv::FILLED, cv::LINE_AA);
+    text(label, x + 14, y);
+    x += 22 + 7 * static_cast<int>(label.size());
+  };
+  key(colours::kFieldLines, "field lines");
+  if (overlay.estimate) {
+    key(colours::kRobot, "pose estimate");
+  }
+  if (overlay.truth || overlay.ballTruth) {
+    key(colours::kTruth, "truth");
+  }
+  if (overlay.ball) {
+    key(colours::kBall, "ball");
+  }
+  if (overlay.gazeTarget) {
+    key(colours::kGazeTarget, "gaze target");
+  }
+  if (!overlay.teammates.empty()) {
+    key(colours::kTeammate, "teammate");
+  }
+  if (!overlay.opponents.empty()) {
+    key(colours::kOpponent, "opponent");
+  }
+  return out;
 }
 
 cv::Mat renderFigure67(const ObstacleMapModeling& modeling, const FigureOverlay& overlay,

@@ -10,7 +10,7 @@ namespace {
 
 constexpr std::string_view kPrefix = "gridgaze/";
 
-constexpr std::array<TopicInfo, 12> kTopics{{
+constexpr std::array<TopicInfo, 13> kTopics{{
     {TopicId::Percepts, "gridgaze/percepts", "gridgaze::Percepts", QosPreset::SensorData,
      Scope::Robot},
     {TopicId::RobotState, "gridgaze/robot_state", "gridgaze::RobotState", QosPreset::SensorData,
@@ -19,6 +19,8 @@ constexpr std::array<TopicInfo, 12> kTopics{{
     {TopicId::ObstacleMap, "gridgaze/obstacle_map", "gridgaze::Grid", QosPreset::LatestState,
      Scope::Robot},
     {TopicId::OccupancyMap, "gridgaze/occupancy_map", "gridgaze::Grid", QosPreset::LatestState,
+     Scope::Robot},
+    {TopicId::EntropyMap, "gridgaze/entropy_map", "gridgaze::Grid", QosPreset::LatestState,
      Scope::Robot},
     {TopicId::GazeFeed, "gridgaze/gaze_feed", "gridgaze::GazeFeed", QosPreset::LatestState,
      Scope::Robot},

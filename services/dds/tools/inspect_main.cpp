@@ -397,6 +397,8 @@ int echo(const Options& o, Participant& participant, GuardCondition& stop) {
       return echo<TopicId::ObstacleMap>(o, participant, stop, rosRobot);
     case TopicId::OccupancyMap:
       return echo<TopicId::OccupancyMap>(o, participant, stop, rosRobot);
+    case TopicId::EntropyMap:
+      return echo<TopicId::EntropyMap>(o, participant, stop, rosRobot);
     case TopicId::GazeFeed:
       return echo<TopicId::GazeFeed>(o, participant, stop, rosRobot);
     case TopicId::GazeCommand:

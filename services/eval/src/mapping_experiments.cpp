@@ -11,7 +11,8 @@ namespace eval {
 namespace {
 
 // The end state as figure 7.2 compares it: the OccupancyGridMap, the truth's outlines, and the
-// sector model's representatives (blue on an obstacle, magenta for a phantom).
+// sector model's representatives (blue on an obstacle, magenta for a phantom), with the robot and
+// ball (estimate and truth), a scale bar and a legend.
 void writeFigure(MappedRobot& r, const std::string& path, const std::string& caption) {
   if (path.empty()) {
     return;
@@ -30,13 +31,22 @@ void writeFigure(MappedRobot& r, const std::string& path, const std::string& cap
       grid::drawPolygon(image, corners, grid::colours::kTruth, 1);
     }
   }
-  grid::drawRobot(image, r.frame().truth.pose);
   for (const Eigen::Vector2d& p : r.sectorPointsInWorld()) {
     const bool phantom = r.distanceToObstacles(p) > kPhantomDistance;
     grid::drawPoint(image, p, phantom ? grid::colours::kOutlier : cv::Scalar(255, 0, 0), 4);
   }
+  // The robot's pose estimate and truth, the ball's estimate and truth (issue 18 item 4).
+  grid::RobotOverlay overlay;
+  overlay.estimate = r.frame().state.pose;
+  overlay.truth = r.frame().truth.pose;
+  if (r.frame().ballModel.validity > 0.0) {
+    overlay.ball = r.frame().ballModel.position;
+  }
+  overlay.ballTruth = r.world().ball().position;
+  grid::drawRobotOverlay(image, overlay);
+  grid::drawScaleBar(image);
   grid::drawCaption(image, caption);
-  grid::writeImage(image.image(), path);
+  grid::writeImage(grid::withLegend(image, grid::ColourBar::Occupancy, 1.0F, overlay), path);
 }
 
 }  // namespace

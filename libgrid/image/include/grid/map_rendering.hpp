@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -88,7 +89,20 @@ inline const cv::Scalar kOutlier{255, 0, 255};      // magenta: refused by the f
 inline const cv::Scalar kPartial{0, 165, 255};      // orange (5.2)
 inline const cv::Scalar kFieldLines{200, 150, 60};  // blue-ish
 inline const cv::Scalar kTruth{255, 128, 0};        // ground truth outlines
+inline const cv::Scalar kBall{0, 140, 255};         // orange: the ball (estimate)
+inline const cv::Scalar kGazeTarget{0, 220, 0};     // green cross: where the head looks
+inline const cv::Scalar kTeammate{255, 112, 48};    // blue
+inline const cv::Scalar kOpponent{255, 0, 255};     // magenta
 }  // namespace colours
+
+// Colour pictures for maps whose values are not probabilities (the EntropyGridMap, issue 18):
+// the inferno colour map (black, purple, orange, yellow-white), perceptually ordered and readable
+// in grey print; `t` in [0, 1], BGR.
+cv::Vec3b infernoColour(float t);
+// `values` (row-major, x fastest) from 0 to `maxValue` through infernoColour; values above are
+// clamped, non-finite values and a wrong value count drawn magenta as renderValues does.
+MapImage renderValuesColour(std::span<const float> values, const GridMapBase& geometry,
+                            float maxValue, int pixelsPerCell = kDefaultPixelsPerCell);
 
 // Overlays in world coordinates.
 void drawPoint(MapImage& image, const Eigen::Vector2d& world, const cv::Scalar& colour,
@@ -112,6 +126,35 @@ void drawFieldLines(MapImage& image, const FieldGeometry& field,
                     const cv::Scalar& colour = colours::kFieldLines);
 // A caption in the picture's top-left corner.
 void drawCaption(MapImage& image, const std::string& text);
+// The ball: a filled disc of kBallDiameter at least 3 pixels across (or a ring, e.g. the truth).
+void drawBall(MapImage& image, const Eigen::Vector2d& world,
+              const cv::Scalar& colour = colours::kBall, bool filled = true);
+// The gaze target as a cross of ±0.1 m.
+void drawGazeTarget(MapImage& image, const Eigen::Vector2d& world,
+                    const cv::Scalar& colour = colours::kGazeTarget);
+// A bar of `metres` with its length written beside it, in the picture's bottom-left corner.
+void drawScaleBar(MapImage& image, double metres = 1.0);
+
+// What a map picture of one robot shows over its map (gridgaze-team, gridgaze-eval; issue 18 item
+// 4): each part only when known.
+struct RobotOverlay {
+  std::optional<Pose2> estimate;             // the robot's pose estimate (kRobot)
+  std::optional<Pose2> truth;                // its true pose (kTruth), where the caller knows it
+  std::optional<Eigen::Vector2d> ball;       // the ball estimate
+  std::optional<Eigen::Vector2d> ballTruth;  // the true ball
+  std::optional<Eigen::Vector2d> gazeTarget;
+  std::vector<Eigen::Vector2d> teammates;
+  std::vector<Eigen::Vector2d> opponents;
+};
+void drawRobotOverlay(MapImage& image, const RobotOverlay& overlay);
+
+// The colour bar under a picture: a probability (white free to black occupied, renderValues'
+// default) or an entropy in bits (infernoColour up to `maxValue`).
+enum class ColourBar { Occupancy, Entropy };
+// The picture with a legend strip below it: the colour bar with its end values, and a key of the
+// overlay colours that `overlay` uses (estimate, truth, ball, gaze target, teammates, opponents).
+cv::Mat withLegend(const MapImage& image, ColourBar bar, float maxValue,
+                   const RobotOverlay& overlay);
 
 // What figure 6.7 shows over the maps.
 struct FigureOverlay {

@@ -24,6 +24,7 @@
 // | gridgaze/ball          | gridgaze::BallModel                | sensor-data  | robot     |
 // | gridgaze/obstacle_map  | gridgaze::Grid                     | latest-state | robot     |
 // | gridgaze/occupancy_map | gridgaze::Grid                     | latest-state | robot     |
+// | gridgaze/entropy_map   | gridgaze::Grid (GRID_ENTROPY)      | latest-state | robot     |
 // | gridgaze/gaze_feed     | gridgaze::GazeFeed                 | latest-state | robot     |
 // | gridgaze/gaze_command  | gridgaze::GazeCommand              | setpoint     | robot     |
 // | gridgaze/param_request | gridgaze::ParamRequest             | commands     | robot     |
@@ -50,6 +51,7 @@ enum class TopicId {
   Ball,
   ObstacleMap,
   OccupancyMap,
+  EntropyMap,
   GazeFeed,
   GazeCommand,
   ParamRequest,
@@ -140,6 +142,10 @@ struct TopicTypeOf<TopicId::ObstacleMap> {
 };
 template <>
 struct TopicTypeOf<TopicId::OccupancyMap> {
+  using type = gridgaze_Grid;
+};
+template <>
+struct TopicTypeOf<TopicId::EntropyMap> {
   using type = gridgaze_Grid;
 };
 template <>

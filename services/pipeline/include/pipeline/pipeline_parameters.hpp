@@ -62,6 +62,9 @@ struct GazeStageParameters {
   gaze::HeadBehaviorParameters behaviours;  // the fixed head motions of 4.4
   grid::CameraParameters camera;            // the same camera the mapping models
   grid::FieldDimensions field;              // table 2.1: the StaticMapObjectList's landmarks
+  // EntropyGridMap publication for tools (issue 18): at the OccupancyGridMap's 2 Hz, what a person
+  // watching the view can follow; the gaze itself decides on the map every frame.
+  double entropyRate = 2.0;  // Hz
   ClockParameters clock;
 };
 

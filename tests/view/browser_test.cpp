@@ -1,0 +1,315 @@
+// gridgaze-view in a real browser (issue 18 item 3): a team of two robots (world, mappers, gazes
+// on loopback, domain 114) and gridgaze-view; headless Chromium loads the page, dumps its DOM and
+// takes a screenshot (kept in the build tree, path printed). Checks: each robot's two map canvases
+// are drawn (not blank, field-line pixels along the field's lines and not between them, the
+// robot's pose drawn), and the services' numbers the page shows match their status read over DDS
+// at the same time: a mapper's cycle count lies between the counts read before and after the
+// page was loaded, its rate within 20 % of the rate those two statuses give. Skipped when
+// Chromium is not installed. Also checks item 2 over DDS: each gaze publishes its entropy map.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <opencv2/imgcodecs.hpp>
+#include <optional>
+#include <regex>
+#include <set>
+#include <sstream>
+#include <string>
+#include <thread>
+
+#include "dds/convert.hpp"
+#include "dds/entropy_map.hpp"
+#include "dds/waitset.hpp"
+#include "grid/field_geometry.hpp"
+#include "team_harness.hpp"
+
+namespace gridgaze::test {
+namespace {
+
+namespace fs = std::filesystem;
+namespace gdds = gridgaze::dds;
+using Clock = std::chrono::steady_clock;
+using namespace std::chrono_literals;
+
+constexpr std::uint32_t kDomain = 114;
+constexpr int kRobots = 2;
+const fs::path kArtefacts = GRIDGAZE_VIEW_ARTEFACTS;
+
+std::optional<fs::path> findChromium() {
+  const char* path = std::getenv("PATH");
+  std::stringstream dirs(path != nullptr ? path : "");
+  for (std::string dir; std::getline(dirs, dir, ':');) {
+    for (const char* name : {"chromium", "chromium-browser"}) {
+      const fs::path candidate = fs::path(dir) / name;
+      if (fs::exists(candidate)) {
+        return candidate;
+      }
+    }
+  }
+  return std::nullopt;
+}
+
+// Runs `command` (a shell line), returning its stdout.
+std::string run(const std::string& command) {
+  std::string out;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) {
+    return out;
+  }
+  char buffer[4096];
+  for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0;) {
+    out.append(buffer, n);
+  }
+  pclose(pipe);
+  return out;
+}
+
+std::string chromium(const fs::path& binary, const std::string& mode, const std::string& url) {
+  // The window is tall enough for two robots' maps, the legend and the services' table; scale 1
+  // so that a CSS pixel is a screenshot pixel.
+  return run("timeout 45 " + binary.string() +
+             " --headless --no-sandbox --disable-gpu --hide-scrollbars --window-size=1280,1300"
+             " --force-device-scale-factor=1 " +
+             mode + " '" + url + "' 2>/dev/null");
+}
+
+std::optional<std::string> domText(const std::string& dom, const std::string& id) {
+  const std::regex pattern("id=\"" + id + "\"[^>]*>([^<]*)<");
+  std::smatch m;
+  if (!std::regex_search(dom, m, pattern)) {
+    return std::nullopt;
+  }
+  return m[1].str();
+}
+
+std::optional<cv::Rect> canvasRect(const std::string& dom, const std::string& id) {
+  const std::regex pattern("id=\"" + id + "\"[^>]*data-rect=\"(\\d+),(\\d+),(\\d+),(\\d+)\"");
+  std::smatch m;
+  if (!std::regex_search(dom, m, pattern)) {
+    return std::nullopt;
+  }
+  return cv::Rect(std::stoi(m[1]), std::stoi(m[2]), std::stoi(m[3]), std::stoi(m[4]));
+}
+
+// The page's field-line colour, pure cyan (view_page.cpp), with some room for anti-aliasing.
+bool isLine(const cv::Vec3b& bgr) {
+  return bgr[0] > 180 && bgr[1] > 180 && bgr[2] < 90;
+}
+
+// The fraction of points on the segment a-b (world, m) that have a line pixel within 2 pixels,
+// the canvas drawing the carpet at 80 pixels per metre (view_page.cpp).
+double lineFraction(const cv::Mat& shot, const cv::Rect& canvas, const Eigen::Vector2d& a,
+                    const Eigen::Vector2d& b) {
+  const grid::FieldGeometry field;
+  const Eigen::Vector2d origin = field.carpetOrigin();
+  const double ppm = canvas.width / field.carpetSize().x();
+  int hits = 0;
+  constexpr int kPoints = 60;
+  for (int i = 0; i < kPoints; ++i) {
+    const Eigen::Vector2d p = a + (b - a) * (i + 0.5) / kPoints;
+    const int x = canvas.x + static_cast<int>(std::lround((p.x() - origin.x()) * ppm));
+    const int y =
+        canvas.y + canvas.height - static_cast<int>(std::lround((p.y() - origin.y()) * ppm));
+    bool hit = false;
+    for (int dy = -2; dy <= 2 && !hit; ++dy) {
+      for (int dx = -2; dx <= 2 && !hit; ++dx) {
+        hit = isLine(shot.at<cv::Vec3b>(y + dy, x + dx));
+      }
+    }
+    hits += hit ? 1 : 0;
+  }
+  return static_cast<double>(hits) / kPoints;
+}
+
+std::uint64_t cpuTicks(pid_t pid) {
+  std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
+  std::string text((std::istreambuf_iterator<char>(stat)), std::istreambuf_iterator<char>());
+  std::istringstream rest(text.substr(text.rfind(')') + 2));
+  std::string field;
+  std::uint64_t utime = 0;
+  std::uint64_t stime = 0;
+  for (int i = 3; i <= 15 && rest >> field; ++i) {
+    if (i == 14) {
+      utime = std::stoull(field);
+    } else if (i == 15) {
+      stime = std::stoull(field);
+    }
+  }
+  return utime + stime;
+}
+
+TEST(ViewBrowser, PageDrawsEachRobotsMapsAndShowsTheServicesNumbers) {
+  const std::optional<fs::path> browser = findChromium();
+  if (!browser) {
+    GTEST_SKIP() << "chromium is not installed (Debian package chromium; services/bootstrap "
+                    "installs it)";
+  }
+  fs::create_directories(kArtefacts);
+  LoopbackTeam team({.domain = kDomain, .robots = kRobots, .name = "view"});
+  team.startAll();
+  ChildProcess viewer("view",
+                      {(kBin / "gridgaze-view").string(), "--team", "1", "--domain",
+                       std::to_string(kDomain), "--port", "0"},
+                      (kArtefacts / "gridgaze-view.log").string());
+
+  // The view prints its address once it listens.
+  std::string url;
+  const std::regex address("(http://127\\.0\\.0\\.1:\\d+/)");
+  for (const auto deadline = Clock::now() + 15s; url.empty() && Clock::now() < deadline;) {
+    std::smatch m;
+    const std::string log = viewer.log();
+    if (std::regex_search(log, m, address)) {
+      url = m[1].str();
+    } else {
+      ASSERT_TRUE(viewer.running()) << viewer.log();
+      std::this_thread::sleep_for(50ms);  // polling a file for a line: no event to wait on
+    }
+  }
+  ASSERT_FALSE(url.empty()) << viewer.log();
+
+  // Every robot cycling and with both maps published (item 2: the gaze's entropy map).
+  Statuses statuses;
+  ASSERT_TRUE(team.waitForStatus(statuses, 30s, [](const Statuses& s) {
+    for (int r = 1; r <= kRobots; ++r) {
+      for (const char* service : {"mapper", "gaze"}) {
+        const auto it = s.find({r, service});
+        if (it == s.end() || it->second->cycles < 30) {
+          return false;
+        }
+      }
+    }
+    return true;
+  })) << team.allLogs();
+  auto entropy = gdds::makeTeamReader<gdds::TopicId::EntropyMap>(team.participant());
+  gdds::WaitSet waitset(team.participant());
+  waitset.attach(entropy.dataCondition(), 1);
+  std::set<int> entropyRobots;
+  for (const auto deadline = Clock::now() + 15s;
+       entropyRobots.size() < kRobots && Clock::now() < deadline;) {
+    waitset.wait(500ms);
+    for (auto& r : entropy.take()) {
+      if (!r.valid()) {
+        continue;
+      }
+      ASSERT_FALSE(gdds::validate(*r.sample));
+      EXPECT_EQ(r.sample->kind, gridgaze_GRID_ENTROPY);
+      EXPECT_EQ(r.sample->encoding, gridgaze_GRID_ENCODING_UINT8_ZSTD);
+      const std::vector<float> values = gdds::gridValues(*r.sample);
+      // Unknown cells hold H(0.5) = 1 bit: 1 / 3 of the full scale, as UINT8 85 / 255.
+      EXPECT_GT(*std::max_element(values.begin(), values.end()), 0.9 / gdds::kEntropyMapFullScale);
+      entropyRobots.insert(r.sample->robot);
+    }
+  }
+  ASSERT_EQ(entropyRobots.size(), static_cast<std::size_t>(kRobots));
+  ASSERT_TRUE(team.waitForGrid(true, kRobots, 10s, [](const gridgaze_Grid&) { return true; }));
+
+  // Statuses before, the page's DOM after it took 5 events, statuses after.
+  const auto mapperCycles = [&](const Statuses& s) {
+    return std::make_pair(s.at({1, "mapper"})->cycles, Clock::now());
+  };
+  const std::uint64_t cpu0 = cpuTicks(viewer.pid());
+  const auto wall0 = Clock::now();
+  ASSERT_TRUE(team.waitForStatus(
+      statuses, 5s, [&, c = statuses.at({1, "mapper"})->cycles](const Statuses& s) {
+        return s.at({1, "mapper"})->cycles > c;  // a fresh status, so that "before" is current
+      }));
+  const auto before = mapperCycles(statuses);
+  const std::string dom = chromium(*browser, "--dump-dom", url + "?settle=5");
+  ASSERT_TRUE(team.waitForStatus(statuses, 5s, [&](const Statuses& s) {
+    return s.at({1, "mapper"})->cycles > before.first;
+  }));
+  const auto after = mapperCycles(statuses);
+  std::ofstream(kArtefacts / "view_browser_dom.html") << dom;
+
+  const auto events = domText(dom, "events");
+  ASSERT_TRUE(events) << dom.substr(0, 2000);
+  EXPECT_GE(std::stoi(*events), 5) << "the page took fewer events than it waited for";
+  const auto updates = domText(dom, "update-rate");
+  ASSERT_TRUE(updates);
+  const auto cycles = domText(dom, "svc-1-mapper-cycles");
+  ASSERT_TRUE(cycles) << dom.substr(0, 4000);
+  EXPECT_GE(std::stoull(*cycles), before.first);
+  EXPECT_LE(std::stoull(*cycles), after.first);
+  // The test's own rate over the page's load: two statuses a few seconds apart. Status cycle
+  // counts are taken at the status tick (once a second), hence the 20 % tolerance.
+  const double seconds = std::chrono::duration<double>(after.second - before.second).count();
+  const double rate = static_cast<double>(after.first - before.first) / seconds;
+  const auto pageRate = domText(dom, "svc-1-mapper-rate");
+  ASSERT_TRUE(pageRate);
+  EXPECT_NEAR(std::stod(*pageRate), rate, 0.2 * rate)
+      << "page " << *pageRate << " Hz, statuses " << rate << " Hz over " << seconds << " s";
+  for (int r = 1; r <= kRobots; ++r) {
+    for (const char* service : {"mapper", "gaze"}) {
+      EXPECT_TRUE(domText(dom, "svc-" + std::to_string(r) + "-" + service + "-rejected"))
+          << service << r;
+    }
+  }
+  EXPECT_TRUE(domText(dom, "svc-0-world-latency"));
+
+  const fs::path shot = kArtefacts / "view_browser.png";
+  fs::remove(shot);
+  chromium(*browser, "--screenshot=" + shot.string(), url + "?settle=5");
+  const std::uint64_t cpu1 = cpuTicks(viewer.pid());
+  const double wall = std::chrono::duration<double>(Clock::now() - wall0).count();
+  std::cout << "view_browser: screenshot " << shot.string() << ", DOM "
+            << (kArtefacts / "view_browser_dom.html").string() << "\n"
+            << "view_browser: page updates " << *updates << "/s; gridgaze-view CPU "
+            << 100.0 * static_cast<double>(cpu1 - cpu0) /
+                   static_cast<double>(sysconf(_SC_CLK_TCK)) / wall
+            << " % of a core over " << wall << " s with two pages loaded\n";
+  const cv::Mat image = cv::imread(shot.string(), cv::IMREAD_COLOR);
+  ASSERT_FALSE(image.empty()) << "no screenshot at " << shot;
+
+  const grid::FieldDimensions d;
+  const double hx = d.fieldLength / 2;
+  const double hy = d.fieldWidth / 2;
+  for (int r = 1; r <= kRobots; ++r) {
+    for (const std::string kind : {"occ", "ent"}) {
+      const std::string id = kind + "-" + std::to_string(r);
+      const auto rect = canvasRect(dom, id);
+      ASSERT_TRUE(rect) << id;
+      ASSERT_LE(rect->br().x, image.cols);
+      ASSERT_LE(rect->br().y, image.rows);
+      const cv::Mat canvas = image(*rect);
+      // Not blank: the map's cells give many colours and contrast.
+      cv::Scalar mean;
+      cv::Scalar deviation;
+      cv::meanStdDev(canvas, mean, deviation);
+      EXPECT_GT(deviation[0] + deviation[1] + deviation[2], 30.0) << id;
+      // The field lines where the field's lines are: the touch lines, the goal lines and the
+      // centre line (kept 0.3 m clear of the corners and the centre circle's crossing).
+      EXPECT_GT(lineFraction(image, *rect, {-hx + 0.3, -hy}, {hx - 0.3, -hy}), 0.8) << id;
+      EXPECT_GT(lineFraction(image, *rect, {-hx + 0.3, hy}, {hx - 0.3, hy}), 0.8) << id;
+      EXPECT_GT(lineFraction(image, *rect, {-hx, -hy + 0.3}, {-hx, hy - 0.3}), 0.8) << id;
+      EXPECT_GT(lineFraction(image, *rect, {hx, -hy + 0.3}, {hx, hy - 0.3}), 0.8) << id;
+      EXPECT_GT(lineFraction(image, *rect, {0.0, 0.7}, {0.0, hy - 0.1}), 0.8) << id;
+      // ... and not between them: a parallel 0.9 m beside the centre line, between the centre
+      // circle (0.6 m) and the goal area (2.4 m).
+      EXPECT_LT(lineFraction(image, *rect, {0.9, -hy + 0.3}, {0.9, hy - 0.3}), 0.1) << id;
+      // The robot's pose: red pixels (#ff2020).
+      int red = 0;
+      for (int y = 0; y < canvas.rows; ++y) {
+        for (int x = 0; x < canvas.cols; ++x) {
+          const cv::Vec3b& p = canvas.at<cv::Vec3b>(y, x);
+          red += p[2] > 220 && p[1] < 60 && p[0] < 60 ? 1 : 0;
+        }
+      }
+      EXPECT_GT(red, 20) << id << ": no robot drawn";
+    }
+  }
+
+  EXPECT_EQ(viewer.stop(SIGTERM, 5s), 0) << viewer.log();
+  std::string why;
+  EXPECT_TRUE(team.stopAll(&why)) << why;
+}
+
+}  // namespace
+}  // namespace gridgaze::test
