@@ -160,11 +160,13 @@ class ViewEdge {
     s->sequence = ++sequence_;
     std::string robots;
     for (const auto& [robot, p] : pictures_) {
-      robots += (robots.empty() ? "" : ",") + view::robotJson(p);
+      robots += robots.empty() ? "" : ",";
+      robots += view::robotJson(p);
     }
     std::string services;
     for (const auto& [key, entry] : services_) {
-      services += (services.empty() ? "" : ",") + entry.json;
+      services += services.empty() ? "" : ",";
+      services += entry.json;
     }
     s->dynamicJson = "{\"sequence\":" + std::to_string(s->sequence) +
                      ",\"time\":" + view::jsonNumber(worldTime_) +

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <initializer_list>
 
 #include "grid/map_object.hpp"
 
@@ -10,13 +11,26 @@ namespace gridgaze::view {
 
 namespace {
 
+// "[a,b,...]" of numbers. Appended, not "[" + ...: GCC 12 warns (-Wrestrict) on a literal plus a
+// temporary string once inlined (a false positive, GCC bug 105329).
+std::string numbers(std::initializer_list<double> values) {
+  std::string out = "[";
+  for (const double v : values) {
+    if (out.size() > 1) {
+      out += ',';
+    }
+    out += jsonNumber(v);
+  }
+  out += ']';
+  return out;
+}
+
 std::string point(double x, double y) {
-  return "[" + jsonNumber(x) + "," + jsonNumber(y) + "]";
+  return numbers({x, y});
 }
 
 std::string segment(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-  return "[" + jsonNumber(a.x()) + "," + jsonNumber(a.y()) + "," + jsonNumber(b.x()) + "," +
-         jsonNumber(b.y()) + "]";
+  return numbers({a.x(), a.y(), b.x(), b.y()});
 }
 
 std::string ballJson(const BallView& ball) {
@@ -152,7 +166,8 @@ std::string fieldJson(const grid::FieldGeometry& field) {
       ",\"size\":" + point(field.carpetSize().x(), field.carpetSize().y()) +
       "},\"lineWidth\":" + jsonNumber(d.lineWidth) + ",\"lines\":[";
   for (std::size_t i = 0; i < lines.size(); ++i) {
-    out += (i > 0 ? "," : "") + segment(lines[i].first, lines[i].second);
+    out += i > 0 ? "," : "";
+    out += segment(lines[i].first, lines[i].second);
   }
   out += "],\"circles\":[[0,0," + jsonNumber(0.5 * d.centreCircleDiameter) + "]],\"goals\":[";
   const auto goals = field.goals();
@@ -237,7 +252,8 @@ std::string robotJson(const RobotPicture& picture) {
       out += ",\"fov\":[";
       const auto world = fovInWorld(*picture.fovRobot, p);
       for (std::size_t i = 0; i < world.size(); ++i) {
-        out += (i > 0 ? "," : "") + point(world[i].x(), world[i].y());
+        out += i > 0 ? "," : "";
+        out += point(world[i].x(), world[i].y());
       }
       out += "]";
     }
