@@ -3,9 +3,10 @@
 // takes a screenshot (kept in the build tree, path printed). Checks: each robot's two map canvases
 // are drawn (not blank, field-line pixels along the field's lines and not between them, the
 // robot's pose drawn), and the services' numbers the page shows match their status read over DDS
-// at the same time: a mapper's cycle count lies between the counts read before and after the
-// page was loaded, its rate within 20 % of the rate those two statuses give. Skipped when
-// Chromium is not installed. Also checks item 2 over DDS: each gaze publishes its entropy map.
+// at the same time: the cycle count the page shows for a mapper is one of the statuses the test
+// received meanwhile, and its rate is within 10 % of the rate that status and the one before it
+// give. Skipped when Chromium is not installed. Also checks item 2 over DDS: each gaze publishes
+// its entropy map (GRID_ENTROPY, UINT8-zstd, with the 1 bit of unknown cells).
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -16,6 +17,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <future>
 #include <iostream>
 #include <opencv2/imgcodecs.hpp>
 #include <optional>
@@ -74,11 +76,18 @@ std::string run(const std::string& command) {
 
 std::string chromium(const fs::path& binary, const std::string& mode, const std::string& url) {
   // The window is tall enough for two robots' maps, the legend and the services' table; scale 1
-  // so that a CSS pixel is a screenshot pixel.
-  return run("timeout 45 " + binary.string() +
-             " --headless --no-sandbox --disable-gpu --hide-scrollbars --window-size=1280,1300"
-             " --force-device-scale-factor=1 " +
-             mode + " '" + url + "' 2>/dev/null");
+  // so that a CSS pixel is a screenshot pixel. A profile of its own: a second Chromium on the
+  // default profile (another test, a person) would take the run over and exit at once.
+  const fs::path profile = kArtefacts / ("chromium-profile-" + std::to_string(getpid()));
+  const std::string out = run("timeout 45 " + binary.string() +
+                              " --headless --no-sandbox --disable-gpu --hide-scrollbars"
+                              " --window-size=1280,1300 --force-device-scale-factor=1"
+                              " --user-data-dir=" +
+                              profile.string() + " " + mode + " '" + url + "' 2>>" +
+                              (kArtefacts / "chromium.log").string());
+  std::error_code ec;
+  fs::remove_all(profile, ec);
+  return out;
 }
 
 std::optional<std::string> domText(const std::string& dom, const std::string& id) {
@@ -155,6 +164,8 @@ TEST(ViewBrowser, PageDrawsEachRobotsMapsAndShowsTheServicesNumbers) {
   fs::create_directories(kArtefacts);
   LoopbackTeam team({.domain = kDomain, .robots = kRobots, .name = "view"});
   team.startAll();
+  // A fresh log: the address is read from it, and an older run's must not be taken for it.
+  fs::remove(kArtefacts / "gridgaze-view.log");
   ChildProcess viewer("view",
                       {(kBin / "gridgaze-view").string(), "--team", "1", "--domain",
                        std::to_string(kDomain), "--port", "0"},
@@ -211,22 +222,31 @@ TEST(ViewBrowser, PageDrawsEachRobotsMapsAndShowsTheServicesNumbers) {
   ASSERT_EQ(entropyRobots.size(), static_cast<std::size_t>(kRobots));
   ASSERT_TRUE(team.waitForGrid(true, kRobots, 10s, [](const gridgaze_Grid&) { return true; }));
 
-  // Statuses before, the page's DOM after it took 5 events, statuses after.
-  const auto mapperCycles = [&](const Statuses& s) {
-    return std::make_pair(s.at({1, "mapper"})->cycles, Clock::now());
-  };
+  // Robot 1's mapper statuses as they arrive (cycles, arrival), while Chromium loads the page and
+  // dumps its DOM after 5 events: the page must show one of them, with the rate those two
+  // statuses give (its cycles since the previous one over their arrival times, as the view
+  // measures it; both processes receive the same samples within milliseconds).
   const std::uint64_t cpu0 = cpuTicks(viewer.pid());
   const auto wall0 = Clock::now();
-  ASSERT_TRUE(team.waitForStatus(
-      statuses, 5s, [&, c = statuses.at({1, "mapper"})->cycles](const Statuses& s) {
-        return s.at({1, "mapper"})->cycles > c;  // a fresh status, so that "before" is current
-      }));
-  const auto before = mapperCycles(statuses);
-  const std::string dom = chromium(*browser, "--dump-dom", url + "?settle=5");
-  ASSERT_TRUE(team.waitForStatus(statuses, 5s, [&](const Statuses& s) {
-    return s.at({1, "mapper"})->cycles > before.first;
-  }));
-  const auto after = mapperCycles(statuses);
+  std::vector<std::pair<std::uint64_t, Clock::time_point>> history;
+  const auto record = [&](const Statuses& s) {
+    const std::uint64_t cycles = s.at({1, "mapper"})->cycles;
+    if (history.empty() || history.back().first != cycles) {
+      history.emplace_back(cycles, Clock::now());
+    }
+    return false;
+  };
+  record(statuses);
+  auto dumping = std::async(std::launch::async,
+                            [&] { return chromium(*browser, "--dump-dom", url + "?settle=5"); });
+  while (dumping.wait_for(0s) != std::future_status::ready) {
+    team.waitForStatus(statuses, 200ms, record);
+  }
+  const std::string dom = dumping.get();
+  team.waitForStatus(statuses, 1500ms, [&](const Statuses& s) {
+    record(s);
+    return history.size() >= 2 && history.back().second > Clock::now() - 100ms;
+  });
   std::ofstream(kArtefacts / "view_browser_dom.html") << dom;
 
   const auto events = domText(dom, "events");
@@ -236,16 +256,17 @@ TEST(ViewBrowser, PageDrawsEachRobotsMapsAndShowsTheServicesNumbers) {
   ASSERT_TRUE(updates);
   const auto cycles = domText(dom, "svc-1-mapper-cycles");
   ASSERT_TRUE(cycles) << dom.substr(0, 4000);
-  EXPECT_GE(std::stoull(*cycles), before.first);
-  EXPECT_LE(std::stoull(*cycles), after.first);
-  // The test's own rate over the page's load: two statuses a few seconds apart. Status cycle
-  // counts are taken at the status tick (once a second), hence the 20 % tolerance.
-  const double seconds = std::chrono::duration<double>(after.second - before.second).count();
-  const double rate = static_cast<double>(after.first - before.first) / seconds;
+  const auto shown = std::find_if(history.begin(), history.end(),
+                                  [&](const auto& h) { return h.first == std::stoull(*cycles); });
+  ASSERT_NE(shown, history.end()) << "the page shows " << *cycles << " cycles, DDS delivered "
+                                  << history.front().first << " .. " << history.back().first;
+  ASSERT_NE(shown, history.begin()) << "the page's status came before the test's first";
+  const double span = std::chrono::duration<double>(shown->second - (shown - 1)->second).count();
+  const double rate = static_cast<double>(shown->first - (shown - 1)->first) / span;
   const auto pageRate = domText(dom, "svc-1-mapper-rate");
   ASSERT_TRUE(pageRate);
-  EXPECT_NEAR(std::stod(*pageRate), rate, 0.2 * rate)
-      << "page " << *pageRate << " Hz, statuses " << rate << " Hz over " << seconds << " s";
+  EXPECT_NEAR(std::stod(*pageRate), rate, 0.1 * rate + 0.1)
+      << "page " << *pageRate << " Hz, the statuses' " << rate << " Hz over " << span << " s";
   for (int r = 1; r <= kRobots; ++r) {
     for (const char* service : {"mapper", "gaze"}) {
       EXPECT_TRUE(domText(dom, "svc-" + std::to_string(r) + "-" + service + "-rejected"))

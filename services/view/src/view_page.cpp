@@ -128,18 +128,18 @@ function drawCanvas(canvas, map, d) {
     ctx.drawImage(map.canvas, 0, -m.height * s, m.width * s, m.height * s);
     ctx.restore();
   }
-  // Field lines, then the goals and landmarks.
+  // The goals, then the field lines over them (a goal's mouth is on its goal line).
+  ctx.strokeStyle = "#e0c000"; ctx.lineWidth = 1;
+  for (const g of FIELD.goals) {
+    ctx.strokeRect(px(g.centre[0] - g.size[0] / 2), py(g.centre[1] + g.size[1] / 2),
+                   g.size[0] * PPM, g.size[1] * PPM);
+  }
   ctx.strokeStyle = "#00ffff"; ctx.lineWidth = 2;
   ctx.beginPath();
   for (const l of FIELD.lines) { ctx.moveTo(px(l[0]), py(l[1])); ctx.lineTo(px(l[2]), py(l[3])); }
   ctx.stroke();
   for (const c of FIELD.circles) {
     ctx.beginPath(); ctx.arc(px(c[0]), py(c[1]), c[2] * PPM, 0, 2 * Math.PI); ctx.stroke();
-  }
-  ctx.strokeStyle = "#e0c000"; ctx.lineWidth = 1;
-  for (const g of FIELD.goals) {
-    ctx.strokeRect(px(g.centre[0] - g.size[0] / 2), py(g.centre[1] + g.size[1] / 2),
-                   g.size[0] * PPM, g.size[1] * PPM);
   }
   for (const l of FIELD.landmarks) if (l.pole) circle(ctx, l.at[0], l.at[1], FIELD.poleRadius, "#fff");
   if (d.fov) {
@@ -152,7 +152,7 @@ function drawCanvas(canvas, map, d) {
   }
   if (d.gaze) {
     d.gaze.candidates.forEach((c, i) => {
-      if (i > 0) circle(ctx, c[0], c[1], 0.03 + 0.05 * Math.min(1, c[3]), "#00c000", null, 1.5);
+      circle(ctx, c[0], c[1], 0.03 + 0.05 * Math.min(1, c[3]), "#00c000", null, 1.5);
     });
     const tx = px(d.gaze.target[0]), ty = py(d.gaze.target[1]);
     ctx.strokeStyle = "#00ff00"; ctx.lineWidth = 3; ctx.beginPath();
@@ -172,7 +172,8 @@ function drawCanvas(canvas, map, d) {
   // Scale: 1 m in the bottom-left corner.
   ctx.fillStyle = "#000"; ctx.fillRect(8, H - 14, PPM + 4, 8);
   ctx.fillStyle = "#fff"; ctx.fillRect(10, H - 12, PPM, 4);
-  ctx.font = "12px sans-serif"; ctx.fillText("1 m", 14 + PPM, H - 6);
+  ctx.font = "12px sans-serif"; ctx.lineWidth = 3; ctx.strokeStyle = "#000";
+  ctx.strokeText("1 m", 16 + PPM, H - 6); ctx.fillText("1 m", 16 + PPM, H - 6);
   const rect = canvas.getBoundingClientRect();
   canvas.dataset.rect = [rect.left + scrollX, rect.top + scrollY, rect.width, rect.height]
                             .map(Math.round).join(",");
@@ -228,7 +229,10 @@ function onEvent(msg) {
   const now = performance.now();
   eventTimes.push(now); ++events;
   while (eventTimes.length && eventTimes[0] < now - 2000) eventTimes.shift();
-  document.getElementById("update-rate").textContent = (eventTimes.length / 2).toFixed(1);
+  // Events per second over the last 2 s: intervals between the first and the last of them.
+  const span = now - eventTimes[0];
+  document.getElementById("update-rate").textContent =
+      (span > 0 ? (eventTimes.length - 1) * 1000 / span : 0).toFixed(1);
   document.getElementById("events").textContent = events;
   document.getElementById("view-rejected").textContent = state.rejected;
   if (state.time !== null) document.getElementById("sim-time").textContent = state.time.toFixed(1);
