@@ -253,9 +253,9 @@ TEST(MapRendering, EntropyPictureScaleBarAndLegend) {
   const cv::Mat legend = withLegend(image, ColourBar::Entropy, 1.5F, overlay);
   EXPECT_EQ(legend.rows, 40 + 44);  // the strip below the picture
   EXPECT_EQ(legend.cols, 360);      // at least wide enough for the bar and the key
-  // The bar: 128 pixels from x = 40, 4 pixels below the picture; its left end is t = 0.
-  EXPECT_EQ(legend.at<cv::Vec3b>(40 + 5, 40), infernoColour(0.0F));
-  EXPECT_EQ(legend.at<cv::Vec3b>(40 + 5, 40 + 127), infernoColour(1.0F));
+  // The bar: 128 pixels from x = 60, 4 pixels below the picture; its left end is t = 0.
+  EXPECT_EQ(legend.at<cv::Vec3b>(40 + 5, 60), infernoColour(0.0F));
+  EXPECT_EQ(legend.at<cv::Vec3b>(40 + 5, 60 + 127), infernoColour(1.0F));
 }
 
 }  // namespace

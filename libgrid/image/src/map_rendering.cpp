@@ -278,8 +278,9 @@ cv::Mat withLegend(const MapImage& image, ColourBar bar, float maxValue,
   auto text = [&](const std::string& s, int x, int y) {
     cv::putText(out, s, cv::Point(x, y), cv::FONT_HERSHEY_SIMPLEX, 0.4, ink, 1, cv::LINE_AA);
   };
-  // The colour bar, 128 pixels, and its end values.
+  // The colour bar, 128 pixels from x = 60 (room for its low end's label), and its end values.
   constexpr int kBar = 128;
+  constexpr int kBarX = 60;
   for (int x = 0; x < kBar; ++x) {
     const float t = static_cast<float>(x) / (kBar - 1);
     cv::Vec3b c;
@@ -289,10 +290,10 @@ cv::Mat withLegend(const MapImage& image, ColourBar bar, float maxValue,
     } else {
       c = infernoColour(t);
     }
-    cv::line(out, cv::Point(40 + x, top), cv::Point(40 + x, top + 10),
+    cv::line(out, cv::Point(kBarX + x, top), cv::Point(kBarX + x, top + 10),
              cv::Scalar(c[0], c[1], c[2]));
   }
-  cv::rectangle(out, cv::Point(39, top - 1), cv::Point(40 + kBar, top + 11), ink);
+  cv::rectangle(out, cv::Point(kBarX - 1, top - 1), cv::Point(kBarX + kBar, top + 11), ink);
   std::ostringstream high;
   if (bar == ColourBar::Occupancy) {
     high << "1 occupied (0.5 unknown)";
@@ -300,14 +301,15 @@ cv::Mat withLegend(const MapImage& image, ColourBar bar, float maxValue,
     high << maxValue << " bits and more";
   }
   text(bar == ColourBar::Occupancy ? "free 0" : "0", 4, top + 10);
-  text(high.str(), 46 + kBar, top + 10);
+  text(high.str(), kBarX + 6 + kBar, top + 10);
   // The key of the overlays that are drawn.
   int x = 4;
   const int y = top + 30;
   auto key = [&](const cv::Scalar& colour, const std::string& label) {
     cv::circle(out, cv::Point(x + 5, y - 4), 5, colour, cv::FILLED, cv::LINE_AA);
     text(label, x + 14, y);
-    x += 22 + 7 * static_cast<int>(label.size());
+    int baseline = 0;
+    x += 26 + cv::getTextSize(label, cv::FONT_HERSHEY_SIMPLEX, 0.4, 1, &baseline).width;
   };
   key(colours::kFieldLines, "field lines");
   if (overlay.estimate) {
