@@ -531,6 +531,8 @@ int withTopic(TopicId id, F&& f) {
       return f.template operator()<TopicId::ObstacleMap>();
     case TopicId::OccupancyMap:
       return f.template operator()<TopicId::OccupancyMap>();
+    case TopicId::EntropyMap:
+      return f.template operator()<TopicId::EntropyMap>();
     case TopicId::GazeFeed:
       return f.template operator()<TopicId::GazeFeed>();
     case TopicId::GazeCommand:

@@ -14,7 +14,7 @@ TEST(Topics, NamesAndTypeNamesAreUniqueAndMatchTheGeneratedTypes) {
     EXPECT_TRUE(names.insert(info.name).second) << info.name;
     EXPECT_EQ(&topicInfo(info.id), &info);
   }
-  EXPECT_EQ(names.size(), 14U);
+  EXPECT_EQ(names.size(), 15U);
   EXPECT_STREQ(DdsType<TopicType_t<TopicId::RosPlan>>::descriptor().m_typename,
                std::string(topicInfo(TopicId::RosPlan).typeName).c_str());
   EXPECT_STREQ(DdsType<TopicType_t<TopicId::GazeFeed>>::descriptor().m_typename,
