@@ -24,6 +24,7 @@
 #include <chrono>
 #include <cstdio>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <optional>
 #include <sstream>
@@ -40,6 +41,7 @@
 #include "dds/shutdown.hpp"
 #include "dds/topics.hpp"
 #include "dds/waitset.hpp"
+#include "service/options.hpp"
 
 namespace {
 
@@ -56,7 +58,7 @@ constexpr std::int32_t kHistoryDepth = 64;
 constexpr auto kTakePeriod = std::chrono::milliseconds(50);
 
 struct Options {
-  dds_domainid_t domain = DDS_DOMAIN_DEFAULT;
+  dds_domainid_t domain = 0;
   std::uint16_t team = 1;
   std::string out;
   std::vector<gdds::TopicId> topics;
@@ -65,73 +67,45 @@ struct Options {
   bool quiet = false;
 };
 
-[[noreturn]] void usage(const std::string& problem) {
-  std::cerr << "gridgaze-record: " << problem << "\n"
-            << "usage: gridgaze-record --out DIR [--domain D] [--team T] [--topics a,b,...]\n"
-            << "                       [--max-seconds S] [--max-bytes B] [--quiet]\n"
-            << "  topics (short names): percepts robot_state ball gaze_feed obstacle_map\n"
-            << "  gaze_command team_share status occupancy_map param_request param_reply\n"
-            << "  (default: percepts,robot_state,ball,gaze_feed,obstacle_map,gaze_command,\n"
-            << "  team_share,status)\n";
-  std::exit(2);
-}
-
-template <class N>
-N number(const std::string& text, const std::string& option) {
-  N value{};
-  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (ec != std::errc() || end != text.data() + text.size()) {
-    usage("bad value for " + option + ": " + text);
-  }
-  return value;
-}
+namespace service = gridgaze::service;
 
 Options parse(int argc, char** argv) {
+  service::CommandLineSpec spec;
+  spec.program = "gridgaze-record";
+  spec.synopsis = "--out DIR [options]";
+  spec.flags = {
+      {"out", true, "the bag directory to create (metadata.yaml and <name>_0.db3)"},
+      {"topics", true,
+       "comma-separated short names (default percepts,robot_state,ball,gaze_feed,obstacle_map,"
+       "gaze_command,team_share,status)"},
+      {"max-seconds", true, "stop after this many seconds (default 0: no limit)"},
+      {"max-bytes", true, "stop after this many sample bytes (default 0: no limit)"},
+      {"quiet", false, "no progress line"}};
+  const service::ServiceOptions parsed = service::parseServiceOptions(
+      argc, argv, spec, {.team = true, .robot = false, .config = false, .domain = true});
   Options o;
-  std::string topics =
-      "percepts,robot_state,ball,gaze_feed,obstacle_map,gaze_command,team_share,status";
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    auto next = [&]() -> std::string {
-      if (i + 1 >= argc) {
-        usage(arg + " needs a value");
-      }
-      return argv[++i];
-    };
-    if (arg == "--domain") {
-      o.domain = number<dds_domainid_t>(next(), arg);
-    } else if (arg == "--team") {
-      o.team = number<std::uint16_t>(next(), arg);
-    } else if (arg == "--out") {
-      o.out = next();
-    } else if (arg == "--topics") {
-      topics = next();
-    } else if (arg == "--max-seconds") {
-      o.maxSeconds = number<double>(next(), arg);
-    } else if (arg == "--max-bytes") {
-      o.maxBytes = number<std::uint64_t>(next(), arg);
-    } else if (arg == "--quiet") {
-      o.quiet = true;
-    } else if (arg == "-h" || arg == "--help") {
-      usage("help");
-    } else {
-      usage("unknown argument " + arg);
-    }
-  }
+  o.domain = static_cast<dds_domainid_t>(parsed.domain);
+  o.team = parsed.team;
+  o.out = parsed.value("out").value_or("");
   if (o.out.empty()) {
-    usage("--out DIR is required");
+    throw service::UsageError("gridgaze-record: --out DIR is required\n" + usageText(spec));
   }
-  std::stringstream list(topics);
+  o.maxSeconds = parsed.number("max-seconds", 0.0, 0.0);
+  o.maxBytes = static_cast<std::uint64_t>(
+      parsed.integer("max-bytes", 0, 0, std::numeric_limits<std::int64_t>::max()));
+  o.quiet = parsed.has("quiet");
+  std::stringstream list(parsed.value("topics").value_or(
+      "percepts,robot_state,ball,gaze_feed,obstacle_map,gaze_command,team_share,status"));
   std::string name;
   while (std::getline(list, name, ',')) {
     const auto id = gdds::findTopic(name);
-    if (!id || *id == gdds::TopicId::RosMap) {
-      usage("unknown topic " + name);
+    if (!id || gdds::topicInfo(*id).scope == gdds::Scope::Ros) {
+      throw service::UsageError("--topics: unknown topic '" + name + "'");
     }
     o.topics.push_back(*id);
   }
   if (o.topics.empty()) {
-    usage("no topic to record");
+    throw service::UsageError("--topics: no topic to record");
   }
   return o;
 }
@@ -336,11 +310,6 @@ int run(const Options& options) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const Options options = parse(argc, argv);
-  try {
-    return run(options);
-  } catch (const std::exception& e) {
-    std::cerr << "gridgaze-record: " << e.what() << "\n";
-    return 1;
-  }
+  return service::commandLineMain("gridgaze-record", argc, argv,
+                                  [](int n, char** v) { return run(parse(n, v)); });
 }

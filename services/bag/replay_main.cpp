@@ -59,100 +59,68 @@ struct Options {
   std::string teamConfig = "team.yaml";
   std::string gazeConfig = "gaze.yaml";
   std::string png;
-  dds_domainid_t domain = DDS_DOMAIN_DEFAULT;
+  dds_domainid_t domain = 0;
   double rate = 1.0;
   std::vector<gdds::TopicId> topics;  // empty: all
 };
 
-[[noreturn]] void usage(const std::string& problem) {
-  std::cerr
-      << "gridgaze-replay: " << problem << "\n"
-      << "usage: gridgaze-replay BAG --list\n"
-      << "       gridgaze-replay BAG --offline --robot R [--team T] [--no-team] [--every-frame] "
-         "[--set key=value]...\n"
-      << "                       [--config F] [--team-config F] [--gaze-config F] "
-         "[--png FILE]\n"
-      << "       gridgaze-replay BAG [--domain D] [--rate F] [--topics a,b,...]\n";
-  std::exit(2);
-}
-
-template <class N>
-N number(const std::string& text, const std::string& option) {
-  N value{};
-  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (ec != std::errc() || end != text.data() + text.size()) {
-    usage("bad value for " + option + ": " + text);
-  }
-  return value;
-}
+namespace service = gridgaze::service;
 
 Options parse(int argc, char** argv) {
+  service::CommandLineSpec spec;
+  spec.program = "gridgaze-replay";
+  spec.synopsis = "BAG (--list | --offline --robot R [options] | [--rate F] [--topics a,b])";
+  spec.flags = {
+      {"list", false, "list the bag's topics and counts"},
+      {"offline", false, "feed one robot's recorded inputs into the stages in this process"},
+      {"no-team", false, "offline: without the teammates' shares"},
+      {"every-frame", false, "offline: step every recorded frame, not only those mapped live"},
+      {"set", true, "offline: key=value, a parameter of the YAML files (repeatable)"},
+      {"team-config", true, "offline: team parameters (default config/team.yaml)"},
+      {"gaze-config", true, "offline: gaze parameters (default config/gaze.yaml)"},
+      {"png", true, "offline: write the last obstacle map as this PNG"},
+      {"rate", true, "onto DDS: pace factor, 0.01 to 100 (default 1: as recorded)"},
+      {"topics", true, "onto DDS: comma-separated short names (default all)"}};
+  spec.maxPositional = 1;
+  const service::ServiceOptions parsed = service::parseServiceOptions(
+      argc, argv, spec, {.team = true, .robot = true, .config = true, .domain = true});
   Options o;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    auto next = [&]() -> std::string {
-      if (i + 1 >= argc) {
-        usage(arg + " needs a value");
-      }
-      return argv[++i];
-    };
-    if (arg == "--list") {
-      o.list = true;
-    } else if (arg == "--offline") {
-      o.offline = true;
-    } else if (arg == "--team") {
-      o.team = number<std::uint16_t>(next(), arg);
-    } else if (arg == "--robot") {
-      o.robot = number<std::uint16_t>(next(), arg);
-    } else if (arg == "--no-team") {
-      o.noTeam = true;
-    } else if (arg == "--every-frame") {
-      o.everyFrame = true;
-    } else if (arg == "--set") {
-      const std::string kv = next();
-      const auto eq = kv.find('=');
-      if (eq == std::string::npos || eq == 0) {
-        usage("--set needs key=value, got " + kv);
-      }
-      o.overrides.emplace_back(kv.substr(0, eq), kv.substr(eq + 1));
-    } else if (arg == "--config") {
-      o.config = next();
-    } else if (arg == "--team-config") {
-      o.teamConfig = next();
-    } else if (arg == "--gaze-config") {
-      o.gazeConfig = next();
-    } else if (arg == "--png") {
-      o.png = next();
-    } else if (arg == "--domain") {
-      o.domain = number<dds_domainid_t>(next(), arg);
-    } else if (arg == "--rate") {
-      o.rate = number<double>(next(), arg);
-      if (!(o.rate > 0.0)) {
-        usage("--rate must be > 0");
-      }
-    } else if (arg == "--topics") {
-      std::stringstream list(next());
-      std::string name;
-      while (std::getline(list, name, ',')) {
-        const auto id = gdds::findTopic(name);
-        if (!id) {
-          usage("unknown topic " + name);
-        }
-        o.topics.push_back(*id);
-      }
-    } else if (arg == "-h" || arg == "--help") {
-      usage("help");
-    } else if (arg.starts_with("--") || !o.bag.empty()) {
-      usage("unknown argument " + arg);
-    } else {
-      o.bag = arg;
-    }
+  if (parsed.positional().empty()) {
+    throw service::UsageError("gridgaze-replay: no BAG\n" + usageText(spec));
   }
-  if (o.bag.empty()) {
-    usage("no BAG");
-  }
+  o.bag = parsed.positional()[0];
+  o.list = parsed.has("list");
+  o.offline = parsed.has("offline");
+  o.team = parsed.team;
+  o.robot = parsed.value("robot") ? parsed.robot : 0;
   if (o.offline && o.robot == 0) {
-    usage("--offline needs --robot R");
+    throw service::UsageError("gridgaze-replay: --offline needs --robot R");
+  }
+  o.noTeam = parsed.has("no-team");
+  o.everyFrame = parsed.has("every-frame");
+  for (const std::string& kv : parsed.values("set")) {
+    const auto eq = kv.find('=');
+    if (eq == std::string::npos || eq == 0) {
+      throw service::UsageError("--set: expected key=value, got '" + kv + "'");
+    }
+    o.overrides.emplace_back(kv.substr(0, eq), kv.substr(eq + 1));
+  }
+  o.config = parsed.config.empty() ? o.config : parsed.config;
+  o.teamConfig = parsed.value("team-config").value_or(o.teamConfig);
+  o.gazeConfig = parsed.value("gaze-config").value_or(o.gazeConfig);
+  o.png = parsed.value("png").value_or("");
+  o.domain = static_cast<dds_domainid_t>(parsed.domain);
+  o.rate = parsed.number("rate", 1.0, 0.01, 100.0);
+  if (const auto topics = parsed.value("topics")) {
+    std::stringstream list(*topics);
+    std::string name;
+    while (std::getline(list, name, ',')) {
+      const auto id = gdds::findTopic(name);
+      if (!id) {
+        throw service::UsageError("--topics: unknown topic '" + name + "'");
+      }
+      o.topics.push_back(*id);
+    }
   }
   return o;
 }
@@ -340,21 +308,20 @@ int publish(const Options& o, bag::BagReader& reader) {
   return 0;
 }
 
+int run(int argc, char** argv) {
+  const Options options = parse(argc, argv);
+  bag::BagReader reader(options.bag);
+  if (options.list) {
+    return list(reader);
+  }
+  if (options.offline) {
+    return offline(options, reader);
+  }
+  return publish(options, reader);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  const Options options = parse(argc, argv);
-  try {
-    bag::BagReader reader(options.bag);
-    if (options.list) {
-      return list(reader);
-    }
-    if (options.offline) {
-      return offline(options, reader);
-    }
-    return publish(options, reader);
-  } catch (const std::exception& e) {
-    std::cerr << "gridgaze-replay: " << e.what() << "\n";
-    return 1;
-  }
+  return service::commandLineMain("gridgaze-replay", argc, argv, run);
 }

@@ -56,6 +56,7 @@ class MapperEdge {
         stage_(stage),
         planning_(planning),
         encoding_(encoding),
+        lockstep_(lockstep),
         sensors_(sensorOptions(lockstep)) {
     if (planning_ != nullptr) {
       pathWriter_.emplace(gdds::makeWriter<gdds::TopicId::Path>(host_.participant()));

@@ -209,16 +209,11 @@ int run(int argc, char** argv) {
       argc, argv, "gridgaze-view",
       {{"bind", true, "address to serve on (default 127.0.0.1: this machine only)"},
        {"port", true, "TCP port (default 8080; 0: any free port, printed)"},
-       {"update-rate", true, "page updates per second (default 5)"}});
+       {"update-rate", true, "page updates per second, 0.5 to 30 (default 5)"}},
+      {.team = true, .robot = false, .config = false, .domain = true});
   const std::string bind = options.value("bind").value_or("127.0.0.1");
-  const double port = options.number("port", 8080);
-  if (!(port >= 0 && port <= 65535) || port != std::floor(port)) {
-    throw UsageError("--port must be an integer in [0, 65535]");
-  }
-  const double rate = options.number("update-rate", 5.0);
-  if (!(rate >= 0.5 && rate <= 30.0)) {
-    throw UsageError("--update-rate must be in [0.5, 30] Hz");
-  }
+  const auto port = options.integer("port", 8080, 0, 65535);
+  const double rate = options.number("update-rate", 5.0, 0.5, 30.0);
   const auto period = std::chrono::duration_cast<std::chrono::nanoseconds>(
       std::chrono::duration<double>(1.0 / rate));
 

@@ -64,9 +64,13 @@ add_executable(cli_conventions_tests cli_conventions_test.cpp)
 target_link_libraries(cli_conventions_tests PRIVATE GTest::gtest GTest::gtest_main
                       services_test_harness)
 gridgaze_warnings(cli_conventions_tests)
-add_dependencies(cli_conventions_tests gridgaze_world_service gridgaze_mapper gridgaze_gaze
-                 gridgaze_param gridgaze_team gridgaze_inspect gridgaze_eval_main
-                 gridgaze_eval_sweep gridgaze-demo)
+foreach(binary gridgaze_world_service gridgaze_mapper gridgaze_gaze gridgaze_param gridgaze_team
+               gridgaze_inspect gridgaze_eval_main gridgaze_eval_sweep gridgaze-demo gridgaze_view
+               gridgaze_record gridgaze_replay)
+  if(TARGET ${binary})
+    add_dependencies(cli_conventions_tests ${binary})
+  endif()
+endforeach()
 add_test(NAME cli_conventions COMMAND cli_conventions_tests)
 set_tests_properties(cli_conventions PROPERTIES TIMEOUT 120 LABELS unit)
 

@@ -66,6 +66,9 @@ const std::vector<Binary> kBinaries{
     {"gridgaze-eval", "--out /tmp/x --seeds 1.5", "--seeds"},
     {"gridgaze-eval-sweep", "exp1 --seeds 0", "--seeds"},
     {"gridgaze-demo", "--seconds -1", "--seconds"},
+    {"gridgaze-view", "--port 70000", "--port"},
+    {"gridgaze-record", "--out /tmp/x --max-seconds nan", "--max-seconds"},
+    {"gridgaze-replay", "bag --rate 0", "--rate"},
 };
 
 TEST(CliConventions, HelpGoesToStdoutWithExitZero) {

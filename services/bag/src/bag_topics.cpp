@@ -62,6 +62,7 @@ const dds_topic_descriptor_t& topicDescriptor(dds::TopicId topic) {
       return dds::DdsType<dds::TopicType_t<TopicId::Ball>>::descriptor();
     case TopicId::ObstacleMap:
     case TopicId::OccupancyMap:
+    case TopicId::EntropyMap:
       return dds::DdsType<dds::TopicType_t<TopicId::ObstacleMap>>::descriptor();
     case TopicId::GazeFeed:
       return dds::DdsType<dds::TopicType_t<TopicId::GazeFeed>>::descriptor();
@@ -77,6 +78,10 @@ const dds_topic_descriptor_t& topicDescriptor(dds::TopicId topic) {
       return dds::DdsType<dds::TopicType_t<TopicId::TeamShare>>::descriptor();
     case TopicId::RosMap:
       return dds::DdsType<dds::TopicType_t<TopicId::RosMap>>::descriptor();
+    case TopicId::Path:
+      return dds::DdsType<dds::TopicType_t<TopicId::Path>>::descriptor();
+    case TopicId::RosPlan:
+      return dds::DdsType<dds::TopicType_t<TopicId::RosPlan>>::descriptor();
   }
   throw std::invalid_argument("unknown TopicId");
 }

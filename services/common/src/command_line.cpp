@@ -71,7 +71,12 @@ double parseNumberArgument(const std::string& flag, const std::string& text, dou
 
 std::optional<std::string> Arguments::value(const std::string& flag) const {
   const auto it = values_.find(flag);
-  return it == values_.end() ? std::nullopt : std::optional<std::string>(it->second);
+  return it == values_.end() ? std::nullopt : std::optional<std::string>(it->second.back());
+}
+
+std::vector<std::string> Arguments::values(const std::string& flag) const {
+  const auto it = values_.find(flag);
+  return it == values_.end() ? std::vector<std::string>{} : it->second;
 }
 
 bool Arguments::has(const std::string& flag) const {
@@ -151,7 +156,7 @@ Arguments parseCommandLine(int argc, char** argv, const CommandLineSpec& spec) {
     if (!inlineValue && i + 1 >= argc) {
       throw UsageError(spec.program + ": option '--" + name + "' needs a value");
     }
-    arguments.values_[name] = inlineValue ? *inlineValue : std::string(argv[++i]);
+    arguments.values_[name].push_back(inlineValue ? *inlineValue : std::string(argv[++i]));
   }
   return arguments;
 }

@@ -57,7 +57,10 @@ struct CommandLineSpec {
 // The parsed command line, with typed and range-checked access to the values.
 class Arguments {
  public:
+  // The flag's value (the last one when it was given more than once).
   std::optional<std::string> value(const std::string& flag) const;
+  // Every value of a flag that may repeat (gridgaze-replay --set k=v --set k2=v2), in order.
+  std::vector<std::string> values(const std::string& flag) const;
   bool has(const std::string& flag) const;
   // A finite number in [low, high] (NaN, infinities and trailing text refused), or `fallback`
   // when the flag is absent.
@@ -71,7 +74,7 @@ class Arguments {
 
  private:
   friend Arguments parseCommandLine(int argc, char** argv, const CommandLineSpec& spec);
-  std::map<std::string, std::string> values_;
+  std::map<std::string, std::vector<std::string>> values_;
   std::vector<std::string> switches_;
   std::vector<std::string> positional_;
 };
