@@ -21,7 +21,6 @@
 #include <iostream>
 #include <opencv2/imgcodecs.hpp>
 #include <optional>
-#include <regex>
 #include <set>
 #include <sstream>
 #include <string>
@@ -90,22 +89,50 @@ std::string chromium(const fs::path& binary, const std::string& mode, const std:
   return out;
 }
 
-std::optional<std::string> domText(const std::string& dom, const std::string& id) {
-  const std::regex pattern("id=\"" + id + "\"[^>]*>([^<]*)<");
-  std::smatch m;
-  if (!std::regex_search(dom, m, pattern)) {
+// The element `id="<id>"`'s opening tag in `dom`, and where the tag ends (std::regex is not used:
+// GCC 12 warns about its own <regex> under the sanitizer flags, and warnings are errors).
+std::optional<std::pair<std::string, std::size_t>> openingTag(const std::string& dom,
+                                                              const std::string& id) {
+  const std::size_t at = dom.find("id=\"" + id + "\"");
+  if (at == std::string::npos) {
     return std::nullopt;
   }
-  return m[1].str();
+  const std::size_t end = dom.find('>', at);
+  if (end == std::string::npos) {
+    return std::nullopt;
+  }
+  return std::make_pair(dom.substr(at, end - at), end);
+}
+
+std::optional<std::string> domText(const std::string& dom, const std::string& id) {
+  const auto tag = openingTag(dom, id);
+  if (!tag) {
+    return std::nullopt;
+  }
+  const std::size_t close = dom.find('<', tag->second + 1);
+  if (close == std::string::npos) {
+    return std::nullopt;
+  }
+  return dom.substr(tag->second + 1, close - tag->second - 1);
 }
 
 std::optional<cv::Rect> canvasRect(const std::string& dom, const std::string& id) {
-  const std::regex pattern("id=\"" + id + "\"[^>]*data-rect=\"(\\d+),(\\d+),(\\d+),(\\d+)\"");
-  std::smatch m;
-  if (!std::regex_search(dom, m, pattern)) {
+  const auto tag = openingTag(dom, id);
+  if (!tag) {
     return std::nullopt;
   }
-  return cv::Rect(std::stoi(m[1]), std::stoi(m[2]), std::stoi(m[3]), std::stoi(m[4]));
+  const std::string key = "data-rect=\"";
+  const std::size_t at = tag->first.find(key);
+  if (at == std::string::npos) {
+    return std::nullopt;
+  }
+  std::istringstream in(tag->first.substr(at + key.size()));
+  int v[4] = {};
+  char comma = 0;
+  if (!(in >> v[0] >> comma >> v[1] >> comma >> v[2] >> comma >> v[3])) {
+    return std::nullopt;
+  }
+  return cv::Rect(v[0], v[1], v[2], v[3]);
 }
 
 // The page's field-line colour, pure cyan (view_page.cpp), with some room for anti-aliasing.
@@ -173,12 +200,13 @@ TEST(ViewBrowser, PageDrawsEachRobotsMapsAndShowsTheServicesNumbers) {
 
   // The view prints its address once it listens.
   std::string url;
-  const std::regex address("(http://127\\.0\\.0\\.1:\\d+/)");
+  const std::string prefix = "http://127.0.0.1:";
   for (const auto deadline = Clock::now() + 15s; url.empty() && Clock::now() < deadline;) {
-    std::smatch m;
     const std::string log = viewer.log();
-    if (std::regex_search(log, m, address)) {
-      url = m[1].str();
+    const std::size_t at = log.find(prefix);
+    const std::size_t slash = at == std::string::npos ? at : log.find('/', at + prefix.size());
+    if (slash != std::string::npos) {
+      url = log.substr(at, slash + 1 - at);
     } else {
       ASSERT_TRUE(viewer.running()) << viewer.log();
       std::this_thread::sleep_for(50ms);  // polling a file for a line: no event to wait on
