@@ -15,6 +15,7 @@ set(GRIDGAZE_IDL_FILES
   status.idl
   ros_map.idl
   path.idl
+  ros_tf.idl
 )
 idlc_generate(TARGET gridgaze_idl_generated FILES ${GRIDGAZE_IDL_FILES}
               INCLUDES ${CMAKE_CURRENT_SOURCE_DIR})

@@ -21,7 +21,7 @@ function(gridgaze_benchmark name)
 endfunction()
 
 # One folder per part; a part that is not there yet is skipped.
-foreach(part libgrid planning world mapping gaze pipeline dds services team eval security fuzz bench bag view)
+foreach(part libgrid planning world mapping gaze pipeline dds services team eval security fuzz bench bag view ros2)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt AND NOT part IN_LIST GRIDGAZE_SKIP_PARTS)
     add_subdirectory(${part})
   endif()

@@ -34,6 +34,9 @@
           <topics>
             <topic>rt/team@TEAM@/robot@ROBOT@/map</topic>
             <topic>rt/team@TEAM@/robot@ROBOT@/plan</topic>
+            <!-- One rt/tf for all, as in ROS 2: permissions cannot tell whose frame a sample
+                 carries (child_frame_id is data), so any robot may write any robot's frame. -->
+            <topic>rt/tf</topic>
           </topics>
           <partitions><partition></partition></partitions>
         </publish>

@@ -23,6 +23,7 @@
           <topics>
             <topic>rt/team@TEAM@/robot*/map</topic>
             <topic>rt/team@TEAM@/robot*/plan</topic>
+            <topic>rt/tf</topic>
           </topics>
           <partitions><partition></partition></partitions>
         </subscribe>

@@ -99,7 +99,8 @@ Options parse(int argc, char** argv) {
   std::string name;
   while (std::getline(list, name, ',')) {
     const auto id = gdds::findTopic(name);
-    if (!id || gdds::topicInfo(*id).scope == gdds::Scope::Ros) {
+    if (!id || gdds::topicInfo(*id).scope == gdds::Scope::Ros ||
+        gdds::topicInfo(*id).scope == gdds::Scope::RosShared) {
       throw service::UsageError("--topics: unknown topic '" + name + "'");
     }
     o.topics.push_back(*id);

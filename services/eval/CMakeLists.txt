@@ -34,8 +34,14 @@ target_include_directories(gridgaze_eval SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
 gridgaze_warnings(gridgaze_eval)
 
 # gridgaze-eval: lands in build/bin with every other executable (CMAKE_RUNTIME_OUTPUT_DIRECTORY).
+# gridgaze-eval --bag: the metrics that need no ground truth on a recorded run (issue 21 item 4).
+# Apart from gridgaze::eval, which stays free of DDS: the bag's samples are CDR (Cyclone's code).
+add_library(gridgaze_eval_bag src/bag_evaluation.cpp)
+target_link_libraries(gridgaze_eval_bag PUBLIC gridgaze::eval PRIVATE gridgaze::bag)
+gridgaze_warnings(gridgaze_eval_bag)
+
 add_executable(gridgaze_eval_main eval_main.cpp)
-target_link_libraries(gridgaze_eval_main PRIVATE gridgaze::eval gridgaze::cli)
+target_link_libraries(gridgaze_eval_main PRIVATE gridgaze::eval gridgaze_eval_bag gridgaze::cli)
 set_target_properties(gridgaze_eval_main PROPERTIES OUTPUT_NAME gridgaze-eval)
 gridgaze_warnings(gridgaze_eval_main)
 

@@ -1,9 +1,13 @@
 // gridgaze-eval --out DIR [--quick] [--seeds N]: reruns thesis chapter 7 on the simulated world
 // and writes DIR/report.md, DIR/report.json and the PNG figures (services/eval/README in the top
 // README's "Evaluation" section). Deterministic for the seeds, one process, no DDS.
+// gridgaze-eval --bag BAG --out DIR: the metrics that need no ground truth on a recorded run
+// (eval/bag_evaluation.hpp).
+#include <filesystem>
 #include <iostream>
 #include <string>
 
+#include "eval/bag_evaluation.hpp"
 #include "eval/evaluation.hpp"
 #include "service/command_line.hpp"
 
@@ -14,12 +18,16 @@ namespace service = gridgaze::service;
 int run(int argc, char** argv) {
   service::CommandLineSpec spec;
   spec.program = "gridgaze-eval";
-  spec.synopsis = "--out DIR [--quick] [--seeds N] [--scenarios DIR]";
+  spec.synopsis = "--out DIR [--quick] [--seeds N] [--scenarios DIR] | --bag BAG --out DIR";
   spec.flags = {
       {"out", true, "where report.md, report.json and the figures go (created)"},
       {"quick", false, "shorter runs, one seed (what CI runs)"},
       {"seeds", true, "seeds per experiment, 1 to 100 (default 5; 1 with --quick)"},
-      {"scenarios", true, "scenario files (default: the source tree's config/scenarios)"}};
+      {"scenarios", true, "scenario files (default: the source tree's config/scenarios)"},
+      {"bag", true,
+       "a recorded run (gridgaze-record): runtime, staring, shares and map statistics of each "
+       "robot replayed offline, with the shipped config/*.yaml"},
+      {"config", true, "with --bag: the folder of mapping.yaml, team.yaml, gaze.yaml"}};
   const service::Arguments arguments = service::parseCommandLine(argc, argv, spec);
   eval::EvaluationOptions options;
   options.progress = &std::cerr;
@@ -32,6 +40,24 @@ int run(int argc, char** argv) {
     throw service::UsageError("gridgaze-eval: --out DIR is required\n" + service::usageText(spec));
   }
   options.out = *out;
+  if (const auto bag = arguments.value("bag")) {
+    eval::BagEvaluationOptions b;
+    b.bag = *bag;
+    b.out = *out;
+    // The shipped configuration: the folder above the scenarios (config/).
+    const std::filesystem::path config = arguments.value("config").value_or(
+        std::filesystem::path(GRIDGAZE_SCENARIO_DIR).parent_path().string());
+    b.mappingYaml = (config / "mapping.yaml").string();
+    b.teamYaml = (config / "team.yaml").string();
+    b.gazeYaml = (config / "gaze.yaml").string();
+    b.commandLine = options.commandLine;
+    b.progress = &std::cerr;
+    const eval::Report report = eval::evaluateBag(b);
+    std::cerr << "gridgaze-eval: wrote " << (b.out / "report.md").string() << " and "
+              << (b.out / "report.json").string() << " (" << report.metrics().size()
+              << " metrics)\n";
+    return 0;
+  }
   options.quick = arguments.has("quick");
   if (arguments.has("seeds")) {
     options.seeds = static_cast<int>(arguments.integer("seeds", 0, 1, 100));

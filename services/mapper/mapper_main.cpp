@@ -12,6 +12,8 @@
 //                                      occupancy-rate
 //               gridgaze/path and rt/team<T>/robot<R>/plan (nav_msgs/Path), with --plan-goal:
 //                                      the PlanningStage's path on each composed OccupancyGridMap
+//               rt/tf (tf2_msgs/TFMessage) every frame: map -> team<T>/robot<R>/base_link, the
+//                                      pose estimate, so that RViz2 draws the robot on its map
 //               gridgaze/status        once a second (service "mapper")
 // Flags: --occupancy-rate HZ, --team-config PATH (default config/team.yaml), --no-team (a robot
 // on its own), --map-encoding uint8-zstd|uint8|float32-zstd|float32 (obstacle map and team
@@ -128,6 +130,7 @@ class MapperEdge {
       return;
     }
     host_.setSourceTime(robot.time);
+    tfOut_.send(gdds::toRosTf(robot.pose, robot.time, host_.id()));
     if (out.share != nullptr && shareOut_.send(service::toDds(*out.share)) && lockstep_ &&
         !shareWriter_.waitForAcks(kLockstepAckTimeout)) {
       // In lockstep the teammates' next frame must find this share (one process fuses it there):
@@ -210,6 +213,9 @@ class MapperEdge {
   service::Outbox<gridgaze_Grid> obstacleMapOut_{host_, obstacleMapWriter_};
   service::Outbox<gridgaze_Grid> occupancyMapOut_{host_, occupancyMapWriter_};
   service::Outbox<nav_msgs_msg_dds__OccupancyGrid_> rosMapOut_{host_, rosMapWriter_};
+  gdds::Writer<tf2_msgs_msg_dds__TFMessage_> tfWriter_ =
+      gdds::makeWriter<gdds::TopicId::RosTf>(host_.participant());
+  service::Outbox<tf2_msgs_msg_dds__TFMessage_> tfOut_{host_, tfWriter_};
   // With --plan-goal only.
   std::optional<gdds::Writer<gridgaze_Path>> pathWriter_;
   std::optional<gdds::Writer<nav_msgs_msg_dds__Path_>> rosPlanWriter_;

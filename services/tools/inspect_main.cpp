@@ -551,6 +551,8 @@ int withTopic(TopicId id, F&& f) {
       return f.template operator()<TopicId::Path>();
     case TopicId::RosPlan:
       return f.template operator()<TopicId::RosPlan>();
+    case TopicId::RosTf:
+      return f.template operator()<TopicId::RosTf>();
   }
   return 1;
 }

@@ -6,7 +6,8 @@ target_link_libraries(bag_tests PRIVATE gridgaze::bag)
 # Record a three-robot lockstep team run, replay it offline, compare (domain 110).
 add_executable(bag_record_replay_tests record_replay_test.cpp)
 target_link_libraries(bag_record_replay_tests PRIVATE GTest::gtest GTest::gtest_main
-                                                      services_test_harness gridgaze::bag)
+                                                      services_test_harness gridgaze::bag
+                                                      gridgaze_eval_bag)
 gridgaze_warnings(bag_record_replay_tests)
 add_dependencies(bag_record_replay_tests gridgaze_world_service gridgaze_mapper gridgaze_gaze
                  gridgaze_record)

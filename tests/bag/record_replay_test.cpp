@@ -23,6 +23,7 @@
 #include "bag/bag_file.hpp"
 #include "bag/bag_topics.hpp"
 #include "bag/offline_replay.hpp"
+#include "eval/bag_evaluation.hpp"
 #include "team_harness.hpp"
 
 namespace gridgaze::test {
@@ -129,6 +130,39 @@ TEST(RecordReplay, OfflineReplayReproducesTheRecordedMapsAndGazeTargets) {
     EXPECT_EQ(report.mapsDiffering, 0U) << "first at " << report.firstDifference.value_or(-1);
     EXPECT_EQ(report.commandsDiffering, 0U) << "first at " << report.firstDifference.value_or(-1);
   }
+
+  // gridgaze-eval --bag on the same recording (issue 21 item 4): per robot the runtime, the
+  // staring measure, the shares and the map statistics, and a replay that reproduced the run.
+  const fs::path evalDir = bagDir.string() + "-eval";
+  const eval::Report evaluated =
+      eval::evaluateBag({.bag = bagDir,
+                         .out = evalDir,
+                         .mappingYaml = (kConfig / "mapping.yaml").string(),
+                         .teamYaml = (kConfig / "team.yaml").string(),
+                         .gazeYaml = (kConfig / "gaze.yaml").string(),
+                         .commandLine = "record_replay_test",
+                         .progress = &std::cout});
+  EXPECT_TRUE(fs::exists(evalDir / "report.md"));
+  EXPECT_TRUE(fs::exists(evalDir / "report.json"));
+  for (int r = 1; r <= kRobots; ++r) {
+    const std::string p = "bag.team1.robot" + std::to_string(r) + ".";
+    EXPECT_GE(evaluated.mean(p + "frames"), 80.0);
+    EXPECT_NEAR(evaluated.mean(p + "recorded_seconds"), kSeconds, 0.2);
+    EXPECT_GT(evaluated.mean(p + "mapping_ms"), 0.0);
+    EXPECT_GT(evaluated.mean(p + "gaze_ms"), 0.0);
+    // A share of frames in a 20-degree window: in (0, 1], 1 only for a head that never moved.
+    EXPECT_GT(evaluated.mean(p + "staring"), 0.0);
+    EXPECT_LE(evaluated.mean(p + "staring"), 1.0);
+    EXPECT_GT(evaluated.mean(p + "shares_per_second"), 0.0);
+    EXPECT_GT(evaluated.mean(p + "share_payload_mean"), 0.0);
+    EXPECT_LE(evaluated.mean(p + "share_payload_mean"), evaluated.mean(p + "share_payload_max"));
+    EXPECT_GT(evaluated.mean(p + "map_known"), 0.0);
+    EXPECT_LT(evaluated.mean(p + "map_occupied"), evaluated.mean(p + "map_known"));
+    ASSERT_NE(evaluated.find(p + "maps_differing"), nullptr);  // mean() is 0 for a missing one
+    EXPECT_EQ(evaluated.mean(p + "maps_differing"), 0.0);
+    EXPECT_EQ(evaluated.mean(p + "commands_differing"), 0.0);
+  }
+  fs::remove_all(evalDir);
   fs::remove_all(bagDir);
   fs::remove(recorderLogPath);
 }

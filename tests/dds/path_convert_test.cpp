@@ -19,7 +19,7 @@ TEST(PathConvert, RosPathHasOnePosePerWaypointHeadingAlongItsSegment) {
   const auto ros = toRosPath(waypoints, 12.25);
   EXPECT_EQ(ros->header.stamp.sec, 12);
   EXPECT_EQ(ros->header.stamp.nanosec, 250000000U);
-  EXPECT_EQ(std::string(ros->header.frame_id), "world");
+  EXPECT_EQ(std::string(ros->header.frame_id), "map");
   const auto poses = elements(ros->poses);
   ASSERT_EQ(poses.size(), 3U);
   EXPECT_DOUBLE_EQ(poses[0].pose.orientation.z, 0.0);
@@ -28,7 +28,7 @@ TEST(PathConvert, RosPathHasOnePosePerWaypointHeadingAlongItsSegment) {
   EXPECT_NEAR(poses[1].pose.orientation.z, half, 1e-12);
   EXPECT_NEAR(poses[2].pose.orientation.w, half, 1e-12);
   EXPECT_DOUBLE_EQ(poses[2].pose.position.y, 1.0);
-  EXPECT_EQ(std::string(poses[2].header.frame_id), "world");
+  EXPECT_EQ(std::string(poses[2].header.frame_id), "map");
   EXPECT_EQ(elements(toRosPath({}, 0.0)->poses).size(), 0U);  // no path: RViz clears it
 }
 

@@ -120,6 +120,11 @@ TEST(Qos, PresetsSetReliabilityDurabilityHistoryAndLease) {
          DDS_DURABILITY_VOLATILE, 1, second);
   expect(readerQos(QosPreset::LatestState), DDS_RELIABILITY_RELIABLE,
          DDS_DURABILITY_TRANSIENT_LOCAL, 1, second);
+  // tf2_ros' DynamicBroadcasterQoS / DynamicListenerQoS: reliable, volatile, keep last 100.
+  expect(writerQos(QosPreset::Transforms), DDS_RELIABILITY_RELIABLE, DDS_DURABILITY_VOLATILE, 100,
+         second);
+  expect(readerQos(QosPreset::Transforms), DDS_RELIABILITY_RELIABLE, DDS_DURABILITY_VOLATILE, 100,
+         second);
   expect(readerQos(QosPreset::SensorData, std::nullopt), DDS_RELIABILITY_BEST_EFFORT,
          DDS_DURABILITY_VOLATILE, 1, DDS_INFINITY);
 }

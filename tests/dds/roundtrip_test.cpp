@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <numbers>
 
 #include "dds/convert.hpp"
 #include "dds/reader.hpp"
@@ -345,6 +346,28 @@ TEST(RoundTrip, RosOccupancyGridHasTheRosTypeNameAndEveryField) {
   const auto cells = elements(got->data);
   const std::vector<std::int8_t> expected{0, -1, 100, -1, 56, 100, 44, -1};
   EXPECT_EQ(std::vector<std::int8_t>(cells.begin(), cells.end()), expected);
+}
+
+// rt/tf: the pose estimate (1.5, -2.0, π/2) of robot 3 of team 2 at 7.125 s is the transform
+// map -> team2/robot3/base_link with translation (1.5, -2.0, 0) and the yaw quaternion
+// (0, 0, sin π/4, cos π/4) = (0, 0, 0.70711, 0.70711); stamp 7 s + 125000000 ns.
+TEST(RosTf, TransformIsThePoseEstimateFromMapToTheRobotsBaseLink) {
+  const auto tf = toRosTf(grid::Pose2{1.5, -2.0, std::numbers::pi / 2.0}, 7.125, RobotId{2, 3});
+  const auto transforms = elements(tf->transforms);
+  ASSERT_EQ(transforms.size(), 1U);
+  const auto& t = transforms[0];
+  EXPECT_EQ(stringOf(t.header.frame_id), "map");
+  EXPECT_EQ(stringOf(t.child_frame_id), "team2/robot3/base_link");
+  EXPECT_EQ(t.header.stamp.sec, 7);
+  EXPECT_EQ(t.header.stamp.nanosec, 125000000U);
+  EXPECT_DOUBLE_EQ(t.transform.translation.x, 1.5);
+  EXPECT_DOUBLE_EQ(t.transform.translation.y, -2.0);
+  EXPECT_EQ(t.transform.translation.z, 0.0);
+  EXPECT_EQ(t.transform.rotation.x, 0.0);
+  EXPECT_EQ(t.transform.rotation.y, 0.0);
+  EXPECT_NEAR(t.transform.rotation.z, 0.7071067811865476, 1e-15);
+  EXPECT_NEAR(t.transform.rotation.w, 0.7071067811865476, 1e-15);
+  EXPECT_EQ(DdsType<tf2_msgs_msg_dds__TFMessage_>::descriptor().m_nkeys, 0U);
 }
 
 TEST(RoundTrip, LoanedTakeSeesTheSameSampleWithoutCopies) {

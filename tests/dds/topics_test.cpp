@@ -14,7 +14,9 @@ TEST(Topics, NamesAndTypeNamesAreUniqueAndMatchTheGeneratedTypes) {
     EXPECT_TRUE(names.insert(info.name).second) << info.name;
     EXPECT_EQ(&topicInfo(info.id), &info);
   }
-  EXPECT_EQ(names.size(), 15U);
+  EXPECT_EQ(names.size(), 16U);
+  EXPECT_STREQ(DdsType<TopicType_t<TopicId::RosTf>>::descriptor().m_typename,
+               "tf2_msgs::msg::dds_::TFMessage_");
   EXPECT_STREQ(DdsType<TopicType_t<TopicId::RosPlan>>::descriptor().m_typename,
                std::string(topicInfo(TopicId::RosPlan).typeName).c_str());
   EXPECT_STREQ(DdsType<TopicType_t<TopicId::GazeFeed>>::descriptor().m_typename,
@@ -54,6 +56,15 @@ TEST(Topics, EndpointsPutRobotTopicsTeamTopicsAndTheRosMapInTheirPartitions) {
   EXPECT_EQ(endpointFor(TopicId::RosPlan, who).topic, "rt/team3/robot2/plan");
   EXPECT_EQ(endpointFor(TopicId::RosPlan, who).partition, "");
   EXPECT_EQ(endpointFor(TopicId::Path, who).partition, "gridgaze/team3/robot2");
+  // One rt/tf for every robot and team, as ROS 2 has one /tf; tf2_ros' QoS.
+  for (const Endpoint& tf :
+       {endpointFor(TopicId::RosTf, who), readerEndpointFor(TopicId::RosTf, who),
+        teamWideEndpointFor(TopicId::RosTf, 3), endpointFor(TopicId::RosTf, RobotId{1, 1})}) {
+    EXPECT_EQ(tf.topic, "rt/tf");
+    EXPECT_EQ(tf.partition, "");
+    EXPECT_EQ(tf.qos, QosPreset::Transforms);
+  }
+  EXPECT_EQ(rosBaseLinkFrame(3, 2), "team3/robot2/base_link");
 }
 
 TEST(Topics, RobotOfPartitionAcceptsOnlyTheCanonicalRobotPartitionOfTheTeam) {
@@ -79,6 +90,9 @@ TEST(Topics, FindTopicAcceptsFullShortAndRosNames) {
   EXPECT_FALSE(findTopic("rt/team4/robot3/mapx"));
   EXPECT_EQ(findTopic("rt/team4/robot3/plan", &robot), TopicId::RosPlan);
   EXPECT_EQ(findTopic("path"), TopicId::Path);
+  EXPECT_EQ(findTopic("rt/tf"), TopicId::RosTf);
+  EXPECT_EQ(findTopic("tf"), TopicId::RosTf);
+  EXPECT_FALSE(findTopic("rt/tf2"));
   EXPECT_FALSE(findTopic("gridgaze/nothing"));
 }
 
@@ -96,6 +110,8 @@ TEST(Topics, ReaderLimitsAreSizedFromTheTeam) {
   // A lockstep mapper's reliable sensor reader: its instances unbounded like any reliable one's.
   EXPECT_EQ(readerLimits(TopicId::RobotState, false, QosPreset::LockstepSensorData),
             (ResourceLimits{kUnlimited, 1, 1}));
+  // rt/tf is keyless (one key) and reliable, 100 deep as tf2_ros' listener.
+  EXPECT_EQ(readerLimits(TopicId::RosTf, false), (ResourceLimits{kUnlimited, 100, 100}));
 }
 
 }  // namespace

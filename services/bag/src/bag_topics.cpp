@@ -1,27 +1,8 @@
 #include "bag/bag_topics.hpp"
 
-#include <charconv>
 #include <stdexcept>
 
 namespace gridgaze::bag {
-
-namespace {
-
-std::optional<std::uint16_t> numbered(std::string_view& text, std::string_view word) {
-  if (!text.starts_with(word)) {
-    return std::nullopt;
-  }
-  text.remove_prefix(word.size());
-  std::uint16_t value = 0;
-  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (ec != std::errc() || end == text.data()) {
-    return std::nullopt;
-  }
-  text.remove_prefix(static_cast<std::size_t>(end - text.data()));
-  return value;
-}
-
-}  // namespace
 
 std::string bagTopicName(dds::TopicId topic, dds::RobotId robot) {
   return "/team" + std::to_string(robot.team) + "/robot" + std::to_string(robot.robot) + "/" +
@@ -30,17 +11,17 @@ std::string bagTopicName(dds::TopicId topic, dds::RobotId robot) {
 
 std::optional<BagTopicName> parseBagTopicName(std::string_view name) {
   std::string_view rest = name;
-  const auto team = numbered(rest, "/team");
+  const auto team = dds::parseNumbered(rest, "/team");
   if (!team) {
     return std::nullopt;
   }
-  const auto robot = numbered(rest, "/robot");
+  const auto robot = dds::parseNumbered(rest, "/robot");
   if (!robot || !rest.starts_with('/')) {
     return std::nullopt;
   }
   rest.remove_prefix(1);
   for (const dds::TopicInfo& info : dds::allTopics()) {
-    if (info.scope != dds::Scope::Ros && rest == info.name) {
+    if (info.scope != dds::Scope::Ros && info.scope != dds::Scope::RosShared && rest == info.name) {
       const BagTopicName parsed{info.id, {*team, *robot}};
       if (bagTopicName(parsed.topic, parsed.robot) != name) {
         return std::nullopt;  // "robot01" and the like: not the canonical spelling
@@ -82,6 +63,8 @@ const dds_topic_descriptor_t& topicDescriptor(dds::TopicId topic) {
       return dds::DdsType<dds::TopicType_t<TopicId::Path>>::descriptor();
     case TopicId::RosPlan:
       return dds::DdsType<dds::TopicType_t<TopicId::RosPlan>>::descriptor();
+    case TopicId::RosTf:
+      return dds::DdsType<dds::TopicType_t<TopicId::RosTf>>::descriptor();
   }
   throw std::invalid_argument("unknown TopicId");
 }

@@ -193,6 +193,9 @@ OfflineReplayReport OfflineReplay::run(BagReader& bag) {
         return true;
       }
       const std::optional<grid::CameraFrame> camera = frames.takeFor(robot.time);
+      if (camera) {
+        report.headPan.push_back(camera->head.pan);
+      }
       const auto mapStart = std::chrono::steady_clock::now();
       const pipeline::MappingOutputs out =
           mapping_->step({robot,

@@ -585,6 +585,26 @@ std::vector<float> gridValues(const gridgaze_Grid& s) {
   return values;
 }
 
+builtin_interfaces_msg_dds__Time_ rosTime(double sourceTime) {
+  const auto nanoseconds = std::llround(sourceTime * 1e9);
+  return {static_cast<std::int32_t>(nanoseconds / 1000000000),
+          static_cast<std::uint32_t>(nanoseconds % 1000000000)};
+}
+
+Sample<tf2_msgs_msg_dds__TFMessage_> toRosTf(const grid::Pose2& worldTrobot, double sourceTime,
+                                             RobotId who) {
+  Sample<tf2_msgs_msg_dds__TFMessage_> sample;
+  const auto transforms = resizeSequence(sample->transforms, 1);
+  auto& t = transforms[0];
+  t.header.stamp = rosTime(sourceTime);
+  assignString(t.header.frame_id, "map");
+  assignString(t.child_frame_id, rosBaseLinkFrame(who.team, who.robot));
+  t.transform.translation = {worldTrobot.x, worldTrobot.y, 0.0};
+  t.transform.rotation = {0.0, 0.0, std::sin(worldTrobot.theta / 2.0),
+                          std::cos(worldTrobot.theta / 2.0)};
+  return sample;
+}
+
 Sample<nav_msgs_msg_dds__OccupancyGrid_> toRosMap(const grid::GridMapBase& geometry,
                                                   std::span<const float> probabilities,
                                                   double sourceTime) {
@@ -593,10 +613,7 @@ Sample<nav_msgs_msg_dds__OccupancyGrid_> toRosMap(const grid::GridMapBase& geome
   }
   Sample<nav_msgs_msg_dds__OccupancyGrid_> sample;
   auto& s = *sample;
-  // builtin_interfaces/Time: whole seconds and nanoseconds in [0, 1e9).
-  const auto nanoseconds = std::llround(sourceTime * 1e9);
-  s.header.stamp.sec = static_cast<std::int32_t>(nanoseconds / 1000000000);
-  s.header.stamp.nanosec = static_cast<std::uint32_t>(nanoseconds % 1000000000);
+  s.header.stamp = rosTime(sourceTime);
   // REP 105 calls the fixed frame of a map "map": ours is the field frame C_w (2.3).
   assignString(s.header.frame_id, "map");
   s.info.map_load_time = s.header.stamp;

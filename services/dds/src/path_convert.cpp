@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "dds/convert.hpp"
+
 namespace gridgaze::dds {
 
 Sample<gridgaze_Path> toDdsPath(std::span<const Eigen::Vector2d> waypoints,
@@ -27,11 +29,9 @@ Sample<nav_msgs_msg_dds__Path_> toRosPath(std::span<const Eigen::Vector2d> waypo
                                           double sourceTime) {
   Sample<nav_msgs_msg_dds__Path_> sample;
   auto& s = *sample;
-  // builtin_interfaces/Time: whole seconds and nanoseconds in [0, 1e9), as toRosMap.
-  const auto nanoseconds = std::llround(sourceTime * 1e9);
-  s.header.stamp.sec = static_cast<std::int32_t>(nanoseconds / 1000000000);
-  s.header.stamp.nanosec = static_cast<std::uint32_t>(nanoseconds % 1000000000);
-  assignString(s.header.frame_id, "world");
+  s.header.stamp = rosTime(sourceTime);
+  // The fixed frame of the map (REP 105), which is the field frame C_w.
+  assignString(s.header.frame_id, "map");
   const auto poses = resizeSequence(s.poses, static_cast<std::uint32_t>(waypoints.size()));
   double heading = 0.0;
   for (std::size_t i = 0; i < poses.size(); ++i) {
@@ -41,7 +41,7 @@ Sample<nav_msgs_msg_dds__Path_> toRosPath(std::span<const Eigen::Vector2d> waypo
     }
     auto& p = poses[i];
     p.header.stamp = s.header.stamp;
-    assignString(p.header.frame_id, "world");
+    assignString(p.header.frame_id, "map");
     p.pose.position = {waypoints[i].x(), waypoints[i].y(), 0.0};
     p.pose.orientation = {0.0, 0.0, std::sin(heading / 2.0), std::cos(heading / 2.0)};
   }

@@ -34,6 +34,11 @@ void applyPreset(dds_qos_t* qos, QosPreset preset) {
       dds_qset_durability(qos, DDS_DURABILITY_VOLATILE);
       dds_qset_history(qos, DDS_HISTORY_KEEP_LAST, 1);
       break;
+    case QosPreset::Transforms:
+      dds_qset_reliability(qos, DDS_RELIABILITY_RELIABLE, DDS_MSECS(100));
+      dds_qset_durability(qos, DDS_DURABILITY_VOLATILE);
+      dds_qset_history(qos, DDS_HISTORY_KEEP_LAST, kTransformDepth);
+      break;
   }
 }
 
@@ -51,12 +56,25 @@ std::string_view presetName(QosPreset preset) {
       return "setpoint";
     case QosPreset::LockstepSensorData:
       return "lockstep-sensor-data";
+    case QosPreset::Transforms:
+      return "transforms";
   }
   return "unknown";
 }
 
 std::int32_t historyDepth(QosPreset preset) {
-  return preset == QosPreset::Commands ? kCommandDepth : 1;
+  switch (preset) {
+    case QosPreset::Commands:
+      return kCommandDepth;
+    case QosPreset::Transforms:
+      return kTransformDepth;
+    case QosPreset::SensorData:
+    case QosPreset::LatestState:
+    case QosPreset::Setpoint:
+    case QosPreset::LockstepSensorData:
+      return 1;
+  }
+  return 1;
 }
 
 Qos::Qos() : qos_(dds_create_qos()) {

@@ -10,7 +10,7 @@ namespace {
 
 constexpr std::string_view kPrefix = "gridgaze/";
 
-constexpr std::array<TopicInfo, 15> kTopics{{
+constexpr std::array<TopicInfo, 16> kTopics{{
     {TopicId::Percepts, "gridgaze/percepts", "gridgaze::Percepts", QosPreset::SensorData,
      Scope::Robot},
     {TopicId::RobotState, "gridgaze/robot_state", "gridgaze::RobotState", QosPreset::SensorData,
@@ -38,9 +38,12 @@ constexpr std::array<TopicInfo, 15> kTopics{{
      Scope::Ros},
     {TopicId::Path, "gridgaze/path", "gridgaze::Path", QosPreset::LatestState, Scope::Robot},
     {TopicId::RosPlan, "plan", "nav_msgs::msg::dds_::Path_", QosPreset::LatestState, Scope::Ros},
+    {TopicId::RosTf, "tf", "tf2_msgs::msg::dds_::TFMessage_", QosPreset::Transforms,
+     Scope::RosShared},
 }};
 
-// Parses "<word><number>" at the front of `text`, advancing it past the number.
+}  // namespace
+
 std::optional<std::uint16_t> parseNumbered(std::string_view& text, std::string_view word) {
   if (!text.starts_with(word)) {
     return std::nullopt;
@@ -54,8 +57,6 @@ std::optional<std::uint16_t> parseNumbered(std::string_view& text, std::string_v
   text.remove_prefix(static_cast<std::size_t>(end - text.data()));
   return value;
 }
-
-}  // namespace
 
 std::span<const TopicInfo> allTopics() {
   return kTopics;
@@ -72,7 +73,7 @@ const TopicInfo& topicInfo(TopicId id) {
 
 std::optional<TopicId> findTopic(std::string_view name, RobotId* robot) {
   for (const auto& info : kTopics) {
-    if (info.scope == Scope::Ros) {
+    if (info.scope == Scope::Ros || info.scope == Scope::RosShared) {
       continue;
     }
     if (name == info.name || name == info.name.substr(kPrefix.size())) {
@@ -84,6 +85,9 @@ std::optional<TopicId> findTopic(std::string_view name, RobotId* robot) {
   }
   if (name == "plan" || name == "ros_plan") {
     return TopicId::RosPlan;
+  }
+  if (name == "tf" || name == "rt/tf") {
+    return TopicId::RosTf;
   }
   // rt/team<T>/robot<R>/map
   std::string_view rest = name;
@@ -126,12 +130,18 @@ std::string rosPlanTopicName(std::uint16_t team, std::uint16_t robot) {
   return "rt/team" + std::to_string(team) + "/robot" + std::to_string(robot) + "/plan";
 }
 
+std::string rosBaseLinkFrame(std::uint16_t team, std::uint16_t robot) {
+  return "team" + std::to_string(team) + "/robot" + std::to_string(robot) + "/base_link";
+}
+
 Endpoint endpointFor(TopicId id, RobotId who) {
   const TopicInfo& info = topicInfo(id);
   switch (info.scope) {
     case Scope::Robot:
     case Scope::Team:
       return {std::string(info.name), robotPartition(who.team, who.robot), info.qos};
+    case Scope::RosShared:
+      return {"rt/" + std::string(info.name), std::string(), info.qos};
     case Scope::Ros:
       return {id == TopicId::RosPlan ? rosPlanTopicName(who.team, who.robot)
                                      : rosMapTopicName(who.team, who.robot),
@@ -149,6 +159,9 @@ Endpoint readerEndpointFor(TopicId id, RobotId who) {
 
 Endpoint teamWideEndpointFor(TopicId id, std::uint16_t team) {
   const TopicInfo& info = topicInfo(id);
+  if (info.scope == Scope::RosShared) {
+    return endpointFor(id, RobotId{team, 0});  // one topic for every robot
+  }
   if (info.scope == Scope::Ros) {
     // ROS names carry the robot; there is no wildcard over topic names.
     throw std::invalid_argument("the ROS map has one topic per robot: use endpointFor");

@@ -433,4 +433,22 @@ void print(Json& j, const nav_msgs_msg_dds__Path_& s) {
   j.endObject();
 }
 
+void print(Json& j, const tf2_msgs_msg_dds__TFMessage_& s) {
+  j.beginObject();
+  sequence(j, "transforms", s.transforms, [&](const geometry_msgs_msg_dds__TransformStamped_& t) {
+    j.beginObject().key("stamp").beginObject().key("sec").value(t.header.stamp.sec);
+    j.key("nanosec").value(t.header.stamp.nanosec).endObject();
+    j.key("frame_id").value(stringOf(t.header.frame_id));
+    j.key("child_frame_id").value(stringOf(t.child_frame_id));
+    const auto& v = t.transform.translation;
+    const auto& q = t.transform.rotation;
+    j.key("translation").beginObject().key("x").value(v.x).key("y").value(v.y);
+    j.key("z").value(v.z).endObject();
+    j.key("rotation").beginObject().key("x").value(q.x).key("y").value(q.y).key("z").value(q.z);
+    j.key("w").value(q.w).endObject();
+    j.endObject();
+  });
+  j.endObject();
+}
+
 }  // namespace gridgaze::dds::inspect

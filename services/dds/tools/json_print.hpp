@@ -55,6 +55,7 @@ void print(Json& json, const gridgaze_ServiceStatus& s);
 void print(Json& json, const nav_msgs_msg_dds__OccupancyGrid_& s);
 void print(Json& json, const gridgaze_Path& s);
 void print(Json& json, const nav_msgs_msg_dds__Path_& s);
+void print(Json& json, const tf2_msgs_msg_dds__TFMessage_& s);
 
 // The key fields only (what an invalid sample, the notice of an instance's end, carries).
 template <class T>

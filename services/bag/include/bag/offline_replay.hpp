@@ -74,6 +74,7 @@ struct OfflineReplayReport {
   std::uint64_t mapCells = 0;         // the last obstacle map: cells,
   std::uint64_t mapKnown = 0;         // of them not at the prior 0.5,
   std::uint64_t mapOccupied = 0;      // and above it (evidence of an obstacle)
+  std::vector<double> headPan;        // rad, the recorded head pan of each frame with percepts
   double recordedSeconds = 0.0;       // source time span of the frames
   double wallSeconds = 0.0;           // time the replay took
   std::vector<std::string> problems;  // first few skipped samples, named

@@ -99,6 +99,13 @@ Validation gridValues(const gridgaze_Grid& sample, std::vector<float>& values);
 // The same, throwing std::invalid_argument when they cannot be read (tools and tests).
 std::vector<float> gridValues(const gridgaze_Grid& sample);
 
+// builtin_interfaces/Time of a source time (s, >= 0): whole seconds and nanoseconds in [0, 1e9).
+builtin_interfaces_msg_dds__Time_ rosTime(double sourceTime);
+// rt/tf (tf2_msgs/TFMessage): one transform map -> team<T>/robot<R>/base_link, the robot's pose
+// estimate worldTrobot at `sourceTime` (the map frame is the field frame C_w, as toRosMap's).
+Sample<tf2_msgs_msg_dds__TFMessage_> toRosTf(const grid::Pose2& worldTrobot, double sourceTime,
+                                             RobotId who);
+
 // nav_msgs/OccupancyGrid of a probability map for RViz2: frame "map" (REP 105; our world frame),
 // origin the world pose of cell (0, 0)'s corner, data round(100 p); a cell unknown by table 6.1's
 // thresholds (free 0.45 <= p <= 0.55 occupied) becomes -1, ROS's "unknown". sourceTime >= 0 (a

@@ -23,8 +23,9 @@ struct PathSummary {
 // gridgaze/path: the waypoints (world, m) with the plan's summary, keyed by `who`.
 Sample<gridgaze_Path> toDdsPath(std::span<const Eigen::Vector2d> waypoints,
                                 const PathSummary& summary, double sourceTime, RobotId who);
-// nav_msgs/Path in frame "world": one PoseStamped per waypoint, heading along the segment that
-// leaves it (the last keeps its predecessor's), every stamp the plan's. sourceTime >= 0.
+// nav_msgs/Path in frame "map" (the field frame, as the ROS map's): one PoseStamped per waypoint,
+// heading along the segment that leaves it (the last keeps its predecessor's), every stamp the
+// plan's. sourceTime >= 0.
 Sample<nav_msgs_msg_dds__Path_> toRosPath(std::span<const Eigen::Vector2d> waypoints,
                                           double sourceTime);
 

@@ -36,6 +36,10 @@ enum class QosPreset {
   // its answer, so a frame lost on a loaded machine would stall the run and part it from one
   // process chaining the same stages; a writer of it still serves best-effort readers.
   LockstepSensorData,
+  // Transforms on rt/tf, as tf2_ros' DynamicBroadcasterQoS and DynamicListenerQoS: reliable,
+  // volatile, keep last kTransformDepth. One keyless topic carries every robot's transform, so a
+  // reader keeping only the last sample would see one robot at a time.
+  Transforms,
 };
 
 std::string_view presetName(QosPreset preset);
@@ -48,6 +52,8 @@ inline constexpr std::chrono::milliseconds kLivelinessLease{1000};
 // 16 (half a second) one command in 50 was lost for good on a link dropping 30 % of the packets
 // (tests/services/lossy_links_test.cpp), with 64 the repairs always finish first.
 inline constexpr std::int32_t kCommandDepth = 64;
+// History depth of the Transforms preset: tf2_ros' default (tf2_ros/qos.hpp).
+inline constexpr std::int32_t kTransformDepth = 100;
 
 // The size of a team, which bounds what a reader may hold (issue 17: a flood of instances must
 // not grow a service). Robot numbers are 1..kMaxTeamRobots (a Humanoid League team fields four
@@ -70,7 +76,8 @@ struct ResourceLimits {
   bool operator==(const ResourceLimits&) const = default;
 };
 
-// History depth of a preset's readers (1, or kCommandDepth for Commands).
+// History depth of a preset's readers (1, kCommandDepth for Commands, kTransformDepth for
+// Transforms).
 std::int32_t historyDepth(QosPreset preset);
 
 // Owns a dds_qos_t.

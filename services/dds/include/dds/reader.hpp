@@ -320,7 +320,7 @@ template <TopicId Id>
 Reader<TopicType_t<Id>> makeReader(Participant& participant, RobotId who,
                                    ReaderOptions options = {}) {
   const Scope scope = topicInfo(Id).scope;
-  if (scope != Scope::Ros && !options.onlyTeam) {
+  if (scope != Scope::Ros && scope != Scope::RosShared && !options.onlyTeam) {
     options.onlyTeam = who.team;
   }
   if (scope == Scope::Robot && !options.onlyRobot) {

@@ -10,7 +10,8 @@
 //     partition proves its sender, and a receiver refuses a share whose robot field names
 //     another robot than its writer's partition (robotOfPartition);
 //   - the ROS map and plan live in the default partition (ROS 2 uses no partitions), isolated
-//     by their names "rt/team<T>/robot<R>/map" and ".../plan".
+//     by their names "rt/team<T>/robot<R>/map" and ".../plan"; rt/tf is one topic for all, as
+//     in ROS 2, its frames named per robot ("team<T>/robot<R>/base_link").
 // Partitions are matched at discovery, so data of another robot or team is never even sent to
 // a reader (no bandwidth on the robots' WiFi for percepts nobody of them reads), unlike a
 // content filter, which Cyclone evaluates at the reader. On top of that, every gridgaze type
@@ -34,6 +35,7 @@
 // | rt/team<T>/robot<R>/map| nav_msgs::msg::dds_::OccupancyGrid_| latest-state | default   |
 // | gridgaze/path          | gridgaze::Path                     | latest-state | robot     |
 // | rt/team<T>/robot<R>/plan| nav_msgs::msg::dds_::Path_        | latest-state | default   |
+// | rt/tf                  | tf2_msgs::msg::dds_::TFMessage_    | transforms   | default   |
 #pragma once
 
 #include <cstdint>
@@ -63,11 +65,14 @@ enum class TopicId {
   RosMap,
   Path,
   RosPlan,
+  RosTf,
 };
 
 // Which partition a topic's endpoints join. Robot: readers and writers in the robot's own
-// partition. Team: writers in their robot's partition, readers in the team-wide wildcard.
-enum class Scope { Robot, Team, Ros };
+// partition. Team: writers in their robot's partition, readers in the team-wide wildcard. Ros: the
+// default partition, one topic per robot named rt/team<T>/robot<R>/<name>. RosShared: the default
+// partition, one topic for every robot and team, rt/<name> (rt/tf, as ROS 2 has one /tf).
+enum class Scope { Robot, Team, Ros, RosShared };
 
 struct TopicInfo {
   TopicId id;
@@ -97,6 +102,12 @@ std::string teamRobotsWildcard(std::uint16_t team);                    // ".../r
 std::string rosMapTopicName(std::uint16_t team, std::uint16_t robot);  // "rt/team<T>/robot<R>/map"
 // "rt/team<T>/robot<R>/plan"
 std::string rosPlanTopicName(std::uint16_t team, std::uint16_t robot);
+// The tf frame of a robot's body, child of "map" on rt/tf: "team<T>/robot<R>/base_link" (REP 105
+// names the robot's frame base_link; the prefix keeps robots of both teams apart).
+std::string rosBaseLinkFrame(std::uint16_t team, std::uint16_t robot);
+// Parses "<word><number>" at the front of `text` ("team3/..." with word "team"), advancing `text`
+// past the number; nullopt (text unchanged or partly consumed) when it does not start so.
+std::optional<std::uint16_t> parseNumbered(std::string_view& text, std::string_view word);
 // R when `partition` is exactly robotPartition(team, R), nullopt otherwise (another team, a
 // wildcard, the team partition, trailing text).
 std::optional<std::uint16_t> robotOfPartition(std::string_view partition, std::uint16_t team);
@@ -189,6 +200,10 @@ struct TopicTypeOf<TopicId::Path> {
 template <>
 struct TopicTypeOf<TopicId::RosPlan> {
   using type = nav_msgs_msg_dds__Path_;
+};
+template <>
+struct TopicTypeOf<TopicId::RosTf> {
+  using type = tf2_msgs_msg_dds__TFMessage_;
 };
 template <TopicId Id>
 using TopicType_t = typename TopicTypeOf<Id>::type;

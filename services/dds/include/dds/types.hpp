@@ -13,6 +13,7 @@
 #include "percepts.h"
 #include "robot_state.h"
 #include "ros_map.h"
+#include "ros_tf.h"
 #include "status.h"
 #include "team_share.h"
 
@@ -41,6 +42,7 @@ GRIDGAZE_DDS_TYPE(gridgaze_ServiceStatus);
 GRIDGAZE_DDS_TYPE(nav_msgs_msg_dds__OccupancyGrid_);
 GRIDGAZE_DDS_TYPE(gridgaze_Path);
 GRIDGAZE_DDS_TYPE(nav_msgs_msg_dds__Path_);
+GRIDGAZE_DDS_TYPE(tf2_msgs_msg_dds__TFMessage_);
 
 #undef GRIDGAZE_DDS_TYPE
 
