@@ -41,6 +41,7 @@ class GazeEdge {
   // A burst of frames (a slow cycle): only the newest is worth a decision.
   void takeFeeds() {
     bool fresh = false;
+    const dds_time_t received = dds_time();
     service::takeValidated(feeds_, host_.status(), [&](const auto& sample) {
       if (const gdds::Validation bad = gdds::gridValues(sample->obstacle_map, values_)) {
         host_.status().rejected(std::string(bad->reason), "obstacle_map: " + bad->detail);
@@ -51,6 +52,8 @@ class GazeEdge {
         return;
       }
       geometry_ = gdds::gridGeometry(sample->obstacle_map);
+      times_ = sample->times;
+      times_.gaze_received = received;
       fresh = true;
     });
     if (fresh) {
@@ -71,7 +74,10 @@ class GazeEdge {
     if (out.decision == nullptr) {
       return;
     }
-    commandOut_.send(gdds::toDds(*out.decision, host_.id(), feed_.time, sequence_++));
+    auto command = gdds::toDds(*out.decision, host_.id(), feed_.time, sequence_++);
+    command->times = times_;
+    command->times.gaze_sent = dds_time();
+    commandOut_.send(std::move(command));
     publishEntropyMap();
     host_.setSourceTime(feed_.time);
     host_.status().cycle(
@@ -115,6 +121,7 @@ class GazeEdge {
   std::optional<grid::GridMapBase> geometry_;
   std::vector<float> values_;
   pipeline::GazeFeed feed_;
+  gridgaze_FrameTimes times_{};  // of the feed decided on: the mapper's, and when it was taken
   std::uint32_t sequence_ = 0;
 };
 

@@ -114,6 +114,7 @@ class MapperEdge {
   }
 
   void step(const grid::RobotState& robot) {
+    const dds_time_t received = dds_time();  // the frame's state just taken (FrameTimes)
     const auto started = std::chrono::steady_clock::now();
     const std::optional<grid::CameraFrame> camera = frames_.takeFor(robot.time);
     const pipeline::MappingOutputs out =
@@ -141,7 +142,10 @@ class MapperEdge {
     }
     auto map = gdds::toDds(gridgaze_GRID_OBSTACLE, *out.obstacleMap, out.obstacleValues, robot.time,
                            host_.id(), encoding_);
-    feedOut_.send(gdds::toDds(*out.gaze, *map, host_.id(), encoding_));
+    auto feed = gdds::toDds(*out.gaze, *map, host_.id(), encoding_);
+    feed->times.mapper_received = received;
+    feed->times.mapper_sent = dds_time();
+    feedOut_.send(std::move(feed));
     obstacleMapOut_.send(std::move(map));
     if (out.occupancyMap != nullptr) {
       const auto cells = out.occupancyMap->cells();

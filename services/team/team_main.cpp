@@ -428,9 +428,9 @@ class TeamView {
     }
   }
 
-  // One line of progress, "t=12s | world 30 Hz latency 900 us | robot1 map 30 Hz gaze 30 Hz occ
-  // 85 | ...": the rates are the cycles since the previous line, which is meant to be a second
-  // ago.
+  // One line of progress, "t=12s | world 30 Hz latency 900 us (largest hop mapper_gaze 400 us) |
+  // robot1 map 30 Hz gaze 30 Hz occ 85 | ...": the rates are the cycles since the previous line,
+  // which is meant to be a second ago.
   std::string progressLine(double elapsedSeconds) {
     std::ostringstream line;
     line << "t=" << std::fixed << std::setprecision(0) << elapsedSeconds << "s";
@@ -438,6 +438,7 @@ class TeamView {
       if (robot == 0) {
         line << " | world " << view.cyclesSinceLastLine("world") << " Hz";
         view.appendStat(line, "world/latency_us_median", " latency ", " us");
+        view.appendLargestHop(line);
       } else {
         line << " | robot" << robot << " map " << view.cyclesSinceLastLine("mapper") << " Hz gaze "
              << view.cyclesSinceLastLine("gaze") << " Hz";
@@ -477,6 +478,23 @@ class TeamView {
                     const char* unit) const {
       if (const auto it = stats.find(key); it != stats.end()) {
         line << label << it->second << unit;
+      }
+    }
+    // The hop of the world's latency (issue 22 item 5) with the largest median: " (mapper_gaze
+    // 700 us)"; nothing before the world has timed a hop.
+    void appendLargestHop(std::ostream& line) const {
+      const std::string prefix = "world/hop_";
+      const std::string suffix = "_us_median";
+      std::string largest;
+      std::uint64_t value = 0;
+      for (const auto& [key, v] : stats) {
+        if (key.starts_with(prefix) && key.ends_with(suffix) && v >= value && v > 0) {
+          largest = key.substr(prefix.size(), key.size() - prefix.size() - suffix.size());
+          value = v;
+        }
+      }
+      if (!largest.empty()) {
+        line << " (largest hop " << largest << " " << value << " us)";
       }
     }
   };

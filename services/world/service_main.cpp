@@ -4,8 +4,11 @@
 //   publishes   gridgaze/percepts, gridgaze/robot_state, gridgaze/ball  (robot partitions)
 //   subscribes  gridgaze/gaze_command of each of those robots, which drives its simulated head
 //   publishes   gridgaze/status (service "world"), with the percept-to-gaze-command latency
-//               and, per robot, whether its gaze service is alive (liveliness of its command
-//               writer: a killed gaze service is reported within about a second)
+//               (latency_us_median/_p99, per robot's own frames) and its hops
+//               (hop_<world_mapper|mapper_compute|mapper_gaze|gaze_compute|gaze_world>_us_median
+//               and _p99, from the commands' FrameTimes) and, per robot, whether its gaze service
+//               is alive (liveliness of its command writer: a killed gaze service is reported
+//               within about a second)
 // Flags: --scenario FILE (default config/scenarios/team.yaml), --seed N, --seconds S (stop
 // after S simulated seconds; default: until SIGINT/SIGTERM), --speed F (simulated seconds per
 // wall second, default 1), --lockstep (each frame waits for the gaze commands on the last, up to
@@ -17,6 +20,7 @@
 // ahead) holds the first frame until then, so that worlds started one after another begin their
 // clocks together and differ only by their offsets (default: start at once).
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <deque>
@@ -25,6 +29,8 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <string>
+#include <string_view>
 #include <thread>
 #include <vector>
 
@@ -51,38 +57,81 @@ struct RobotLink {
   std::uint32_t gazeAlive = 0;
 };
 
-// When each frame's percepts went out (wall clock), to measure percept → gaze command latency.
+// Each robot's frames as they went out, to time percepts -> gaze command per robot and, from the
+// command's FrameTimes, each hop of the same frame (issue 22 item 5): world -> mapper (the
+// percepts written to the state taken), mapper compute, mapper -> gaze, gaze compute, gaze ->
+// world. The hops add up to the total. Times are DDS's (dds_time(), the host's real-time clock),
+// as the services' FrameTimes.
 class LatencyProbe {
  public:
-  void sent(double sourceTime, Clock::time_point when) {
-    sent_.emplace_back(sourceTime, when);
-    while (sent_.size() > 256) {
+  static constexpr std::array<std::string_view, 5> kHops{
+      "world_mapper", "mapper_compute", "mapper_gaze", "gaze_compute", "gaze_world"};
+
+  void sent(std::size_t robot, double sourceTime, dds_time_t when) {
+    sent_.push_back({robot, sourceTime, when});
+    while (sent_.size() > kKept) {
       sent_.pop_front();
     }
   }
-  void commandFor(double sourceTime, Clock::time_point now) {
-    for (const auto& [t, when] : sent_) {
-      if (std::abs(t - sourceTime) < 1e-9) {
-        samples_.push_back(std::chrono::duration<double>(now - when).count());
-        return;
+  // A command of robot `robot` for the frame of `sourceTime` arrived `now`; a command of no frame
+  // sent (a repeat, a restarted gaze's late one) is ignored.
+  void commandFor(std::size_t robot, double sourceTime, const gridgaze_FrameTimes& times,
+                  dds_time_t now) {
+    for (auto it = sent_.begin(); it != sent_.end(); ++it) {
+      if (it->robot != robot || std::abs(it->time - sourceTime) >= 1e-9) {
+        continue;
       }
+      total_.push_back(static_cast<double>(now - it->when));
+      const std::array<dds_time_t, 6> t{it->when,          times.mapper_received,
+                                        times.mapper_sent, times.gaze_received,
+                                        times.gaze_sent,   now};
+      if (std::all_of(t.begin(), t.end(), [](dds_time_t v) { return v > 0; })) {
+        for (std::size_t h = 0; h < kHops.size(); ++h) {
+          hops_[h].push_back(static_cast<double>(t[h + 1] - t[h]));
+        }
+      }
+      sent_.erase(it);  // one command per frame is timed
+      return;
     }
   }
-  // Median and 99th percentile (µs) of the samples since the last call.
-  std::pair<std::uint64_t, std::uint64_t> drain() {
-    if (samples_.empty()) {
-      return {0, 0};
+  // Median and 99th percentile (µs) of the total and of each hop since the last call, as status
+  // stats latency_us_median, latency_us_p99, hop_<name>_us_median, hop_<name>_us_p99.
+  void report(gridgaze::service::StatusReporter& status) {
+    const auto put = [&](const std::string& name, std::vector<double>& ns) {
+      const auto [median, p99] = quantiles(ns);
+      status.setStat(name + "_us_median", median);
+      status.setStat(name + "_us_p99", p99);
+      ns.clear();
+    };
+    put("latency", total_);
+    for (std::size_t h = 0; h < kHops.size(); ++h) {
+      put("hop_" + std::string(kHops[h]), hops_[h]);
     }
-    std::sort(samples_.begin(), samples_.end());
-    const double median = samples_[samples_.size() / 2];
-    const double p99 = samples_[std::min(samples_.size() - 1, samples_.size() * 99 / 100)];
-    samples_.clear();
-    return {static_cast<std::uint64_t>(median * 1e6), static_cast<std::uint64_t>(p99 * 1e6)};
   }
 
  private:
-  std::deque<std::pair<double, Clock::time_point>> sent_;
-  std::vector<double> samples_;
+  struct Sent {
+    std::size_t robot;
+    double time;
+    dds_time_t when;
+  };
+  static constexpr std::size_t kKept = 1024;  // a few seconds of a large team's frames
+
+  // In µs, clamped at 0 (hosts whose clocks disagree can make a hop negative).
+  static std::pair<std::uint64_t, std::uint64_t> quantiles(std::vector<double>& ns) {
+    if (ns.empty()) {
+      return {0, 0};
+    }
+    std::sort(ns.begin(), ns.end());
+    const double median = ns[ns.size() / 2];
+    const double p99 = ns[std::min(ns.size() - 1, ns.size() * 99 / 100)];
+    const auto us = [](double v) { return static_cast<std::uint64_t>(std::max(0.0, v) / 1e3); };
+    return {us(median), us(p99)};
+  }
+
+  std::deque<Sent> sent_;
+  std::vector<double> total_;
+  std::array<std::vector<double>, kHops.size()> hops_;
 };
 
 world::GazeCommand toWorldCommand(const gridgaze_GazeCommand& command) {
@@ -160,7 +209,7 @@ void publishFrame(const world::World& simulation, RobotLink& robot, LatencyProbe
     auto percepts = gdds::toDds(frame.camera, robot.id, static_cast<std::uint32_t>(frame.frame));
     percepts->source_time += clockOffset;
     robot.percepts.write(*percepts);
-    latency.sent(percepts->source_time, Clock::now());
+    latency.sent(robot.id.robot, percepts->source_time, dds_time());
   }
   gridgaze_BallModel ball = gdds::toDds(frame.ballModel, robot.id);
   ball.source_time += clockOffset;
@@ -272,16 +321,12 @@ int run(int argc, char** argv) {
     host.on(robot.commands.dataCondition(), [&, k] {
       service::takeValidated(robots[k]->commands, host.status(), [&](const auto& sample) {
         simulation.setGazeCommand(robots[k]->index, toWorldCommand(*sample));
-        latency.commandFor(sample->source_time, Clock::now());
+        latency.commandFor(robots[k]->id.robot, sample->source_time, sample->times, dds_time());
         lockstep.answered(k, sample->source_time);
       });
     });
   }
-  host.beforeStatus([&] {
-    const auto [median, p99] = latency.drain();
-    host.status().setStat("latency_us_median", median);
-    host.status().setStat("latency_us_p99", p99);
-  });
+  host.beforeStatus([&] { latency.report(host.status()); });
   const auto frameTick = [&] {
     bool timedOut = false;
     if (!lockstep.ready(robots, timedOut)) {

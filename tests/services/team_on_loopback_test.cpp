@@ -11,6 +11,7 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <iostream>
 #include <map>
 #include <memory>
 #include <set>
@@ -275,6 +276,7 @@ TEST_F(TeamOnLoopback, GazeCommandsFlowAndMoveTheHeads) {
   waitset.attach(commands.dataCondition(), 1);
   waitset.attach(percepts.dataCondition(), 2);
   std::map<int, int> commandCount;
+  std::map<int, int> ordered;  // commands whose FrameTimes are set and in order
   std::map<int, std::pair<double, double>> panRange;  // min, max of the pan read with images
   const auto deadline = Clock::now() + 30s;
   auto done = [&] {
@@ -292,6 +294,11 @@ TEST_F(TeamOnLoopback, GazeCommandsFlowAndMoveTheHeads) {
     for (auto& r : commands.take()) {
       if (r.valid() && !gdds::validate(*r.sample)) {
         ++commandCount[r.sample->robot];
+        // Issue 22 item 5: the frame's times, in the order the frame passed the services.
+        const gridgaze_FrameTimes& t = r.sample->times;
+        ordered[r.sample->robot] += t.mapper_received > 0 && t.mapper_received <= t.mapper_sent &&
+                                    t.mapper_sent <= t.gaze_received &&
+                                    t.gaze_received <= t.gaze_sent;
       }
     }
     for (auto& r : percepts.take()) {
@@ -305,11 +312,43 @@ TEST_F(TeamOnLoopback, GazeCommandsFlowAndMoveTheHeads) {
   }
   for (int r = 1; r <= kRobots; ++r) {
     EXPECT_GE(commandCount[r], 30) << "robot " << r;
+    EXPECT_EQ(ordered[r], commandCount[r]) << "robot " << r;
     ASSERT_TRUE(panRange.count(r) > 0) << "no percepts of robot " << r;
     // Active gaze turns the head by more than 0.3 rad within 30 s (the world moves the head
     // only on gaze commands: the scenario gives no head motion).
     EXPECT_GT(panRange[r].second - panRange[r].first, 0.3) << "robot " << r;
   }
+}
+
+// Issue 22 item 5: the world's status times each hop of its frames from the commands' FrameTimes;
+// on loopback every hop takes some microseconds at least, and none of their medians exceeds the
+// 99th percentile of the whole chain they are parts of.
+TEST_F(TeamOnLoopback, TheWorldTimesEveryHopOfItsFrames) {
+  const std::vector<std::string> hops{"world_mapper", "mapper_compute", "mapper_gaze",
+                                      "gaze_compute", "gaze_world"};
+  Statuses statuses;
+  EXPECT_TRUE(waitForStatus(statuses, 10s, [&](const Statuses& s) {
+    const auto world = s.find({0, "world"});
+    if (world == s.end() || statusExtra(*world->second, "latency_us_median") == 0) {
+      return false;
+    }
+    return std::all_of(hops.begin(), hops.end(), [&](const std::string& h) {
+      return statusExtra(*world->second, "hop_" + h + "_us_median") > 0;
+    });
+  }));
+  const auto world = statuses.find({0, "world"});
+  ASSERT_NE(world, statuses.end());
+  const std::uint64_t p99 = statusExtra(*world->second, "latency_us_p99");
+  std::cout << "latency median " << statusExtra(*world->second, "latency_us_median") << " us, p99 "
+            << p99 << " us; hops (median/p99 us):";
+  for (const std::string& h : hops) {
+    const std::uint64_t median = statusExtra(*world->second, "hop_" + h + "_us_median");
+    std::cout << " " << h << " " << median << "/"
+              << statusExtra(*world->second, "hop_" + h + "_us_p99");
+    EXPECT_GT(median, 0U) << h;
+    EXPECT_LE(median, p99) << h;
+  }
+  std::cout << "\n";
 }
 
 TEST_F(TeamOnLoopback, ParameterChangesTakeEffectAndBadOnesAreRefused) {

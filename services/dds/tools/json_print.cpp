@@ -293,6 +293,13 @@ void print(Json& j, const gridgaze_TeamShare& s) {
   j.endObject();
 }
 
+// FrameTimes (ns of the DDS clock) as "times": {...}.
+static void frameTimes(Json& j, const gridgaze_FrameTimes& t) {
+  j.key("times").beginObject().key("mapper_received").value(t.mapper_received);
+  j.key("mapper_sent").value(t.mapper_sent).key("gaze_received").value(t.gaze_received);
+  j.key("gaze_sent").value(t.gaze_sent).endObject();
+}
+
 void print(Json& j, const gridgaze_GazeCommand& s) {
   j.beginObject();
   printKey(j, s);
@@ -307,6 +314,7 @@ void print(Json& j, const gridgaze_GazeCommand& s) {
     j.key("weight").value(c.weight).key("fove").value(c.fove);
     j.endObject();
   });
+  frameTimes(j, s.times);
   j.endObject();
 }
 
@@ -333,6 +341,7 @@ void print(Json& j, const gridgaze_GazeFeed& s) {
   });
   j.key("coverage_encoding").value(encoding(s.coverage_encoding));
   octets(j, "team_coverage", s.team_coverage);
+  frameTimes(j, s.times);
   j.endObject();
 }
 
