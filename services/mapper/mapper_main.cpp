@@ -131,14 +131,12 @@ class MapperEdge {
       return;
     }
     host_.setSourceTime(robot.time);
-    tfOut_.send(gdds::toRosTf(robot.pose, robot.time, host_.id()));
-    if (out.share != nullptr && shareOut_.send(service::toDds(*out.share)) && lockstep_ &&
-        !shareWriter_.waitForAcks(kLockstepAckTimeout)) {
-      // In lockstep the teammates' next frame must find this share (one process fuses it there):
-      // the frame's feed, hence its command and the world's next frame, wait for their acks. A
-      // packet lost on a loaded machine is then repaired in time instead of a frame late.
-      host_.status().rejected("lockstep_share_unacknowledged",
-                              "a teammate did not acknowledge the share in time");
+    // The gaze waits for the feed, nothing else: it goes first, the rest after it. In lockstep the
+    // teammates' next frame must find this frame's share (one process fuses it there), so the
+    // feed, hence the command and the world's next frame, waits for their acks of the share: a
+    // packet lost on a loaded machine is then repaired in time instead of a frame late.
+    if (lockstep_) {
+      sendShare(out);
     }
     auto map = gdds::toDds(gridgaze_GRID_OBSTACLE, *out.obstacleMap, out.obstacleValues, robot.time,
                            host_.id(), encoding_);
@@ -146,6 +144,10 @@ class MapperEdge {
     feed->times.mapper_received = received;
     feed->times.mapper_sent = dds_time();
     feedOut_.send(std::move(feed));
+    if (!lockstep_) {
+      sendShare(out);
+    }
+    tfOut_.send(gdds::toRosTf(robot.pose, robot.time, host_.id()));
     obstacleMapOut_.send(std::move(map));
     if (out.occupancyMap != nullptr) {
       const auto cells = out.occupancyMap->cells();
@@ -160,6 +162,14 @@ class MapperEdge {
     }
     host_.status().cycle(
         std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
+  }
+
+  void sendShare(const pipeline::MappingOutputs& out) {
+    if (out.share != nullptr && shareOut_.send(service::toDds(*out.share)) && lockstep_ &&
+        !shareWriter_.waitForAcks(kLockstepAckTimeout)) {
+      host_.status().rejected("lockstep_share_unacknowledged",
+                              "a teammate did not acknowledge the share in time");
+    }
   }
 
   // The path on the map just composed; a failed plan is published too (no waypoints, its
