@@ -6,6 +6,8 @@ add_library(gridgaze_world
   src/shadow.cpp
   src/objects.cpp
   src/occlusion.cpp
+  src/camera_rig.cpp
+  src/detection_errors.cpp
   src/head.cpp
   src/head_measurement.cpp
   src/obstacle_perceptor.cpp

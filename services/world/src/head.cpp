@@ -36,13 +36,13 @@ GazeCommand GazeCommand::worldPoint(const Eigen::Vector2d& point) {
   return c;
 }
 
-HeadJoints::HeadJoints(const grid::CameraModel& camera, const HeadParameters& parameters,
-                       const grid::PanTilt& initial)
+HeadJoints::HeadJoints(const CameraRig& camera, const HeadParameters& parameters,
+                       const PanTilt& initial)
     : camera_(camera), params_(parameters), angles_(camera.clampToLimits(initial)) {
   command_ = GazeCommand::headAngles(angles_.pan, angles_.tilt);
 }
 
-grid::PanTilt HeadJoints::targetAngles(const grid::Pose2& estimatedWorldTrobot) const {
+PanTilt HeadJoints::targetAngles(const grid::Pose2& estimatedWorldTrobot) const {
   switch (command_.target) {
     case GazeCommand::Target::HeadAngles:
       return camera_.clampToLimits(command_.angles);
@@ -55,8 +55,8 @@ grid::PanTilt HeadJoints::targetAngles(const grid::Pose2& estimatedWorldTrobot) 
 }
 
 void HeadJoints::step(double dt, const grid::Pose2& estimatedWorldTrobot) {
-  const grid::PanTilt target = targetAngles(estimatedWorldTrobot);
-  const grid::PanTilt before = angles_;
+  const PanTilt target = targetAngles(estimatedWorldTrobot);
+  const PanTilt before = angles_;
   angles_.pan = moveJoint(angles_.pan, target.pan, params_.positionGain, params_.maxPanSpeed, dt);
   angles_.tilt =
       moveJoint(angles_.tilt, target.tilt, params_.positionGain, params_.maxTiltSpeed, dt);

@@ -30,14 +30,15 @@ std::vector<WorldLandmark> worldLandmarks(const grid::FieldGeometry& field,
   return landmarks;
 }
 
-LandmarkPerceptor::LandmarkPerceptor(const grid::CameraModel& camera,
+LandmarkPerceptor::LandmarkPerceptor(const CameraRig& camera,
                                      const LandmarkPerceptorParameters& parameters)
     : camera_(camera), params_(parameters) {}
 
 void LandmarkPerceptor::perceive(std::span<const WorldLandmark> landmarks,
                                  const Eigen::Isometry2d& robotTworld,
-                                 const grid::PanTilt& trueHead, const grid::PanTilt& measuredHead,
-                                 const OcclusionScene& scene,
+                                 const Eigen::Isometry3d& trueCamera,
+                                 const Eigen::Isometry3d& nominalCamera,
+                                 const OcclusionScene& scene, const Eigen::Vector2d& sceneOrigin,
                                  std::vector<LandmarkPercept>& seen) const {
   for (std::size_t i = 0; i < landmarks.size(); ++i) {
     const WorldLandmark& l = landmarks[i];
@@ -51,13 +52,13 @@ void LandmarkPerceptor::perceive(std::span<const WorldLandmark> landmarks,
     // A pole or post is found by its base on the side facing the robot.
     const Eigen::Vector2d base = centre - l.radius * centre / distance;
     const std::optional<Eigen::Vector2d> pixel =
-        camera_.projectToImage(trueHead, Eigen::Vector3d(base.x(), base.y(), 0.0));
+        camera_.projectToImage(trueCamera, Eigen::Vector3d(base.x(), base.y(), 0.0));
     if (!pixel || std::abs(pixel->x()) > 1.0 || std::abs(pixel->y()) > 1.0 ||
-        scene.hidden(base, l.object)) {
+        scene.hidden(base - sceneOrigin, l.object)) {
       continue;
     }
     const std::optional<Eigen::Vector2d> measured =
-        camera_.groundIntersection(measuredHead, pixel->x(), pixel->y());
+        camera_.groundIntersection(nominalCamera, pixel->x(), pixel->y());
     if (!measured) {
       continue;
     }

@@ -18,6 +18,7 @@ void OcclusionScene::build(std::span<const WorldObject> objects,
     }
     Occluder o;
     o.object = object.id;
+    o.kind = object.kind;
     o.footprint = inRobot;
     o.height = object.height;
     o.shadow = Shadow::cast(inRobot, object.height, object.topScale, cameraHeight, reach);

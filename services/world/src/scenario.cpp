@@ -50,6 +50,8 @@ class Reader {
   }
 
   bool has(std::string_view key) const { return static_cast<bool>(node_[std::string(key)]); }
+  const YAML::Node& node() const { return node_; }
+  const std::string* source() const { return source_; }
 
   double number(std::string_view key, double fallback, double scale = 1.0) const {
     if (!has(key)) {
@@ -208,9 +210,96 @@ void readField(const Reader& r, WorldParameters& p) {
   p.fieldObjects.poleHeight = r.positive("pole-height", p.fieldObjects.poleHeight, kMilli);
 }
 
-void readCamera(const Reader& r, grid::CameraParameters& c) {
-  r.allowOnly({"height", "horizontal-opening-angle", "vertical-opening-angle", "max-distance",
-               "min-pan", "max-pan", "min-tilt", "max-tilt"});
+// ---- camera (issue 15: the world's own camera, world::CameraParameters) ----------------------
+
+CameraModelKind cameraModel(const Reader& r, const std::string& model) {
+  if (model == "realistic") {
+    return CameraModelKind::Realistic;
+  }
+  if (model == "idealised") {
+    return CameraModelKind::Idealised;
+  }
+  r.fail("model", "expected realistic or idealised, got '" + model + "'");
+}
+
+void readCameraErrors(const Reader& r, CameraParameters& c) {
+  c.cameraForward = r.number("camera-forward", c.cameraForward, kMilli);
+  c.cameraUp = r.number("camera-up", c.cameraUp, kMilli);
+  c.hipHeight = r.nonNegative("hip-height", c.hipHeight, kMilli);
+  c.mountingStdDev = r.nonNegative("mounting-std-dev", c.mountingStdDev);
+  c.gaitFrequency = r.nonNegative("gait-frequency", c.gaitFrequency);
+  c.swayRollAmplitude = r.nonNegative("sway-roll-amplitude", c.swayRollAmplitude);
+  c.swayPitchAmplitude = r.nonNegative("sway-pitch-amplitude", c.swayPitchAmplitude);
+  c.turnSwayGain = r.nonNegative("turn-sway-gain", c.turnSwayGain);
+  c.kickSwayPitch = r.nonNegative("kick-sway-pitch", c.kickSwayPitch);
+  c.kickDuration = r.nonNegative("kick-duration", c.kickDuration, kMilli);
+  c.nominalImageJointOffset =
+      r.nonNegative("nominal-image-joint-offset", c.nominalImageJointOffset, kMilli);
+  c.blurSpeedThreshold = r.nonNegative("blur-speed-threshold", c.blurSpeedThreshold);
+  c.blurMissPerSpeed = r.nonNegative("blur-miss-per-speed", c.blurMissPerSpeed);
+  c.blurStdDevPerSpeed = r.nonNegative("blur-std-dev-per-speed", c.blurStdDevPerSpeed);
+  c.missRateNear = r.fraction("miss-rate-near", c.missRateNear);
+  c.missRateFar = r.fraction("miss-rate-far", c.missRateFar);
+  c.missRateHidden = r.fraction("miss-rate-hidden", c.missRateHidden);
+  c.falsePositiveRate = r.fraction("false-positive-rate", c.falsePositiveRate);
+  c.phantomRate = r.fraction("phantom-rate", c.phantomRate);
+  c.phantomLifetime = r.nonNegative("phantom-lifetime", c.phantomLifetime, kMilli);
+  c.phantomRadius = r.positive("phantom-radius", c.phantomRadius, kMilli);
+  c.phantomDetection = r.fraction("phantom-detection", c.phantomDetection);
+  c.ballObstacleRate = r.fraction("ball-obstacle-rate", c.ballObstacleRate);
+  c.goalPostObstacleRate = r.fraction("goal-post-obstacle-rate", c.goalPostObstacleRate);
+}
+
+// `camera: idealised` or a mapping; `model: idealised` switches every error source off first,
+// so that keys given with it still apply.
+void readCamera(const YAML::Node& node, const Reader& top, CameraParameters& c) {
+  if (node.IsScalar()) {
+    const std::string model = node.as<std::string>();
+    if (model == "idealised") {
+      c = CameraParameters::idealised();
+    } else if (model != "realistic") {
+      top.fail("camera", "expected realistic, idealised or a mapping, got '" + model + "'");
+    }
+    return;
+  }
+  const Reader r(node, "camera", *top.source());
+  r.allowOnly({"model",
+               "height",
+               "horizontal-opening-angle",
+               "vertical-opening-angle",
+               "max-distance",
+               "min-pan",
+               "max-pan",
+               "min-tilt",
+               "max-tilt",
+               "camera-forward",
+               "camera-up",
+               "hip-height",
+               "mounting-std-dev",
+               "gait-frequency",
+               "sway-roll-amplitude",
+               "sway-pitch-amplitude",
+               "turn-sway-gain",
+               "kick-sway-pitch",
+               "kick-duration",
+               "nominal-image-joint-offset",
+               "blur-speed-threshold",
+               "blur-miss-per-speed",
+               "blur-std-dev-per-speed",
+               "miss-rate-near",
+               "miss-rate-far",
+               "miss-rate-hidden",
+               "false-positive-rate",
+               "phantom-rate",
+               "phantom-lifetime",
+               "phantom-radius",
+               "phantom-detection",
+               "ball-obstacle-rate",
+               "goal-post-obstacle-rate"});
+  if (r.has("model") &&
+      cameraModel(r, r.text("model", "realistic")) == CameraModelKind::Idealised) {
+    c = CameraParameters::idealised();
+  }
   c.height = r.positive("height", c.height, kMilli);
   c.horizontalOpeningAngle = r.positive("horizontal-opening-angle", c.horizontalOpeningAngle);
   c.verticalOpeningAngle = r.positive("vertical-opening-angle", c.verticalOpeningAngle);
@@ -228,7 +317,13 @@ void readCamera(const Reader& r, grid::CameraParameters& c) {
   if (!(c.minTilt < c.maxTilt)) {
     r.fail("min-tilt", "must be less than max-tilt");
   }
+  readCameraErrors(r, c);
+  if (c.cameraUp >= c.height) {
+    r.fail("camera-up", "must be less than height");
+  }
 }
+
+// ---- end of camera ----------------------------------------------------------------------------
 
 void readHead(const Reader& r, HeadParameters& h) {
   r.allowOnly({"max-pan-speed", "max-tilt-speed", "position-gain"});
@@ -546,7 +641,7 @@ Scenario readScenario(const Reader& r, const std::string& source, const std::str
   p.frameRate = r.positive("frame-rate", p.frameRate);
   p.placementClearance = r.nonNegative("placement-clearance", p.placementClearance, kMilli);
   if (auto c = r.child("field")) readField(*c, p);
-  if (auto c = r.child("camera")) readCamera(*c, p.camera);
+  if (r.has("camera")) readCamera(r.node()["camera"], r, p.camera);
   if (auto c = r.child("head")) readHead(*c, p.head);
   if (auto c = r.child("head-noise")) readHeadNoise(*c, p.headNoise);
   if (auto c = r.child("obstacle-perceptor")) readObstaclePerceptor(*c, p.obstaclePerceptor);

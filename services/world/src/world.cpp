@@ -172,6 +172,8 @@ struct World::SimRobot {
   Random perceptionRng;
   Random localizationRng;
   Random failureRng;
+  Random cameraRng;
+  CameraState camera;
   bool fallen = false;
   RobotFrame frame;
 };
@@ -183,7 +185,7 @@ World::World(const Scenario& scenario, std::uint64_t seed)
       seed_(seed),
       field_(scenario.parameters.field),
       camera_(scenario.parameters.camera),
-      headMeasurement_(scenario.parameters.headNoise),
+      headMeasurement_(scenario.parameters.headNoise, scenario.parameters.camera),
       obstaclePerceptor_(camera_, scenario.parameters.obstaclePerceptor),
       ballPerceptor_(camera_, scenario.parameters.ballPerceptor),
       landmarkPerceptor_(camera_, scenario.parameters.landmarks),
@@ -270,9 +272,13 @@ World::SimRobot World::makeRobot(std::size_t i, const grid::Pose2& pose,
       .perceptionRng = Random::forStream(seed_, Stream::Perception, index),
       .localizationRng = localizationRng,
       .failureRng = Random::forStream(seed_, Stream::Failures, index),
+      .cameraRng = Random::forStream(seed_, Stream::Camera, index),
+      .camera = {},
       .fallen = false,
       .frame = {},
   };
+  sim.camera = CameraState::draw(p.camera, sim.cameraRng);
+  sim.frame.truth.mounting = sim.camera.mounting;
   sim.frame.state.pose = sim.pose;
   for (Eigen::Vector2d& corner : sim.frame.camera.fieldOfView.corners) {
     corner.setZero();
@@ -454,6 +460,7 @@ void World::step() {
     const double reach = r.info.radius + p.ball.radius + p.kickReach;
     if ((ball_.state().position - r.pose.position()).norm() <= reach) {
       ball_.kick(k.velocity);
+      robots_[k.robot].camera.kickStart = before;
     }
   }
   ball_.step(dt, objects_);
@@ -472,6 +479,9 @@ void World::step() {
         r.velocity.head<2>().norm() > kWalkingSpeed || std::abs(r.velocity.z()) > kWalkingTurn;
     f.truth.head = r.head.angles();
     f.truth.headVelocity = r.head.velocity();
+    if (f.truth.walking) {
+      r.camera.gaitPhase = std::fmod(r.camera.gaitPhase + p.camera.gaitFrequency * dt, 1.0);
+    }
     if (r.info.perceive) {
       perceive(r, dt);
     }
@@ -487,7 +497,14 @@ void World::perceive(SimRobot& r, double dt) {
                                                     p.obstaclePerceptor.basePointStdDev, r.headRng);
   truth.headError = reading.error;
   truth.imageJointOffset = reading.imageJointOffset;
-  const grid::PanTilt measured{reading.state.pan, reading.state.tilt};
+  const PanTilt measured{reading.state.pan, reading.state.tilt};
+  // The image is exposed at the true joint angles and the torso's sway of now; the perception
+  // projects with its nominal chain from the joints as read (4.2, issue 15).
+  const double turnFraction = std::abs(r.velocity.z()) / std::max(p.walk.maxTurnSpeed, 1e-9);
+  truth.sway = gaitSway(p.camera, r.camera, truth.walking, turnFraction, time_);
+  truth.camera = camera_.pose({truth.head, truth.sway, r.camera.mounting});
+  const Eigen::Isometry3d nominal = camera_.nominalPose(measured);
+  const Eigen::Vector2d sceneOrigin = truth.camera.translation().head<2>();
 
   f.camera.time = time_;
   f.camera.head = reading.state;
@@ -495,14 +512,26 @@ void World::perceive(SimRobot& r, double dt) {
   f.ballPercept.reset();
   if (!r.fallen) {
     const Eigen::Isometry2d robotTworld = r.pose.transform().inverse();
-    scene_.build(objects_, robotTworld, r.info.object, p.camera.height, sceneReach_);
-    obstaclePerceptor_.perceive(truth.head, measured, scene_, r.perceptionRng, f.camera.scanlines,
-                                &truth.scanlines);
-    f.camera.fieldOfView = camera_.fieldOfView(measured);
-    f.ballPercept = ballPerceptor_.perceive(time_, truth.head, reading.state,
-                                            robotTworld * ball_.state().position, p.ball.radius,
-                                            scene_, r.perceptionRng);
-    landmarkPerceptor_.perceive(landmarks_, robotTworld, truth.head, measured, scene_, f.landmarks);
+    // Shadows are cast from the true optical centre: the scene lives in the frame below it.
+    scene_.build(objects_, Eigen::Translation2d(-sceneOrigin) * robotTworld, r.info.object,
+                 truth.camera.translation().z(), sceneReach_);
+    const Eigen::Vector2d ball = robotTworld * ball_.state().position;
+    CameraView view;
+    view.trueCamera = truth.camera;
+    view.nominalCamera = nominal;
+    view.panSpeed = truth.headVelocity.pan;
+    view.time = time_;
+    view.sceneOrigin = sceneOrigin;
+    view.ball = ball;
+    view.ballRadius = p.ball.radius;
+    view.robotTworld = robotTworld;
+    obstaclePerceptor_.perceive(view, scene_, r.perceptionRng, r.cameraRng, &r.camera,
+                                f.camera.scanlines, &truth.scanlines);
+    f.camera.fieldOfView = camera_.fieldOfView(nominal);
+    f.ballPercept = ballPerceptor_.perceive(time_, truth.camera, nominal, reading.state, ball,
+                                            p.ball.radius, scene_, sceneOrigin, r.perceptionRng);
+    landmarkPerceptor_.perceive(landmarks_, robotTworld, truth.camera, nominal, scene_, sceneOrigin,
+                                f.landmarks);
     f.perceived = true;
   } else {
     f.camera.scanlines.clear();

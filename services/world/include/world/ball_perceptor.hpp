@@ -1,13 +1,14 @@
 // Ball percepts of the simulated camera (issue 3; the ball model feeds the map objects of 6.1.5
 // and the gaze control of 6.3): the ball is seen when it is in the image, within range and not
-// hidden by an obstacle, and is located by projecting its image position with the measured head.
+// hidden by an obstacle, and is located by projecting its image position with the nominal chain
+// (the measured head; no sway, no mounting error).
 #pragma once
 
-#include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <optional>
 
-#include "grid/camera_model.hpp"
 #include "grid/percepts.hpp"
+#include "world/camera_rig.hpp"
 #include "world/occlusion.hpp"
 #include "world/random.hpp"
 
@@ -16,7 +17,7 @@ namespace world {
 struct BallPercept {
   double time = 0.0;
   Eigen::Vector2d position = Eigen::Vector2d::Zero();  // robot frame, on the ground (m)
-  // Robot frame, from CameraModel::groundStdDev with the head σ and the pixel noise.
+  // Robot frame, from CameraRig::groundStdDev with the head σ and the pixel noise.
   Eigen::Matrix2d covariance = Eigen::Matrix2d::Identity();
 };
 
@@ -29,20 +30,21 @@ struct BallPerceptorParameters {
 
 class BallPerceptor {
  public:
-  BallPerceptor(const grid::CameraModel& camera, const BallPerceptorParameters& parameters);
+  BallPerceptor(const CameraRig& camera, const BallPerceptorParameters& parameters);
 
-  // `ball`: the ball's ground contact point in robot coordinates (truth). `head`: the reading
-  // that goes with the image (measured angles and their σ).
-  std::optional<BallPercept> perceive(double time, const grid::PanTilt& trueHead,
+  // `ball`: the ball's ground contact point in robot coordinates (truth). `trueCamera`: the
+  // camera at the exposure; `nominalCamera`: the perception's chain from the reading `head`
+  // (measured angles and their σ). `scene` is in the frame below the true optical centre,
+  // `sceneOrigin` (robot frame).
+  std::optional<BallPercept> perceive(double time, const Eigen::Isometry3d& trueCamera,
+                                      const Eigen::Isometry3d& nominalCamera,
                                       const grid::HeadState& head, const Eigen::Vector2d& ball,
                                       double ballRadius, const OcclusionScene& scene,
-                                      Random& rng) const;
+                                      const Eigen::Vector2d& sceneOrigin, Random& rng) const;
 
  private:
-  grid::CameraModel camera_;
+  CameraRig camera_;
   BallPerceptorParameters params_;
-  double tanHalfHorizontal_;
-  double tanHalfVertical_;
 };
 
 }  // namespace world

@@ -6,15 +6,15 @@
 #include <Eigen/Core>
 #include <cstdint>
 
-#include "grid/camera_model.hpp"
 #include "grid/frames.hpp"
+#include "world/camera_rig.hpp"
 
 namespace world {
 
 struct GazeCommand {
   enum class Target : std::uint8_t { HeadAngles, RobotPoint, WorldPoint };
   Target target = Target::HeadAngles;
-  grid::PanTilt angles;                             // HeadAngles (rad)
+  PanTilt angles;                                   // HeadAngles (rad)
   Eigen::Vector2d point = Eigen::Vector2d::Zero();  // RobotPoint / WorldPoint (m)
 
   static GazeCommand headAngles(double pan, double tilt);
@@ -33,8 +33,7 @@ struct HeadParameters {
 
 class HeadJoints {
  public:
-  HeadJoints(const grid::CameraModel& camera, const HeadParameters& parameters,
-             const grid::PanTilt& initial);
+  HeadJoints(const CameraRig& camera, const HeadParameters& parameters, const PanTilt& initial);
 
   void command(const GazeCommand& command) { command_ = command; }
   const GazeCommand& commanded() const { return command_; }
@@ -43,17 +42,17 @@ class HeadJoints {
   // pose estimate, as the head control on a robot has to.
   void step(double dt, const grid::Pose2& estimatedWorldTrobot);
 
-  const grid::PanTilt& angles() const { return angles_; }
+  const PanTilt& angles() const { return angles_; }
   // Joint speeds of the last step (rad/s).
-  const grid::PanTilt& velocity() const { return velocity_; }
+  const PanTilt& velocity() const { return velocity_; }
   // The angles the current command asks for (within the limits).
-  grid::PanTilt targetAngles(const grid::Pose2& estimatedWorldTrobot) const;
+  PanTilt targetAngles(const grid::Pose2& estimatedWorldTrobot) const;
 
  private:
-  grid::CameraModel camera_;
+  CameraRig camera_;
   HeadParameters params_;
-  grid::PanTilt angles_;
-  grid::PanTilt velocity_;
+  PanTilt angles_;
+  PanTilt velocity_;
   GazeCommand command_;
 };
 

@@ -3,14 +3,14 @@
 // when it is in the image, near enough and not hidden behind an obstacle.
 #pragma once
 
-#include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <cstdint>
 #include <span>
 #include <string>
 #include <vector>
 
-#include "grid/camera_model.hpp"
 #include "grid/field_geometry.hpp"
+#include "world/camera_rig.hpp"
 #include "world/objects.hpp"
 #include "world/occlusion.hpp"
 
@@ -44,15 +44,17 @@ struct LandmarkPerceptorParameters {
 
 class LandmarkPerceptor {
  public:
-  LandmarkPerceptor(const grid::CameraModel& camera, const LandmarkPerceptorParameters& parameters);
+  LandmarkPerceptor(const CameraRig& camera, const LandmarkPerceptorParameters& parameters);
 
-  // Appends the landmarks seen with the true head angles, projected with the measured ones.
+  // Appends the landmarks the true camera sees, projected with the nominal one. `scene` is in
+  // the frame below the true optical centre, `sceneOrigin` (robot frame).
   void perceive(std::span<const WorldLandmark> landmarks, const Eigen::Isometry2d& robotTworld,
-                const grid::PanTilt& trueHead, const grid::PanTilt& measuredHead,
-                const OcclusionScene& scene, std::vector<LandmarkPercept>& seen) const;
+                const Eigen::Isometry3d& trueCamera, const Eigen::Isometry3d& nominalCamera,
+                const OcclusionScene& scene, const Eigen::Vector2d& sceneOrigin,
+                std::vector<LandmarkPercept>& seen) const;
 
  private:
-  grid::CameraModel camera_;
+  CameraRig camera_;
   LandmarkPerceptorParameters params_;
 };
 

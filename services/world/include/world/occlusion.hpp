@@ -14,7 +14,8 @@
 namespace world {
 
 struct Occluder {
-  int object = -1;      // WorldObject::id
+  int object = -1;  // WorldObject::id
+  ObjectKind kind = ObjectKind::Pole;
   Footprint footprint;  // robot frame
   double height = 0.0;
   Shadow shadow;

@@ -17,6 +17,7 @@ enum class Stream : std::uint64_t {
   Perception = 5,    // obstacle, ball and landmark percepts (robot)
   Localization = 6,  // self-localization estimate (robot)
   Failures = 7,      // falls and pose jumps (robot)
+  Camera = 8,        // the realistic camera: mounting, gait phase, detection errors (robot)
 };
 
 class Random {

@@ -12,11 +12,11 @@
 #include <string_view>
 #include <vector>
 
-#include "grid/camera_model.hpp"
 #include "grid/field_geometry.hpp"
 #include "world/ball.hpp"
 #include "world/ball_model.hpp"
 #include "world/ball_perceptor.hpp"
+#include "world/camera_rig.hpp"
 #include "world/failures.hpp"
 #include "world/head.hpp"
 #include "world/head_measurement.hpp"
@@ -43,7 +43,18 @@ namespace world {
 //             pole-distance-to-field, pole-radius, goal-post-radius, line-width,
 //             goal-height, pole-height}                                     # mm, table 2.1
 //   camera:  {height, max-distance: mm; horizontal-opening-angle, vertical-opening-angle,
-//             min-pan, max-pan, min-tilt, max-tilt: rad}
+//             min-pan, max-pan, min-tilt, max-tilt: rad; and the world camera of issue 15,
+//             defaults in world::CameraParameters (camera_rig.hpp):
+//             model: realistic | idealised (idealised first resets every error below to off);
+//             camera-forward, camera-up, hip-height: mm; mounting-std-dev: rad;
+//             gait-frequency: Hz; sway-roll-amplitude, sway-pitch-amplitude, kick-sway-pitch:
+//             rad; turn-sway-gain; kick-duration, nominal-image-joint-offset: ms;
+//             blur-speed-threshold: rad/s; blur-miss-per-speed: per rad/s;
+//             blur-std-dev-per-speed: rad per rad/s; miss-rate-near, miss-rate-far,
+//             miss-rate-hidden, false-positive-rate, phantom-rate, phantom-detection,
+//             ball-obstacle-rate, goal-post-obstacle-rate: fractions; phantom-lifetime: ms;
+//             phantom-radius: mm}
+//   camera: idealised             # short for camera: {model: idealised}
 //   head:    {max-pan-speed, max-tilt-speed: rad/s; position-gain: 1/s}
 //   head-noise: {image-joint-offset-min, image-joint-offset-max: ms; pan-std-dev,
 //             tilt-std-dev, walking-pan-std-dev, walking-tilt-std-dev: rad}
@@ -111,7 +122,7 @@ namespace world {
 struct WorldParameters {
   grid::FieldDimensions field;
   FieldObjectParameters fieldObjects;
-  grid::CameraParameters camera;
+  CameraParameters camera;
   HeadParameters head;
   HeadNoiseParameters headNoise;
   ObstaclePerceptorParameters obstaclePerceptor;
@@ -155,7 +166,7 @@ struct RobotSpec {
   double radius = 0.2;   // m
   double height = 0.55;  // m
   bool perceive = true;
-  grid::PanTilt head{0.0, 0.45};
+  PanTilt head{0.0, 0.45};
   MotionSpec motion;
   FailureParameters failures;
 };

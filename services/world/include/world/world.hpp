@@ -12,12 +12,13 @@
 #include <string_view>
 #include <vector>
 
-#include "grid/camera_model.hpp"
 #include "grid/field_geometry.hpp"
 #include "grid/percepts.hpp"
 #include "world/ball.hpp"
 #include "world/ball_model.hpp"
 #include "world/ball_perceptor.hpp"
+#include "world/camera_rig.hpp"
+#include "world/detection_errors.hpp"
 #include "world/failures.hpp"
 #include "world/ground_truth.hpp"
 #include "world/head.hpp"
@@ -37,12 +38,17 @@ namespace world {
 struct RobotTruth {
   grid::Pose2 pose;                                     // worldTrobot
   Eigen::Vector3d velocity = Eigen::Vector3d::Zero();   // world frame: vx, vy (m/s), ω (rad/s)
-  grid::PanTilt head;                                   // joint angles at the image
-  grid::PanTilt headVelocity;                           // rad/s
-  grid::PanTilt headError;                              // read − true
+  PanTilt head;                                         // joint angles at the image
+  PanTilt headVelocity;                                 // rad/s
+  PanTilt headError;                                    // read − true
   double imageJointOffset = 0.0;                        // s
   Eigen::Vector3d poseError = Eigen::Vector3d::Zero();  // estimate − truth (x, y, θ)
   bool walking = false;
+  // The world's camera (issue 15): torso sway at the image, the robot's fixed mounting error
+  // (roll, pitch, yaw) and the true camera pose robotTcamera the image was taken with.
+  Sway sway;
+  Eigen::Vector3d mounting = Eigen::Vector3d::Zero();
+  Eigen::Isometry3d camera = Eigen::Isometry3d::Identity();
   std::vector<ScanlineTruth> scanlines;  // one per percept
 };
 
@@ -116,7 +122,7 @@ class World {
   const Scenario& scenario() const { return scenario_; }
   std::uint64_t seed() const { return seed_; }
   const grid::FieldGeometry& field() const { return field_; }
-  const grid::CameraModel& camera() const { return camera_; }
+  const CameraRig& camera() const { return camera_; }
 
  private:
   struct SimRobot;
@@ -139,7 +145,7 @@ class World {
   Scenario scenario_;
   std::uint64_t seed_;
   grid::FieldGeometry field_;
-  grid::CameraModel camera_;
+  CameraRig camera_;
   HeadMeasurement headMeasurement_;
   ObstaclePerceptor obstaclePerceptor_;
   BallPerceptor ballPerceptor_;
