@@ -7,6 +7,7 @@ gridgaze_test(world_tests
   motion_test.cpp
   scenario_test.cpp
   world_test.cpp
+  camera_rig_test.cpp
 )
 target_link_libraries(world_tests PRIVATE gridgaze::world)
 

@@ -14,7 +14,7 @@ namespace world {
 namespace {
 
 TEST(HeadJoints, MoveAtMostAtMaximumSpeedAndStopAtTheTarget) {
-  const grid::CameraModel camera;
+  const CameraRig camera;
   HeadJoints head(camera, HeadParameters{}, {0.0, 0.45});
   const double dt = 1.0 / 30.0;
   head.command(GazeCommand::headAngles(1.0, 0.45));
@@ -38,17 +38,17 @@ TEST(HeadJoints, MoveAtMostAtMaximumSpeedAndStopAtTheTarget) {
 }
 
 TEST(HeadJoints, GroundTargetsInRobotAndWorldCoordinates) {
-  const grid::CameraModel camera;
+  const CameraRig camera;
   HeadJoints head(camera, HeadParameters{}, {0.0, 0.45});
   head.command(GazeCommand::robotPoint({1.0, 1.0}));
   // lookAt: pan atan2(1, 1) = π/4, tilt atan(0.5 / √2) = 0.339837.
-  const grid::PanTilt t = head.targetAngles({});
+  const PanTilt t = head.targetAngles({});
   EXPECT_NEAR(t.pan, M_PI / 4.0, 1e-12);
   EXPECT_NEAR(t.tilt, 0.339837, 1e-6);
   // A world point goes through the robot's pose estimate: at (1, 0) facing +y the world point
   // (1, 2) is 2 m straight ahead.
   head.command(GazeCommand::worldPoint({1.0, 2.0}));
-  const grid::PanTilt w = head.targetAngles({1.0, 0.0, M_PI / 2.0});
+  const PanTilt w = head.targetAngles({1.0, 0.0, M_PI / 2.0});
   EXPECT_NEAR(w.pan, 0.0, 1e-12);
   EXPECT_NEAR(w.tilt, std::atan2(0.5, 2.0), 1e-12);
 }
@@ -57,14 +57,14 @@ TEST(HeadMeasurement, DeviationsGrowWithPanSpeedAndWalking) {
   const HeadMeasurement m;
   // E[Δ²] of Δ ~ U[20 ms, 40 ms] = (0.02² + 0.02·0.04 + 0.04²)/3 = 0.000933 s².
   EXPECT_NEAR(m.meanSquareOffset(), 0.00093333, 1e-8);
-  const grid::PanTilt still = m.stdDev({0.0, 0.0}, false);
+  const PanTilt still = m.stdDev({0.0, 0.0}, false);
   EXPECT_NEAR(still.pan, 0.005, 1e-12);
   EXPECT_NEAR(still.tilt, 0.004, 1e-12);
   // At 4 rad/s: √(0.005² + 0.000933·16) = 0.122304 rad.
-  const grid::PanTilt fast = m.stdDev({4.0, 0.0}, false);
+  const PanTilt fast = m.stdDev({4.0, 0.0}, false);
   EXPECT_NEAR(fast.pan, 0.122304, 1e-6);
   EXPECT_NEAR(fast.tilt, 0.004, 1e-12);
-  const grid::PanTilt walking = m.stdDev({0.0, 0.0}, true);
+  const PanTilt walking = m.stdDev({0.0, 0.0}, true);
   EXPECT_NEAR(walking.pan, std::hypot(0.005, 0.02), 1e-12);
   EXPECT_NEAR(walking.tilt, std::hypot(0.004, 0.03), 1e-12);
 }

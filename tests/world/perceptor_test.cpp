@@ -201,7 +201,7 @@ TEST(ObstaclePerceptor, FreeScanlinesEndAtTheUpperImageEdge) {
   World w(s);
   w.step();
   const RobotFrame& f = w.frame(robotIndex(w));
-  const grid::PanTilt head{0.3, 0.9};
+  const Eigen::Isometry3d head = w.camera().nominalPose({0.3, 0.9});
   const ObstaclePerceptor perceptor(w.camera(), s.parameters.obstaclePerceptor);
   for (std::size_t i = 0; i < f.camera.scanlines.size(); ++i) {
     const grid::ScanlinePercept& p = f.camera.scanlines[i];

@@ -46,9 +46,12 @@ inline ObjectSpec poleRelative(const std::string& name, const std::string& robot
 }
 
 // A robot standing at (−2, 0.6) facing +x: the opponent goal is 5 m away, beyond the camera's
-// 4.5 m, the field poles are out of view; the ball lies in a corner of the carpet.
+// 4.5 m, the field poles are out of view; the ball lies in a corner of the carpet. The camera is
+// the idealised one (the point camera these tests were worked out for); tests of the realistic
+// camera switch its error sources on one by one (camera_rig_test.cpp).
 inline Scenario standingRobot(bool quiet) {
   Scenario s;
+  s.parameters.camera = CameraParameters::idealised();
   s.name = "test";
   s.ball.placement.position = Eigen::Vector2d(-3.2, -2.4);
   s.robots.push_back(robotAt("robot-1", -2.0, 0.6, 0.0));

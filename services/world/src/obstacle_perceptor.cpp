@@ -113,7 +113,9 @@ void ObstaclePerceptor::perceive(const CameraView& view, const OcclusionScene& s
   };
 
   // Pass 2: what the perception makes of each column.
-  const double blur = blurExcess(cp, view.panSpeed);
+  // (`blurred` marks base points a switched-on blur acted on.)
+  const bool blurOn = cp.blurMissPerSpeed > 0.0 || cp.blurStdDevPerSpeed > 0.0;
+  const double blur = blurOn ? blurExcess(cp, view.panSpeed) : 0.0;
   for (int i = 0; i < n; ++i) {
     const Column& c = columns[static_cast<std::size_t>(i)];
     const double u = scanlineU(i);

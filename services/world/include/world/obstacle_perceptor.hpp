@@ -50,7 +50,7 @@ struct ScanlineTruth {
   // (a line, a shadow; `groundPoint` is where; `object` −1). `phantom`: that false point is a
   // persistent spot. `ball`: the ball taken for an obstacle (`groundPoint` its near side).
   // `goalPost`: the scanline ended free at a recognised goal post's base (`object` the post).
-  // `blurred`: the pan speed was above the blur threshold for this frame's base point.
+  // `blurred`: motion blur (switched on, pan speed above its threshold) acted on this scanline.
   bool missed = false;
   bool falsePositive = false;
   bool phantom = false;
