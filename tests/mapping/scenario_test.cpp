@@ -27,6 +27,14 @@ using grid::FrameStatus;
 const std::filesystem::path kScenarios = GRIDGAZE_SCENARIO_DIR;
 constexpr double kPi = std::numbers::pi;
 
+// The bounds of these thesis scenarios were derived for the world's idealised camera (the
+// errors the mapper's sensor model assumes, 6.1.6); the realistic camera of issue 15 (the
+// world's default) adds sway, mounting error, misses and false points they do not allow for.
+world::Scenario idealisedCamera(world::Scenario s) {
+  s.parameters.camera = world::CameraParameters::idealised();
+  return s;
+}
+
 // Where pictures of the runs go (for a human to look at; the tests check numbers).
 std::filesystem::path pictureDir() {
   const std::filesystem::path dir =
@@ -48,7 +56,7 @@ void writeFigure(const MappedRobot& r, const std::string& name) {
 // --- 7.2: three poles and a box -------------------------------------------------------------
 
 TEST(MappingScenario, Figure7_2ThreePolesAndABoxWithoutPhantoms) {
-  world::Scenario scenario = world::loadScenario(kScenarios / "figure-7.2.yaml");
+  world::Scenario scenario = idealisedCamera(world::loadScenario(kScenarios / "figure-7.2.yaml"));
   ASSERT_GT(scenario.parameters.obstaclePerceptor.outlierRate, 0.0);  // outliers switched on
   // The objects span bearings from −45° to +25°: the head sweeps over them (60° image) at up to
   // 1.9 rad/s (±0.45 rad in 1.5 s), as a search sweep does; fast pans are what smears percepts
@@ -81,8 +89,8 @@ TEST(MappingScenario, Figure7_2ThreePolesAndABoxWithoutPhantoms) {
 // distance to the pole's centre minus its radius (7.3). The bound is the camera model's (see
 // services/eval/src/mapping_experiments.cpp).
 eval::AccuracyResult accuracyExperiment(int number) {
-  const world::Scenario scenario = world::loadScenario(
-      kScenarios / ("table-7.4-experiment-" + std::to_string(number) + ".yaml"));
+  const world::Scenario scenario = idealisedCamera(world::loadScenario(
+      kScenarios / ("table-7.4-experiment-" + std::to_string(number) + ".yaml")));
   eval::AccuracyOptions options;
   options.figurePath =
       (pictureDir() / ("table-7.4-experiment-" + std::to_string(number) + ".png")).string();
@@ -233,6 +241,7 @@ TEST(MappingScenario, NothingIsMappedInTheShadowOfAnObstacle) {
   // A tall box (0.6 m > the camera's 0.5 m) 1.2 m ahead and a pole 2.6 m ahead right behind it
   // (the situation of figure 6.7's invisible pylon).
   world::Scenario scenario;
+  scenario.parameters.camera = world::CameraParameters::idealised();
   scenario.name = "shading";
   scenario.ball.placement.position = Eigen::Vector2d(-3.3, -2.4);
   scenario.robots.push_back(standingRobot("robot-1", 1, 1, -2.0, 0.0, 0.0, 0.3));

@@ -77,7 +77,9 @@ TEST(PipelineTeam, TeammatesSeeEachOtherThroughTheirShares) {
 // as uncertain. (Scaling a whole beam by the factor at its end reached 68-92 %, but left a
 // smeared cell in figure 7.2's map.)
 double ownPolePresence(bool lateralScaling, int robot) {
-  const world::Scenario scenario = world::loadScenario(kScenarios + "/services-test.yaml");
+  // (The presence bounds were measured on the world's idealised camera, issue 15.)
+  world::Scenario scenario = world::loadScenario(kScenarios + "/services-test.yaml");
+  scenario.parameters.camera = world::CameraParameters::idealised();
   world::World w(scenario);
   MappingStageParameters mapping;
   mapping.mapping.freeBeamLateralScaling = lateralScaling;

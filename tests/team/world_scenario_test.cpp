@@ -17,6 +17,7 @@ namespace {
 constexpr const char* kScenario = R"(
 name: team-hidden-box
 seed: 3
+camera: idealised   # the idealised camera this was worked out for (issue 15)
 objects:
   - {type: box, name: wall, position: [-1100, 0], size: [200, 900], height: 500}
   - {type: box, name: hidden, position: [0, 0], size: [300, 300], height: 300}
