@@ -6,6 +6,7 @@ gridgaze_test(world_tests
   ball_test.cpp
   motion_test.cpp
   scenario_test.cpp
+  ball_placement_test.cpp
   world_test.cpp
 )
 target_link_libraries(world_tests PRIVATE gridgaze::world)

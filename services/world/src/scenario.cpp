@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <initializer_list>
@@ -354,10 +355,34 @@ Placement readPlacement(const Reader& r, bool required, bool withPose) {
   return p;
 }
 
+// The ball's placement rule (BallPlacementRule): placement, seen-from, sight-margin.
+BallPlacementRule readBallPlacementRule(const Reader& r, const Placement& placement) {
+  BallPlacementRule rule;
+  const std::string kind = r.text("placement", "anywhere");
+  if (kind == "in-front-unshadowed") {
+    rule.kind = BallPlacementRule::Kind::InFrontUnshadowed;
+  } else if (kind != "anywhere") {
+    r.fail("placement", "unknown rule '" + kind + "' (anywhere or in-front-unshadowed)");
+  }
+  if (rule.kind == BallPlacementRule::Kind::Anywhere &&
+      (r.has("seen-from") || r.has("sight-margin"))) {
+    r.fail(r.has("seen-from") ? "seen-from" : "sight-margin",
+           "applies to placement: in-front-unshadowed");
+  }
+  if (rule.kind != BallPlacementRule::Kind::Anywhere && !placement.randomRegion) {
+    r.fail("placement", "a placement rule needs a random-region to draw from");
+  }
+  rule.seenFrom = r.text("seen-from", rule.seenFrom);
+  rule.sightMargin = r.nonNegative("sight-margin", rule.sightMargin, kMilli);
+  return rule;
+}
+
 void readBall(const Reader& r, Scenario& s) {
   r.allowOnly({"position", "random-region", "velocity", "radius", "rolling-deceleration",
-               "restitution", "border-restitution", "out-time", "kicks"});
+               "restitution", "border-restitution", "out-time", "kicks", "placement", "seen-from",
+               "sight-margin"});
   s.ball.placement = readPlacement(r, false, false);
+  s.ball.rule = readBallPlacementRule(r, s.ball.placement);
   s.ball.velocity = r.optionalVector2("velocity", kMilli).value_or(Eigen::Vector2d::Zero());
   BallParameters& b = s.parameters.ball;
   b.radius = r.positive("radius", b.radius, kMilli);
@@ -567,6 +592,25 @@ Scenario readScenario(const Reader& r, const std::string& source, const std::str
   return s;
 }
 
+// A rule needs a drawn ball and a robot to see it from.
+void validateBallPlacementRule(const Scenario& s, const std::string& source) {
+  const BallPlacementRule& rule = s.ball.rule;
+  if (rule.kind == BallPlacementRule::Kind::Anywhere) {
+    return;
+  }
+  if (!s.ball.placement.randomRegion) {
+    throw ScenarioError(source, "ball.placement", "a placement rule needs a random-region");
+  }
+  if (s.robots.empty()) {
+    throw ScenarioError(source, "ball.placement", "in-front-unshadowed needs a robot");
+  }
+  if (!rule.seenFrom.empty() &&
+      std::none_of(s.robots.begin(), s.robots.end(),
+                   [&](const RobotSpec& r) { return r.name == rule.seenFrom; })) {
+    throw ScenarioError(source, "ball.seen-from", "no robot named '" + rule.seenFrom + "'");
+  }
+}
+
 }  // namespace
 
 ScenarioError::ScenarioError(const std::string& source, const std::string& key,
@@ -618,6 +662,7 @@ void validateScenario(const Scenario& s, std::string_view sourceView) {
     checkRelative(s.objects[i].placement, path);
   }
   checkRelative(s.ball.placement, "ball");
+  validateBallPlacementRule(s, source);
   if (s.parameters.obstaclePerceptor.scanlineCount < 1) {
     throw ScenarioError(source, "obstacle-perceptor.scanlines", "must be at least 1");
   }

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
+#include <span>
 #include <stdexcept>
 
 namespace world {
@@ -28,16 +30,23 @@ class Placer {
   template <class FootprintAt>
   Eigen::Vector2d draw(const Region& region, const std::string& what,
                        const FootprintAt& footprintAt) {
+    return draw(region, what, footprintAt, [](const Eigen::Vector2d&) { return true; });
+  }
+  // The same, taking only centres that `accept` takes as well (a placement rule).
+  template <class FootprintAt, class Accept>
+  Eigen::Vector2d draw(const Region& region, const std::string& what,
+                       const FootprintAt& footprintAt, const Accept& accept) {
     for (int attempt = 0; attempt < kPlacementAttempts; ++attempt) {
       const Eigen::Vector2d c(rng_.uniform(region.min.x(), region.max.x()),
                               rng_.uniform(region.min.y(), region.max.y()));
-      if (isFree(footprintAt(c))) {
+      if (isFree(footprintAt(c)) && accept(c)) {
         return c;
       }
     }
     throw ScenarioError(scenario_, what + ".random-region",
                         "no free place found in " + std::to_string(kPlacementAttempts) +
-                            " draws (region too small or too crowded)");
+                            " draws (region too small or too crowded, or the placement rule "
+                            "holds nowhere in it)");
   }
 
  private:
@@ -113,10 +122,65 @@ std::vector<bool> placeFixed(const Scenario& s, Placer& placer, Layout& layout) 
   return placed;
 }
 
+// --- The ball's placement rule (BallPlacementRule, scenario.hpp) ---------------------------
+
+// Steps along the line of sight at which its clearance to a footprint is taken.
+constexpr double kSightStep = 0.01;  // m
+
+// Whether `ball` satisfies the scenario's rule, everything else placed (`field`: the field's
+// objects; the scenario's objects and robots are in `layout`).
+bool ballPlacementHolds(const Scenario& s, const Layout& layout, std::span<const WorldObject> field,
+                        const Eigen::Vector2d& ball) {
+  const BallPlacementRule& rule = s.ball.rule;
+  if (rule.kind == BallPlacementRule::Kind::Anywhere) {
+    return true;
+  }
+  std::size_t seer = 0;
+  for (std::size_t i = 0; i < s.robots.size(); ++i) {
+    if (s.robots[i].name == rule.seenFrom) {
+      seer = i;
+    }
+  }
+  const grid::Pose2& eye = layout.robots[seer];
+  const Eigen::Vector2d sight = ball - eye.position();
+  const double bearing =
+      std::remainder(std::atan2(sight.y(), sight.x()) - eye.theta, 2.0 * std::numbers::pi);
+  if (std::abs(bearing) > rule.maxBearing) {
+    return false;
+  }
+  const double clearance = s.parameters.ball.radius + rule.sightMargin;
+  const int steps = std::max(1, static_cast<int>(std::ceil(sight.norm() / kSightStep)));
+  const auto clears = [&](const Footprint& f) {
+    for (int k = 0; k <= steps; ++k) {
+      if (f.contact(eye.position() + sight * (static_cast<double>(k) / steps)).distance <
+          clearance) {
+        return false;
+      }
+    }
+    return true;
+  };
+  for (const WorldObject& o : field) {
+    if (o.obstacle && !clears(o.footprint)) {
+      return false;
+    }
+  }
+  for (const Footprint& f : layout.objects) {
+    if (!clears(f)) {
+      return false;
+    }
+  }
+  for (std::size_t i = 0; i < s.robots.size(); ++i) {
+    if (i != seer && !clears(Footprint::circle(layout.robots[i].position(), s.robots[i].radius))) {
+      return false;
+    }
+  }
+  return true;
+}
+
 // Then the random ones, in file order: objects, robots, ball (the order of the draws, so that
 // a seed gives the same world).
-void placeRandom(const Scenario& s, const std::vector<bool>& placedObjects, Placer& placer,
-                 Layout& layout) {
+void placeRandom(const Scenario& s, const std::vector<bool>& placedObjects,
+                 std::span<const WorldObject> field, Placer& placer, Layout& layout) {
   for (std::size_t i = 0; i < s.objects.size(); ++i) {
     const ObjectSpec& o = s.objects[i];
     if (!placedObjects[i]) {
@@ -141,16 +205,17 @@ void placeRandom(const Scenario& s, const std::vector<bool>& placedObjects, Plac
   if (s.ball.placement.randomRegion) {
     layout.ball = placer.draw(
         *s.ball.placement.randomRegion, "ball",
-        [&](const Eigen::Vector2d& at) { return Footprint::circle(at, s.parameters.ball.radius); });
+        [&](const Eigen::Vector2d& at) { return Footprint::circle(at, s.parameters.ball.radius); },
+        [&](const Eigen::Vector2d& at) { return ballPlacementHolds(s, layout, field, at); });
   }
 }
 
-Layout layOut(const Scenario& s, Placer& placer) {
+Layout layOut(const Scenario& s, std::span<const WorldObject> field, Placer& placer) {
   Layout layout;
   layout.objects.resize(s.objects.size());
   layout.robots.resize(s.robots.size());
   const std::vector<bool> placed = placeFixed(s, placer, layout);
-  placeRandom(s, placed, placer, layout);
+  placeRandom(s, placed, field, placer, layout);
   return layout;
 }
 
@@ -208,7 +273,7 @@ void World::place() {
   for (const WorldObject& o : objects_) {
     placer.take(o.footprint);
   }
-  const Layout layout = layOut(scenario_, placer);
+  const Layout layout = layOut(scenario_, objects_, placer);
   ball_.place({layout.ball, scenario_.ball.velocity});
   addScenarioObjects(layout.objects, layout.robots);
   const int firstRobotObject = static_cast<int>(objects_.size() - scenario_.robots.size());

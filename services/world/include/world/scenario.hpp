@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <filesystem>
+#include <numbers>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -67,6 +68,10 @@ namespace world {
 //                                 # border-restitution
 //     out-time: 2000              # ms off the field before the referee puts it back (0: never)
 //     kicks: [{time: 5000, velocity: [1500, 0]}]   # ms, mm/s
+//     placement: anywhere         # with random-region: where in it the ball may be drawn
+//                                 # (BallPlacementRule): anywhere | in-front-unshadowed
+//     seen-from: robot-1          # in-front-unshadowed: the robot (default: the first)
+//     sight-margin: 100           # in-front-unshadowed, mm
 //   objects:                      # test objects; goals and centre-line poles are always there
 //     - type: pole | pylon | box  # required
 //       name: pole-1              # default: type and number
@@ -165,8 +170,28 @@ struct ScheduledKick {
   Eigen::Vector2d velocity = Eigen::Vector2d::Zero();  // m/s
 };
 
+// Where in its random-region a ball may be drawn, stated by the scenario before any run, so that
+// an experiment never picks its seeds by what the world turned out to be (issue 15). 7.4's
+// experiment 1 (figure 7.4) has the robot "observing the scenario": in-front-unshadowed draws the
+// ball only where it lies in front of the robot `seen-from` (|bearing| from its heading at most
+// max-bearing) and where the ground line from that robot's position to the ball clears every
+// obstacle's footprint (other than the robot's own) by the ball's radius plus sight-margin. A
+// ground point hidden by an object lies on a line from below the camera through the object's
+// footprint (world/shadow.hpp: the shadow is the union of segments [p, k·p], p in the
+// footprint), so such a ball lies outside every object's shadow as seen from the robot, whatever
+// the object's height. The rule is a condition on the draw (draws that break it are redrawn), not
+// a filter on outcomes: the ball's later motion and the perception are not consulted.
+struct BallPlacementRule {
+  enum class Kind : std::uint8_t { Anywhere, InFrontUnshadowed };
+  Kind kind = Kind::Anywhere;
+  std::string seenFrom;                        // robot name; empty: the scenario's first robot
+  double maxBearing = 0.5 * std::numbers::pi;  // rad: the half plane before the robot
+  double sightMargin = 0.1;                    // m beyond the ball's radius
+};
+
 struct BallSpec {
-  Placement placement;  // default: the kick-off point
+  Placement placement;     // default: the kick-off point
+  BallPlacementRule rule;  // applies to a random-region placement
   Eigen::Vector2d velocity = Eigen::Vector2d::Zero();
   std::vector<ScheduledKick> kicks;
 };
