@@ -21,7 +21,11 @@ add_library(gridgaze_eval
   src/experiments/inhibition_of_return.cpp
   src/experiments/team.cpp
   src/experiments/targets.cpp
+  src/experiments/audit.cpp
   src/evaluation.cpp
+  src/seeds.cpp
+  src/build_info.cpp
+  src/map_audit.cpp
 )
 add_library(gridgaze::eval ALIAS gridgaze_eval)
 target_include_directories(gridgaze_eval PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
@@ -32,6 +36,20 @@ target_link_libraries(gridgaze_eval
 # OctoMap's headers are not ours: no warnings-as-errors from them.
 target_include_directories(gridgaze_eval SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
 gridgaze_warnings(gridgaze_eval)
+# How this build was made, for the report (issue 15 item 4): on build_info.cpp alone, so that a
+# change of flags recompiles one file. A sanitizer build refuses to time.
+string(TOUPPER "${CMAKE_BUILD_TYPE}" gridgaze_build_type_upper)
+get_directory_property(gridgaze_directory_options COMPILE_OPTIONS)
+string(JOIN " " gridgaze_eval_flags ${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${gridgaze_build_type_upper}}
+       ${gridgaze_directory_options})
+string(STRIP "${gridgaze_eval_flags}" gridgaze_eval_flags)
+if(GRIDGAZE_SANITIZE OR GRIDGAZE_TSAN)
+  set(gridgaze_sanitizer_build 1)
+else()
+  set(gridgaze_sanitizer_build 0)
+endif()
+set_source_files_properties(src/build_info.cpp PROPERTIES COMPILE_DEFINITIONS
+  "GRIDGAZE_BUILD_TYPE=\"${CMAKE_BUILD_TYPE}\";GRIDGAZE_CXX_COMPILER=\"${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}\";GRIDGAZE_CXX_FLAGS=\"${gridgaze_eval_flags}\";GRIDGAZE_SANITIZER_BUILD=${gridgaze_sanitizer_build}")
 
 # gridgaze-eval: lands in build/bin with every other executable (CMAKE_RUNTIME_OUTPUT_DIRECTORY).
 add_executable(gridgaze_eval_main eval_main.cpp)

@@ -1,10 +1,14 @@
-// gridgaze-eval --out DIR [--quick] [--seeds N]: reruns thesis chapter 7 on the simulated world
-// and writes DIR/report.md, DIR/report.json and the PNG figures (services/eval/README in the top
-// README's "Evaluation" section). Deterministic for the seeds, one process, no DDS.
+// gridgaze-eval --out DIR [--quick] [--seeds N] [--seed-set tuning|report]: reruns thesis
+// chapter 7 on the simulated world and writes DIR/report.md, DIR/report.json and the PNG figures
+// (the top README's "Evaluation" section). Deterministic for the seeds, one process, no DDS. The
+// report's tables are over the report seeds (the default); --seed-set tuning runs the same on
+// the seeds defaults are tuned on (eval/seeds.hpp).
 #include <iostream>
+#include <optional>
 #include <string>
 
 #include "eval/evaluation.hpp"
+#include "eval/seeds.hpp"
 #include "service/command_line.hpp"
 
 namespace {
@@ -14,11 +18,13 @@ namespace service = gridgaze::service;
 int run(int argc, char** argv) {
   service::CommandLineSpec spec;
   spec.program = "gridgaze-eval";
-  spec.synopsis = "--out DIR [--quick] [--seeds N] [--scenarios DIR]";
+  spec.synopsis = "--out DIR [--quick] [--seeds N] [--seed-set tuning|report] [--scenarios DIR]";
   spec.flags = {
       {"out", true, "where report.md, report.json and the figures go (created)"},
       {"quick", false, "shorter runs, one seed (what CI runs)"},
       {"seeds", true, "seeds per experiment, 1 to 100 (default 5; 1 with --quick)"},
+      {"seed-set", true,
+       "report (default: seeds 1..N, the report's) or tuning (1001..1000+N, the sweep's)"},
       {"scenarios", true, "scenario files (default: the source tree's config/scenarios)"}};
   const service::Arguments arguments = service::parseCommandLine(argc, argv, spec);
   eval::EvaluationOptions options;
@@ -34,7 +40,14 @@ int run(int argc, char** argv) {
   options.out = *out;
   options.quick = arguments.has("quick");
   if (arguments.has("seeds")) {
-    options.seeds = static_cast<int>(arguments.integer("seeds", 0, 1, 100));
+    options.seeds = static_cast<int>(arguments.integer("seeds", 0, 1, eval::kMaxSeeds));
+  }
+  if (const auto set = arguments.value("seed-set")) {
+    const std::optional<eval::SeedSet> named = eval::seedSetNamed(*set);
+    if (!named) {
+      throw service::UsageError("--seed-set: expected tuning or report, got '" + *set + "'");
+    }
+    options.seedSet = *named;
   }
   if (const auto dir = arguments.value("scenarios")) {
     options.scenarioDir = *dir;

@@ -1,8 +1,10 @@
 // gridgaze-eval-sweep: reruns one experiment of gridgaze-eval (7.4 experiment 1 or 2, the team,
 // 7.2 validity or 7.3 accuracy) with gaze or mapping parameters overridden on the command line,
 // so that a parameter change is judged on the same runs and seeds as the report before it
-// becomes a default. Prints the mean and the per-seed values.
-//   gridgaze-eval-sweep (exp1|exp2|team|validity|accuracy) [--seeds N] [--duration S]
+// becomes a default. Prints the mean and the per-seed values. It runs the tuning seeds by
+// default (eval/seeds.hpp), so that a default is never chosen on the seeds the report shows.
+//   gridgaze-eval-sweep (exp1|exp2|team|validity|accuracy) [--seeds N] [--seed-set tuning|report]
+//                       [--duration S]
 //                       [--behavior active|localization|ball_tracking|look_at_ball]
 //                       [--solo-gaze] [key=value ...]
 // key=value: a gaze parameter of config/gaze.yaml (e.g. number-of-particles=20), a mapping
@@ -12,11 +14,13 @@
 #include <algorithm>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "eval/coverage.hpp"
 #include "eval/mapping_experiments.hpp"
+#include "eval/seeds.hpp"
 #include "eval/team_experiment.hpp"
 #include "gaze/gaze_parameters.hpp"
 #include "grid/mapping_parameters.hpp"
@@ -51,6 +55,8 @@ int run(int argc, char** argv) {
   spec.synopsis = "(exp1|exp2|team|validity|accuracy) [options] [key=value ...]";
   spec.flags = {
       {"seeds", true, "seeds, 1 to 100 (default 5)"},
+      {"seed-set", true,
+       "tuning (default: seeds 1001..1000+N) or report (1..N, the report's: look, do not tune)"},
       {"duration", true, "seconds per run (default: the report's, 60; validity 10, accuracy 20)"},
       {"behavior", true, "active (default), localization, ball_tracking or look_at_ball"},
       {"solo-gaze", false, "the team experiment without team-aware gaze"}};
@@ -70,7 +76,14 @@ int run(int argc, char** argv) {
         service::usageText(spec));
   }
   const std::string experiment = positional[0];
-  const int seedCount = static_cast<int>(arguments.integer("seeds", 5, 1, 100));
+  const int seedCount = static_cast<int>(arguments.integer("seeds", 5, 1, eval::kMaxSeeds));
+  const std::string setName = arguments.value("seed-set").value_or("tuning");
+  const std::optional<eval::SeedSet> seedSet = eval::seedSetNamed(setName);
+  if (!seedSet) {
+    throw service::UsageError("--seed-set: expected tuning or report, got '" + setName + "'");
+  }
+  const std::vector<std::uint64_t> seeds = eval::seedsOf(*seedSet, seedCount);
+  std::cout << "seed set " << eval::toString(*seedSet) << "\n";
   const double duration = arguments.number("duration",
                                            experiment == "validity"   ? 10.0
                                            : experiment == "accuracy" ? 20.0
@@ -114,7 +127,7 @@ int run(int argc, char** argv) {
   std::vector<Sample> samples;
   if (experiment == "team") {
     const world::Scenario scene = world::loadScenario(dir / "team.yaml");
-    for (const std::uint64_t seed : eval::pickSeeds(scene, seedCount)) {
+    for (const std::uint64_t seed : seeds) {
       eval::TeamOptions o;
       o.duration = duration;
       o.seed = seed;
@@ -142,7 +155,7 @@ int run(int argc, char** argv) {
   if (experiment == "validity") {
     const world::Scenario scene = world::loadScenario(dir / "figure-7.2.yaml");
     int worst = 0;
-    for (const std::uint64_t seed : eval::pickSeeds(scene, seedCount)) {
+    for (const std::uint64_t seed : seeds) {
       eval::ValidityOptions o;
       o.duration = duration;
       o.seed = seed;
@@ -165,7 +178,6 @@ int run(int argc, char** argv) {
           world::loadScenario(dir / ("table-7.4-experiment-" + std::to_string(k) + ".yaml"));
       double occupied = 0.0;
       double free = 0.0;
-      const std::vector<std::uint64_t> seeds = eval::pickSeeds(scene, seedCount);
       for (const std::uint64_t seed : seeds) {
         eval::AccuracyOptions o;
         o.duration = duration;
@@ -183,10 +195,6 @@ int run(int argc, char** argv) {
   const bool first = experiment == "exp1";
   const world::Scenario scene =
       world::loadScenario(dir / (first ? "experiment-1.yaml" : "experiment-2.yaml"));
-  const std::vector<std::uint64_t> seeds =
-      first ? eval::pickSeeds(scene, seedCount,
-                              [&](std::uint64_t seed) { return eval::ballObservable(scene, seed); })
-            : eval::pickSeeds(scene, seedCount);
   for (const std::uint64_t seed : seeds) {
     eval::RunOptions o;
     o.behavior = behavior;

@@ -1,9 +1,10 @@
 // CI's check of the evaluation (issue 8): runs the quick evaluation once — what
-// `gridgaze-eval --quick` runs — and fails when a headline result regresses past the bound
-// written next to it. The bounds leave margin for the float differences between compilers and
-// sanitizer builds (the world's percepts differ in the last bits, and a run of 30 s then goes
-// its own way); each is tight enough that the regression it names trips it. Speed is reported in
-// the report, never asserted here.
+// `gridgaze-eval --quick` runs, on the report seed set's first seed (1) — and fails when a
+// headline result regresses past the bound written next to it. The bounds leave margin for the
+// float differences between compilers and sanitizer builds (the world's percepts differ in the
+// last bits, and a run of 30 s then goes its own way); each is tight enough that the regression
+// it names trips it. Only what can fail in CI is bounded: coverage and accuracy. Speed is
+// reported in the report (not at all from a sanitizer build), never asserted here.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -11,6 +12,7 @@
 #include <sstream>
 #include <string>
 
+#include "eval/build_info.hpp"
 #include "eval/evaluation.hpp"
 #include "eval/thesis_values.hpp"
 
@@ -41,12 +43,13 @@ double value(const std::string& key) {
 TEST(EvalQuick, WritesTheReportWithEveryMetricAndTarget) {
   const eval::Report& r = quickReport();
   const std::filesystem::path out = EVAL_QUICK_OUT;
-  for (const char* file :
-       {"report.md", "report.json", "figure-7.1-runtime.png", "figure-7.2-validity.png",
-        "figure-7.5-trajectories.png", "table-7.4-experiment-1.png"}) {
+  for (const char* file : {"report.md", "report.json", "figure-7.2-validity.png",
+                           "figure-7.5-trajectories.png", "table-7.4-experiment-1.png"}) {
     EXPECT_TRUE(std::filesystem::exists(out / file)) << file;
     EXPECT_GT(std::filesystem::file_size(out / file), 100U) << file;
   }
+  // Figure 7.1 is a timing: drawn only by a build that times.
+  EXPECT_EQ(std::filesystem::exists(out / "figure-7.1-runtime.png"), !eval::buildInfo().sanitized);
   std::ifstream in(out / "report.json");
   std::stringstream json;
   json << in.rdbuf();
@@ -60,8 +63,15 @@ TEST(EvalQuick, WritesTheReportWithEveryMetricAndTarget) {
     EXPECT_NE(json.str().find("\"" + m.key + "\""), std::string::npos) << m.key;
     EXPECT_NE(md.str().find("`" + m.key + "`"), std::string::npos) << m.key;  // defined there
   }
-  EXPECT_EQ(r.targets().size(), 15U);
+  // The OctoMap target is a timing: not read in a sanitizer build.
+  EXPECT_EQ(r.targets().size(), eval::buildInfo().sanitized ? 14U : 15U);
   EXPECT_NE(json.str().find("\"targets\""), std::string::npos);
+  // How it was measured: the seed set and the build, in both files.
+  EXPECT_NE(json.str().find("\"seed_set\": \"report\""), std::string::npos);
+  EXPECT_NE(json.str().find("\"build_type\": \"" + eval::buildInfo().buildType + "\""),
+            std::string::npos);
+  EXPECT_NE(md.str().find("of the **report** set"), std::string::npos);
+  EXPECT_NE(md.str().find("with " + eval::buildInfo().compiler), std::string::npos);
 }
 
 // 7.2: the grid shows no phantom obstacles, and the experiment is one where it could: false
@@ -149,12 +159,22 @@ TEST(EvalQuick, TeamSharing) {
   EXPECT_LT(value("team.bytes_per_s"), 1250.0);  // team-bandwidth-budget
 }
 
-// 7.1 and OctoMap: the runs happened (times are reported, not asserted).
-TEST(EvalQuick, RuntimeAndOctomapWereMeasured) {
-  EXPECT_GT(value("runtime.lut.total.mean_ms"), 0.0);
-  EXPECT_GT(value("runtime.exact.total.mean_ms"), 0.0);
-  EXPECT_GT(value("octomap.rays"), 1000.0);
-  EXPECT_GT(value("octomap.ratio"), 0.0);
+// 7.1 and OctoMap: the section is there; a sanitizer build says it did not time and records no
+// time, any other build records its times (their values are reported, never bounded).
+TEST(EvalQuick, RuntimeSectionExistsAndIsUntimedUnderSanitizers) {
+  std::ifstream mdIn(std::filesystem::path(EVAL_QUICK_OUT) / "report.md");
+  std::stringstream md;
+  md << mdIn.rdbuf();
+  const std::string text = md.str();
+  const std::size_t section = text.find("## 7.1 Runtime");
+  ASSERT_NE(section, std::string::npos);
+  const std::size_t next = text.find("## 7.2", section);
+  const std::string runtime = text.substr(section, next - section);
+  const bool untimed = runtime.find(eval::kNotTimed) != std::string::npos;
+  EXPECT_EQ(untimed, eval::buildInfo().sanitized);
+  const eval::Report& r = quickReport();
+  EXPECT_EQ(r.find("runtime.lut.total.mean_ms") != nullptr, !eval::buildInfo().sanitized);
+  EXPECT_EQ(r.find("octomap.ratio") != nullptr, !eval::buildInfo().sanitized);
 }
 
 }  // namespace

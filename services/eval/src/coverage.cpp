@@ -30,6 +30,7 @@ RunResult runScenario(const world::Scenario& scenario, const RunOptions& options
       mapping, gaze, {static_cast<std::uint16_t>(info.team), static_cast<std::uint16_t>(info.id)});
   pipeline.gaze().request(options.behavior);
   RunResult result;
+  MissedObstacles missed(w, robot, options.mapping);
   Coverage sum;
   double nextSample = options.sampleInterval;
   int active = 0;
@@ -69,6 +70,11 @@ RunResult runScenario(const world::Scenario& scenario, const RunOptions& options
       timing.gaze = millisecondsSince(start);
       result.timings.push_back(timing);
     }
+    if (f.perceived && out.mapping.frame.status == grid::FrameStatus::Updated) {
+      result.filters.add(pipeline.mapping().modeling().sensorModel().lastDecisions(),
+                         f.truth.scanlines);
+    }
+    missed.frame(w);
     commandHead(w, robot, out);
     result.pan.push_back(f.camera.head.pan);
     result.tilt.push_back(f.camera.head.tilt);
@@ -82,6 +88,7 @@ RunResult runScenario(const world::Scenario& scenario, const RunOptions& options
       sum.ballValidity += f.ballModel.validity;
       sum.fieldObserved += c.fieldObserved;
       sum.frontObserved += c.frontObserved;
+      missed.sample(pipeline.mapping().composeOccupancyMap(), w);
       ++result.samples;
       nextSample += options.sampleInterval;
     }
@@ -94,6 +101,7 @@ RunResult runScenario(const world::Scenario& scenario, const RunOptions& options
   const gaze::ActiveGazeControl* control = pipeline.gaze().control();
   result.targets = control != nullptr ? static_cast<int>(control->decision().targetCount) : 0;
   result.activeShare = frames > 0 ? static_cast<double>(active) / frames : 0.0;
+  result.missed = missed.summary();
   return result;
 }
 
@@ -129,51 +137,6 @@ double panEntropy(std::span<const double> pan) {
     }
   }
   return h;
-}
-
-bool ballObservable(const world::Scenario& scenario, std::uint64_t seed) {
-  const world::World w(scenario, seed);
-  const world::RobotInfo& info = w.robot(0);
-  const world::WorldObject& self = w.objects()[static_cast<std::size_t>(info.object)];
-  const Eigen::Vector2d eye = self.footprint.centre;
-  const Eigen::Vector2d ball = w.ball().position;
-  const Eigen::Vector2d toBall = ball - eye;
-  const double heading = scenario.robots.front().placement.heading;
-  const double bearing =
-      std::remainder(std::atan2(toBall.y(), toBall.x()) - heading, 2.0 * std::numbers::pi);
-  if (std::abs(bearing) > std::numbers::pi / 2.0) {
-    return false;
-  }
-  const double ballRadius = scenario.parameters.ball.radius;
-  for (const world::WorldObject& o : w.objects()) {
-    if (!o.obstacle || o.id == info.object || o.kind == world::ObjectKind::Robot) {
-      continue;
-    }
-    // Closest approach of the line of sight to the footprint, sampled along it.
-    for (int k = 1; k < 100; ++k) {
-      const Eigen::Vector2d p = eye + toBall * (k / 100.0);
-      if (o.footprint.contact(p).distance < ballRadius + 0.1) {
-        return false;
-      }
-    }
-  }
-  return true;
-}
-
-std::vector<std::uint64_t> pickSeeds(const world::Scenario& scenario, int count,
-                                     const std::function<bool(std::uint64_t)>& accept) {
-  std::vector<std::uint64_t> seeds;
-  std::uint64_t candidate = scenario.seed;
-  std::uint64_t next = 1;
-  // 1000 candidates are far more than any filter of ours refuses; the loop ends either way.
-  for (int tries = 0; static_cast<int>(seeds.size()) < count && tries < 1000; ++tries) {
-    const bool duplicate = std::find(seeds.begin(), seeds.end(), candidate) != seeds.end();
-    if (!duplicate && (!accept || accept(candidate))) {
-      seeds.push_back(candidate);
-    }
-    candidate = next++;
-  }
-  return seeds;
 }
 
 }  // namespace eval

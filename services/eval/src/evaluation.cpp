@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "eval/build_info.hpp"
 #include "eval/coverage.hpp"
 #include "eval/experiments.hpp"
 #include "eval/markdown.hpp"
@@ -23,7 +24,8 @@ struct Setup {
   world::Scenario exp1;                  // 7.4 experiment 1, 7.5
   world::Scenario exp2;                  // 7.4 experiment 2
   std::vector<world::Scenario> table74;  // 7.3, experiments 1 to 3
-  std::vector<std::uint64_t> runtimeSeeds, validitySeeds, exp1Seeds, exp2Seeds;
+  std::vector<std::uint64_t> seeds;      // of options.seedSet, for every experiment
+  bool timed = true;                     // false in a sanitizer build: 7.1 and OctoMap not run
   double load = -1.0;  // the machine's 1-minute load average when the run began; -1: unknown
 };
 
@@ -41,11 +43,8 @@ Setup prepare(const EvaluationOptions& options) {
   for (int k = 1; k <= 3; ++k) {
     s.table74.push_back(scenario("table-7.4-experiment-" + std::to_string(k) + ".yaml"));
   }
-  s.runtimeSeeds = pickSeeds(s.team, s.seedCount);
-  s.validitySeeds = pickSeeds(s.figure72, s.seedCount);
-  s.exp1Seeds = pickSeeds(s.exp1, s.seedCount,
-                          [&](std::uint64_t seed) { return ballObservable(s.exp1, seed); });
-  s.exp2Seeds = pickSeeds(s.exp2, s.seedCount);
+  s.seeds = seedsOf(options.seedSet, s.seedCount);
+  s.timed = !buildInfo().sanitized;
   return s;
 }
 
@@ -60,9 +59,17 @@ double loadAverage() {
 
 // report.json's "run" object: how the run was made.
 void recordSettings(Report& report, const EvaluationOptions& options, const Setup& s) {
+  const BuildInfo& build = buildInfo();
+  report.setting("build_type", build.buildType);
+  report.setting("compiler", build.compiler);
+  report.setting("compiler_flags", build.flags);
+  report.setting("sanitizer_build", build.sanitized ? 1.0 : 0.0);
+  report.setting("timed", s.timed ? 1.0 : 0.0);
   report.setting("load_average_1min", s.load);
   report.setting("quick", options.quick ? 1.0 : 0.0);
+  report.setting("seed_set", toString(options.seedSet));
   report.setting("seeds_per_experiment", s.seedCount);
+  report.setting("seeds", seedList(s.seeds));
   report.setting("command", options.commandLine);
   report.setting("duration_runtime_s", s.durations.runtime);
   report.setting("duration_validity_s", s.durations.validity);
@@ -70,10 +77,6 @@ void recordSettings(Report& report, const EvaluationOptions& options, const Setu
   report.setting("duration_coverage_s", s.durations.coverage);
   report.setting("duration_team_s", s.durations.team);
   report.setting("sample_interval_s", 0.5);
-  report.setting("seeds_runtime_team", seedList(s.runtimeSeeds));
-  report.setting("seeds_validity", seedList(s.validitySeeds));
-  report.setting("seeds_experiment_1", seedList(s.exp1Seeds));
-  report.setting("seeds_experiment_2", seedList(s.exp2Seeds));
 }
 
 // report.md's title and the paragraph on how the run was made.
@@ -84,16 +87,23 @@ void writeHead(std::ostream& md, const EvaluationOptions& options, const Setup& 
      << ". Every figure below is computed in this run; the thesis' figures (Stumpf 2010, real "
         "DD2010 robot, 1.6 GHz Atom, lab field) are its tables' constants. Ours: mean ± standard "
         "deviation over "
-     << s.seedCount << " seed(s) per experiment (seeds: 7.1/team " << seedList(s.runtimeSeeds)
-     << "; 7.2 " << seedList(s.validitySeeds) << "; 7.4 experiment 1 " << seedList(s.exp1Seeds)
-     << "; experiment 2 " << seedList(s.exp2Seeds) << "). Runs: 7.1 " << s.durations.runtime
-     << " s, 7.2 " << s.durations.validity << " s, 7.3 " << s.durations.accuracy << " s, 7.4/7.5 "
-     << s.durations.coverage << " s, team " << s.durations.team
+     << s.seedCount << " seed(s) of the **" << toString(options.seedSet)
+     << "** set, the same seeds for every experiment (" << seedList(s.seeds)
+     << "; the tuning set, on which defaults are chosen with gridgaze-eval-sweep, is 1001 and up, "
+        "the report set 1 and up: disjoint). Runs: 7.1 "
+     << s.durations.runtime << " s, 7.2 " << s.durations.validity << " s, 7.3 "
+     << s.durations.accuracy << " s, 7.4/7.5 " << s.durations.coverage << " s, team "
+     << s.durations.team
      << " s; samples every 500 ms. Deterministic for the seeds (timings aside; the machine's "
         "1-minute load average was "
      << (s.load >= 0.0 ? format(s.load, 2) : std::string("unknown"))
      << " when the run began). All numbers with "
         "their stable names are in `report.json`; each is defined in one sentence at the end.\n\n";
+  const BuildInfo& build = buildInfo();
+  md << "Built "
+     << (build.buildType.empty() ? std::string("without a build type") : build.buildType)
+     << " with " << build.compiler << ", flags `" << (build.flags.empty() ? "(none)" : build.flags)
+     << "`" << (build.sanitized ? "; a sanitizer build: nothing is timed" : "") << ".\n\n";
 }
 
 // report.md: the head, the targets, each experiment's section in chapter 7's order, the
@@ -103,13 +113,14 @@ void writeMarkdown(const std::filesystem::path& file, const EvaluationOptions& o
   std::ostringstream md;
   writeHead(md, options, s, wall);
   writeTargetsSection(md, report);
-  writeRuntimeSection(md, report);
-  writeOctomapSection(md, report);
+  writeRuntimeSection(md, report, s.timed);
+  writeOctomapSection(md, report, s.timed);
   writeValiditySection(md, report);
   writeAccuracySection(md, report);
   writeCoverageSection(md, report, s.durations.coverage);
   writeInhibitionOfReturnSection(md, report);
   writeTeamSection(md, report);
+  writeFilterSection(md, report);
   writeShortfallSection(md, report);
   writeDefinitions(md, report);
   std::ofstream(file) << md.str();
@@ -120,23 +131,27 @@ void writeMarkdown(const std::filesystem::path& file, const EvaluationOptions& o
 Report evaluate(const EvaluationOptions& options) {
   std::filesystem::create_directories(options.out);
   Setup s = prepare(options);
-  // Runs: runtime ×2 and OctoMap, validity, accuracy ×3, experiment 1 ×5 (three behaviours,
-  // two without inhibition marks), experiment 2 ×3, team.
-  Progress progress(options.progress, s.seedCount * 16);
+  // Runs: runtime ×2 and OctoMap (timed builds only), validity, accuracy ×3, experiment 1 ×5
+  // (three behaviours, two without inhibition marks), experiment 2 ×3, team ×2 (team-aware and
+  // solo gaze).
+  const int n = static_cast<int>(s.seeds.size());
+  Progress progress(options.progress, n * (s.timed ? 17 : 14));
   s.load = loadAverage();
   Report report;
   recordSettings(report, options, s);
 
   const ExperimentContext context{report, progress, options.out};
-  const auto rays = runRuntimeExperiment(context, s.team, s.runtimeSeeds, s.durations.runtime);
-  runOctomapExperiment(context, s.team, s.runtimeSeeds, rays);
-  runValidityExperiment(context, s.figure72, s.validitySeeds, s.durations.validity);
-  runAccuracyExperiment(context, s.table74, s.seedCount, s.durations.accuracy);
-  const auto sweep = runCoverageExperiment(context, s.exp1, s.exp1Seeds, s.exp2, s.exp2Seeds,
-                                           s.durations.coverage);
-  runInhibitionOfReturnExperiment(context, s.exp1, s.exp1Seeds, s.durations.coverage, sweep);
-  runTeamExperiment(context, s.team, s.runtimeSeeds, s.durations.team);
-  addTargets(report);
+  if (s.timed) {
+    const auto rays = runRuntimeExperiment(context, s.team, s.seeds, s.durations.runtime);
+    runOctomapExperiment(context, s.team, s.seeds, rays);
+  }
+  runValidityExperiment(context, s.figure72, s.seeds, s.durations.validity);
+  runAccuracyExperiment(context, s.table74, s.seeds, s.durations.accuracy);
+  const auto sweep =
+      runCoverageExperiment(context, s.exp1, s.seeds, s.exp2, s.seeds, s.durations.coverage);
+  runInhibitionOfReturnExperiment(context, s.exp1, s.seeds, s.durations.coverage, sweep);
+  runTeamExperiment(context, s.team, s.seeds, s.durations.team);
+  addTargets(report, s.timed);
 
   const double wall = progress.elapsed();
   report.setting("wall_time_s", wall);

@@ -1,7 +1,6 @@
 #include "eval/mapped_robot.hpp"
 
 #include <cmath>
-#include <limits>
 #include <numbers>
 #include <stdexcept>
 
@@ -39,6 +38,9 @@ void MappedRobot::step() {
   world_.step();
   const world::RobotFrame& f = world_.frame(robot_);
   last_ = stage_.step(mappingInputsOf(f)).frame;
+  if (f.perceived && last_.status == grid::FrameStatus::Updated) {
+    filters_.add(stage_.modeling().sensorModel().lastDecisions(), f.truth.scanlines);
+  }
   const Eigen::Isometry2d truth = f.truth.pose.transform();
   const Eigen::Isometry2d odometry =
       havePose_ ? Eigen::Isometry2d(truth.inverse() * lastTruth_) : Eigen::Isometry2d::Identity();
@@ -56,21 +58,7 @@ void MappedRobot::step() {
 }
 
 double MappedRobot::distanceToObstacles(const Eigen::Vector2d& p, int* nearest) const {
-  const int self = world_.robot(robot_).object;
-  double best = std::numeric_limits<double>::infinity();
-  for (const world::WorldObject& o : world_.objects()) {
-    if (!o.obstacle || o.id == self) {
-      continue;
-    }
-    const double d = o.footprint.contact(p).distance;
-    if (d < best) {
-      best = d;
-      if (nearest != nullptr) {
-        *nearest = o.id;
-      }
-    }
-  }
-  return best;
+  return eval::distanceToObstacles(world_.objects(), world_.robot(robot_).object, p, nearest);
 }
 
 const world::WorldObject& MappedRobot::object(const std::string& name) const {
@@ -98,26 +86,14 @@ void sweepHead(MappedRobot& r, double centre, double amplitude, double period, d
                      centre + amplitude * std::sin(2.0 * std::numbers::pi * t / period), tilt));
 }
 
-GridCheck checkGrid(const MappedRobot& r, const grid::OccupancyGridMap& map) {
-  GridCheck c;
-  for (int y = 0; y < map.sizeY(); ++y) {
-    for (int x = 0; x < map.sizeX(); ++x) {
-      if (!map.cell(x, y).isOccupied()) {
-        continue;
-      }
-      ++c.occupied;
-      if (r.distanceToObstacles(map.cellCentreToWorld({x, y})) > kPhantomDistance) {
-        ++c.phantoms;
-      }
-    }
-  }
-  return c;
+MapCheck checkGrid(const MappedRobot& r, const grid::OccupancyGridMap& map) {
+  return checkMap(map, r.world().objects(), r.world().robot(r.robot()).object);
 }
 
-int sectorPhantoms(const MappedRobot& r) {
+int sectorPhantoms(const MappedRobot& r, double distance) {
   int n = 0;
   for (const Eigen::Vector2d& p : r.sectorPointsInWorld()) {
-    n += r.distanceToObstacles(p) > kPhantomDistance ? 1 : 0;
+    n += r.distanceToObstacles(p) > distance ? 1 : 0;
   }
   return n;
 }

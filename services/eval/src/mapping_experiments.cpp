@@ -53,13 +53,16 @@ void writeFigure(MappedRobot& r, const std::string& path, const std::string& cap
 
 ValidityResult runValidity(const world::Scenario& scenario, const ValidityOptions& options) {
   MappedRobot r(scenario, scenario.robots.front().name, options.seed, options.mapping);
+  MissedObstacles missed(r.world(), r.robot(), options.mapping);
   ValidityResult v;
   double nextSample = options.learnTime;
   int sectorPhantomSum = 0;
+  double smearSum = 0.0;
   const int total = static_cast<int>(std::lround(options.duration / r.world().stepDuration()));
   for (int i = 0; i < total; ++i) {
     sweepHead(r, -0.25, 0.45, 1.5, 0.4);
     r.step();
+    missed.frame(r.world());
     if (r.world().time() < options.learnTime) {
       continue;
     }
@@ -69,24 +72,38 @@ ValidityResult runValidity(const world::Scenario& scenario, const ValidityOption
     if (r.world().time() + 1e-9 >= nextSample) {
       nextSample += options.sampleInterval;
       ++v.samples;
-      const GridCheck g = checkGrid(r, r.occupancyMap());
+      const grid::OccupancyGridMap& map = r.occupancyMap();
+      const MapCheck g = checkGrid(r, map);
       v.gridPhantomSamples += g.phantoms > 0 ? 1 : 0;
       v.gridMaxPhantoms = std::max(v.gridMaxPhantoms, g.phantoms);
+      v.gridStrictPhantomSamples += g.strictPhantoms > 0 ? 1 : 0;
+      v.gridMaxStrictPhantoms = std::max(v.gridMaxStrictPhantoms, g.strictPhantoms);
+      smearSum += g.smearArea;
+      v.smearMax = std::max(v.smearMax, g.smearArea);
       v.sectorPhantomSamples += sectorNow > 0 ? 1 : 0;
       v.sectorMaxPhantoms = std::max(v.sectorMaxPhantoms, sectorNow);
+      const int sectorStrict = sectorPhantoms(r, kStrictPhantomDistance);
+      v.sectorStrictPhantomSamples += sectorStrict > 0 ? 1 : 0;
+      v.sectorMaxStrictPhantoms = std::max(v.sectorMaxStrictPhantoms, sectorStrict);
       sectorPhantomSum += sectorNow;
+      missed.sample(map, r.world());
     }
   }
   const grid::OccupancyGridMap& map = r.occupancyMap();
   for (const world::ObjectSpec& o : scenario.objects) {
     v.objectCells[o.name] = occupiedCellsOn(map, r.object(o.name).footprint);
   }
-  const GridCheck g = checkGrid(r, map);
+  const MapCheck g = checkGrid(r, map);
   v.gridOccupied = g.occupied;
   v.gridPhantoms = g.phantoms;
+  v.gridStrictPhantoms = g.strictPhantoms;
+  v.smearEnd = g.smearArea;
+  v.smearMean = v.samples > 0 ? smearSum / v.samples : 0.0;
   v.sectorMeanPhantoms = v.samples > 0 ? static_cast<double>(sectorPhantomSum) / v.samples : 0.0;
   v.outliersInjected = r.outliersInjected();
   v.outliersFiltered = r.modeling().counters().sensor.outliersFiltered;
+  v.missed = missed.summary();
+  v.filters = r.filterAudit();
   writeFigure(r, options.figurePath, "figure 7.2: grid, truth, sectors (magenta: phantom)");
   return v;
 }
@@ -120,6 +137,8 @@ AccuracyResult runAccuracy(const world::Scenario& scenario, const AccuracyOption
       std::sqrt(2.0 * std::log(mapping.occupiedCount / mapping.minOccupiedCount)) * sigmaRadial +
       0.5 * std::sqrt(2.0) * mapping.resolution;
   double nextSample = options.learnTime;
+  double smearSum = 0.0;
+  int samples = 0;
   const int frames = static_cast<int>(std::lround(options.duration / r.world().stepDuration()));
   for (int i = 0; i < frames; ++i) {
     sweepHead(r, bearing, 0.35, 3.0, tilt);
@@ -129,6 +148,8 @@ AccuracyResult runAccuracy(const world::Scenario& scenario, const AccuracyOption
     }
     nextSample += options.sampleInterval;
     const grid::OccupancyGridMap& map = r.occupancyMap();
+    smearSum += checkGrid(r, map).smearArea;
+    ++samples;
     for (int y = 0; y < map.sizeY(); ++y) {
       for (int x = 0; x < map.sizeX(); ++x) {
         const grid::GridCellBase& cell = map.cell(x, y);
@@ -169,6 +190,8 @@ AccuracyResult runAccuracy(const world::Scenario& scenario, const AccuracyOption
       }
     }
   }
+  a.smearMean = samples > 0 ? smearSum / samples : 0.0;
+  a.filters = r.filterAudit();
   writeFigure(r, options.figurePath, scenario.name + ": occupancy grid and sector model");
   return a;
 }

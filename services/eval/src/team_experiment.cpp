@@ -52,7 +52,8 @@ double mapAccuracy(const Map& map, const world::World& w, const world::TruthGrid
 namespace {
 
 // The union of the robots' own observations and its bound (what some robot could reach).
-void sampleUnion(const PipelineTeam& team, const world::World& w, TeamResult& result) {
+// Returns, per map cell, whether some robot's own map has observed it.
+std::vector<char> sampleUnion(const PipelineTeam& team, const world::World& w, TeamResult& result) {
   const grid::ObstacleGridMap& first = team.pipeline(0).mapping().obstacleMap();
   const grid::MappingParameters& mapping = team.pipeline(0).mapping().modeling().parameters();
   const double mapReach = std::max(mapping.maxBeamLength, mapping.maxObstacleDistance);
@@ -63,6 +64,7 @@ void sampleUnion(const PipelineTeam& team, const world::World& w, TeamResult& re
   int fieldCells = 0;
   int unionSeen = 0;
   int reachable = 0;
+  std::vector<char> observedByTeam(first.cellCount(), 0);
   for (int y = 0; y < first.sizeY(); ++y) {
     for (int x = 0; x < first.sizeX(); ++x) {
       const Eigen::Vector2d c = first.cellCentreToWorld({x, y});
@@ -75,6 +77,7 @@ void sampleUnion(const PipelineTeam& team, const world::World& w, TeamResult& re
         seen = seen || observedCell(team.pipeline(k).mapping().obstacleMap().cell(x, y).getValue());
       }
       unionSeen += seen ? 1 : 0;
+      observedByTeam[first.linearIndex(x, y)] = seen ? 1 : 0;
       reachable += std::any_of(positions.begin(), positions.end(),
                                [&](const Eigen::Vector2d& p) { return (c - p).norm() <= mapReach; })
                        ? 1
@@ -83,6 +86,52 @@ void sampleUnion(const PipelineTeam& team, const world::World& w, TeamResult& re
   }
   result.unionObserved += fieldCells > 0 ? static_cast<double>(unionSeen) / fieldCells : 0.0;
   result.unionReachable += fieldCells > 0 ? static_cast<double>(reachable) / fieldCells : 0.0;
+  return observedByTeam;
+}
+
+// The fused map's field at the resolution it was observed in: the share cells (factor × factor
+// map cells) the own map observed nothing of and the fused map knows, and the fused map's known
+// cells no robot observed (TeamRobotResult::teammateBlocks, fusedUnobserved).
+void sampleResolution(const grid::ObstacleGridMap& own, const grid::OccupancyGridMap& fused,
+                      const std::vector<char>& observedByTeam, const grid::FieldGeometry& field,
+                      int factor, TeamRobotResult& r) {
+  int blocks = 0;
+  int contributed = 0;
+  for (int by = 0; by < own.sizeY(); by += factor) {
+    for (int bx = 0; bx < own.sizeX(); bx += factor) {
+      const int x1 = std::min(bx + factor, own.sizeX());
+      const int y1 = std::min(by + factor, own.sizeY());
+      const Eigen::Vector2d centre =
+          0.5 * (own.cellCentreToWorld({bx, by}) + own.cellCentreToWorld({x1 - 1, y1 - 1}));
+      if (!field.insideField(centre)) {
+        continue;
+      }
+      ++blocks;
+      bool ownSeen = false;
+      bool fusedKnown = false;
+      for (int y = by; y < y1; ++y) {
+        for (int x = bx; x < x1; ++x) {
+          ownSeen = ownSeen || observedCell(own.cell(x, y).getValue());
+          fusedKnown = fusedKnown || observedCell(fused.cell(x, y).getValue());
+        }
+      }
+      contributed += !ownSeen && fusedKnown ? 1 : 0;
+    }
+  }
+  int known = 0;
+  int unobserved = 0;
+  for (int y = 0; y < fused.sizeY(); ++y) {
+    for (int x = 0; x < fused.sizeX(); ++x) {
+      if (!observedCell(fused.cell(x, y).getValue()) ||
+          !field.insideField(fused.cellCentreToWorld({x, y}))) {
+        continue;
+      }
+      ++known;
+      unobserved += observedByTeam[fused.linearIndex(x, y)] != 0 ? 0 : 1;
+    }
+  }
+  r.teammateBlocks += blocks > 0 ? static_cast<double>(contributed) / blocks : 0.0;
+  r.fusedUnobserved += known > 0 ? static_cast<double>(unobserved) / known : 0.0;
 }
 
 // Whether the true ball lay within the camera's reach (distance, and bearing within the neck's
@@ -135,7 +184,9 @@ void sampleBall(const PipelineTeam& team, std::size_t k, const world::World& w,
 }
 
 void sampleRobot(PipelineTeam& team, std::size_t k, const world::World& w,
-                 const world::TruthGrid& truth, double lostValidity, TeamRobotResult& r) {
+                 const world::TruthGrid& truth, double lostValidity,
+                 const std::vector<char>& observedByTeam, int shareFactor, MissedObstacles& missed,
+                 TeamRobotResult& r) {
   pipeline::MappingStage& mapping = team.pipeline(k).mapping();
   const world::RobotFrame& f = w.frame(team.worldIndex(k));
   const int self = w.robot(team.worldIndex(k)).object;
@@ -149,6 +200,8 @@ void sampleRobot(PipelineTeam& team, std::size_t k, const world::World& w,
   const grid::OccupancyGridMap& fused = mapping.composeOccupancyMap();
   r.fusedObserved += observed(fused, w.field(), f.truth.pose).fieldObserved;
   r.fusedAccuracy += mapAccuracy(fused, w, truth, self);
+  sampleResolution(mapping.obstacleMap(), fused, observedByTeam, w.field(), shareFactor, r);
+  missed.sample(fused, w);
   sampleOpponents(mapping, w, r);
 }
 
@@ -174,6 +227,10 @@ TeamResult runTeam(const world::Scenario& scenario, const TeamOptions& options) 
     robots[k].id = team.pipeline(k).identity().robot;
   }
   const double resolution = team.pipeline(0).mapping().obstacleMap().resolution();
+  std::vector<MissedObstacles> missed;
+  for (std::size_t k = 0; k < team.size(); ++k) {
+    missed.emplace_back(w, team.worldIndex(k), options.mapping);
+  }
   double nextSample = options.sampleInterval;
   while (w.time() < options.duration) {
     w.step();
@@ -181,6 +238,12 @@ TeamResult runTeam(const world::Scenario& scenario, const TeamOptions& options) 
     for (std::size_t k = 0; k < team.size(); ++k) {
       const pipeline::MappingOutputs& out = team.last(k).mapping;
       robots[k].sharesSent += out.share != nullptr ? 1 : 0;
+      const world::RobotFrame& f = w.frame(team.worldIndex(k));
+      if (f.perceived && out.frame.status == grid::FrameStatus::Updated) {
+        robots[k].filters.add(team.pipeline(k).mapping().modeling().sensorModel().lastDecisions(),
+                              f.truth.scanlines);
+      }
+      missed[k].frame(w);
     }
     if (w.time() + 1e-9 < nextSample) {
       continue;
@@ -188,9 +251,10 @@ TeamResult runTeam(const world::Scenario& scenario, const TeamOptions& options) 
     nextSample += options.sampleInterval;
     ++result.samples;
     const world::TruthGrid truth = w.truthGrid(resolution, world::TruthOptions{});
-    sampleUnion(team, w, result);
+    const std::vector<char> observedByTeam = sampleUnion(team, w, result);
     for (std::size_t k = 0; k < team.size(); ++k) {
-      sampleRobot(team, k, w, truth, options.gaze.ballLostValidity, robots[k]);
+      sampleRobot(team, k, w, truth, options.gaze.ballLostValidity, observedByTeam,
+                  options.team.shareDownsamplingFactor, missed[k], robots[k]);
     }
   }
   const double n = result.samples > 0 ? result.samples : 1.0;
@@ -210,6 +274,9 @@ TeamResult runTeam(const world::Scenario& scenario, const TeamOptions& options) 
     r.ballKnown /= n;
     r.ballKnownWithTeam /= n;
     r.teamBallShare /= n;
+    r.teammateBlocks /= n;
+    r.fusedUnobserved /= n;
+    r.missed = missed[k].summary();
     r.ballError /= r.ballErrorSamples > 0 ? r.ballErrorSamples : 1;
     r.sharesFused = static_cast<int>(team.pipeline(k).mapping().sharesFused());
     r.bytesPerSecond = w.time() > 0.0 ? static_cast<double>(team.bytesSent(k)) / w.time() : 0.0;

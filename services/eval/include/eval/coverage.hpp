@@ -11,11 +11,11 @@
 #include <Eigen/Core>
 #include <cmath>
 #include <cstdint>
-#include <functional>
 #include <numbers>
 #include <span>
 #include <vector>
 
+#include "eval/map_audit.hpp"
 #include "eval/octomap_comparison.hpp"
 #include "gaze/active_gaze_control.hpp"
 #include "grid/field_geometry.hpp"
@@ -97,6 +97,10 @@ struct RunResult {
   double activeShare = 0.0;  // share of frames that ran active gaze (not a fallback)
   std::vector<FrameTiming> timings;
   std::vector<RayFrame> rays;  // the beams the sensor model drew, frame by frame
+  // Missed obstacles in the OccupancyGridMap at the 500 ms samples, and the sensor model's
+  // refusals of true base points (map_audit.hpp).
+  MissedSummary missed;
+  FilterAudit filters;
 };
 
 RunResult runScenario(const world::Scenario& scenario, const RunOptions& options);
@@ -109,15 +113,5 @@ double staringShare(std::span<const double> pan, double window = 20.0 * std::num
 // Entropy (bits) of the histogram of head pan in 10° bins: how evenly the gaze spreads over
 // directions (0: one bin; log2(22) = 4.46 for the ±1.9 rad range spread evenly).
 double panEntropy(std::span<const double> pan);
-
-// Experiment 1 places ball and obstacle at random; figure 7.4 shows the robot "observing the
-// scenario", so a placement counts when the ball lies in front of the robot (|bearing| ≤ 90°)
-// and the obstacle does not hide it (the line of sight passes the obstacle's footprint by more
-// than the ball's radius plus 0.1 m).
-bool ballObservable(const world::Scenario& scenario, std::uint64_t seed);
-// The first `count` seeds, starting with the scenario's own and then 1, 2, 3, ..., that
-// `accept` takes (all when it is empty).
-std::vector<std::uint64_t> pickSeeds(const world::Scenario& scenario, int count,
-                                     const std::function<bool(std::uint64_t)>& accept = {});
 
 }  // namespace eval

@@ -9,13 +9,15 @@
 #include <string>
 
 #include "eval/report.hpp"
+#include "eval/seeds.hpp"
 
 namespace eval {
 
 struct EvaluationOptions {
-  std::filesystem::path out;  // created when missing
-  bool quick = false;         // shorter runs (CI)
-  int seeds = 0;              // seeds per experiment; 0: 1 when quick, else 5
+  std::filesystem::path out;          // created when missing
+  bool quick = false;                 // shorter runs (CI)
+  int seeds = 0;                      // seeds per experiment; 0: 1 when quick, else 5
+  SeedSet seedSet = SeedSet::Report;  // the report's tables are over the report set
   std::filesystem::path scenarioDir = GRIDGAZE_SCENARIO_DIR;
   std::ostream* progress = nullptr;  // one line per run; null: silent
   std::string commandLine;           // written into the report

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "eval/coverage.hpp"
+#include "eval/map_audit.hpp"
 #include "eval/octomap_comparison.hpp"
 #include "eval/report.hpp"
 #include "world/scenario.hpp"
@@ -69,8 +70,8 @@ std::vector<std::vector<RayFrame>> runRuntimeExperiment(const ExperimentContext&
                                                         double duration);
 
 // "7.1 Runtime": table 7.3 (per component), table 7.1 (with and without the look-up table) and
-// figure 7.1.
-void writeRuntimeSection(std::ostream& md, const Report& report);
+// figure 7.1; untimed (a sanitizer build, build_info.hpp), only that it was not timed.
+void writeRuntimeSection(std::ostream& md, const Report& report, bool timed);
 
 // --- OctoMap beside our beam updates, a peer beyond chapter 7 (octomap.cpp) -----------------
 
@@ -81,8 +82,9 @@ void runOctomapExperiment(const ExperimentContext& context, const world::Scenari
                           const std::vector<std::uint64_t>& seeds,
                           const std::vector<std::vector<RayFrame>>& rays);
 
-// "OctoMap beside our beam updates": the rays per second of both and their ratio.
-void writeOctomapSection(std::ostream& md, const Report& report);
+// "OctoMap beside our beam updates": the rays per second of both and their ratio; untimed, only
+// that it was not timed.
+void writeOctomapSection(std::ostream& md, const Report& report, bool timed);
 
 // --- 7.2 validity, figure 7.2 (validity.cpp) -----------------------------------------------
 
@@ -97,12 +99,13 @@ void writeValiditySection(std::ostream& md, const Report& report);
 
 // --- 7.3 accuracy, tables 7.4 and 7.5 (accuracy.cpp) ---------------------------------------
 
-// runAccuracy on each of table 7.4's pole placements (`table74[k]` is experiment k + 1) for its
-// first `seedCount` seeds; records accuracy.expN.* (σ of the sector model's, occupied and free
-// cells' errors), draws table-7.4-experiment-N.png from each experiment's first seed.
+// runAccuracy on each of table 7.4's pole placements (`table74[k]` is experiment k + 1) for each
+// of `seeds`; records accuracy.expN.* (σ of the sector model's, occupied and free cells' errors,
+// the smear, the filters' false rejections), draws table-7.4-experiment-N.png from each
+// experiment's first seed.
 void runAccuracyExperiment(const ExperimentContext& context,
-                           const std::vector<world::Scenario>& table74, int seedCount,
-                           double duration);
+                           const std::vector<world::Scenario>& table74,
+                           const std::vector<std::uint64_t>& seeds, double duration);
 
 // "7.3 Accuracy": table 7.5's σ per experiment and state beside the thesis'.
 void writeAccuracySection(std::ostream& md, const Report& report);
@@ -159,11 +162,27 @@ void runTeamExperiment(const ExperimentContext& context, const world::Scenario& 
 // "Team: one robot against three sharing maps": the team table and one row per robot.
 void writeTeamSection(std::ostream& md, const Report& report);
 
+// --- Stricter measures shared by the experiments (audit.cpp, map_audit.hpp) ----------------
+
+// Under `prefix`: missed_obstacles.* (MissedObstacles) and filters.* (FilterAudit), `what` says
+// of which run.
+void defineAuditMetrics(Report& report, const std::string& prefix, const std::string& what);
+void recordAuditMetrics(Report& report, const std::string& prefix, const MissedSummary& missed,
+                        const FilterAudit& filters);
+// Under `prefix`: filters.* only (runs without a missed-obstacle count).
+void defineFilterMetrics(Report& report, const std::string& prefix, const std::string& what);
+void recordFilterMetrics(Report& report, const std::string& prefix, const FilterAudit& filters);
+
+// "Filters the thesis does not describe": the false rejections of min-occupied-count and of the
+// line-of-sight check per experiment, the thesis' outlier filter beside them.
+void writeFilterSection(std::ostream& md, const Report& report);
+
 // --- The targets (targets.cpp) -----------------------------------------------------
 
 // Reads every target against the metrics of the experiments above (run them first): no
-// phantoms (7.2), σ (7.3), coverage (7.4), the team's and OctoMap's; keeps them in the report.
-void addTargets(Report& report);
+// phantoms (7.2), σ (7.3), coverage (7.4), the team's and, when `timed`, OctoMap's; keeps them in
+// the report.
+void addTargets(Report& report, bool timed);
 
 // "Targets": each target, our value, its bound, met or not, and how many are missed.
 void writeTargetsSection(std::ostream& md, const Report& report);

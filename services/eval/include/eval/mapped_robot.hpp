@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "eval/map_audit.hpp"
 #include "grid/obstacle_map_modeling.hpp"
 #include "grid/sector_model.hpp"
 #include "pipeline/mapping_stage.hpp"
@@ -37,6 +38,8 @@ class MappedRobot {
   std::size_t robot() const { return robot_; }
   const world::RobotFrame& frame() const { return world_.frame(robot_); }
   int outliersInjected() const { return outliersInjected_; }
+  // The sensor model's refusals of true base points over the frames so far (map_audit.hpp).
+  const FilterAudit& filterAudit() const { return filters_; }
   const grid::FrameResult& lastResult() const { return last_; }
 
   // One camera frame: world step, then both models.
@@ -61,22 +64,18 @@ class MappedRobot {
   bool havePose_ = false;
   Eigen::Isometry2d lastTruth_ = Eigen::Isometry2d::Identity();
   int outliersInjected_ = 0;
+  FilterAudit filters_;
 };
 
 // A smooth pan sweep about `centre` (rad) of amplitude `amplitude` and period `period` (s), as a
 // gaze control scanning a region would command it.
 void sweepHead(MappedRobot& r, double centre, double amplitude, double period, double tilt);
 
-// A phantom: an occupied cell (p > 0.55) or sector representative farther than this from every
-// obstacle of the truth (7.2: "no phantom obstacle should be provided in the model").
-inline constexpr double kPhantomDistance = 0.3;  // m
-
-struct GridCheck {
-  int occupied = 0;
-  int phantoms = 0;
-};
-GridCheck checkGrid(const MappedRobot& r, const grid::OccupancyGridMap& map);
-int sectorPhantoms(const MappedRobot& r);
+// A phantom: an occupied cell (p > 0.55) or sector representative farther than kPhantomDistance
+// (or kStrictPhantomDistance, map_audit.hpp) from every obstacle of the truth (7.2: "no phantom
+// obstacle should be provided in the model").
+MapCheck checkGrid(const MappedRobot& r, const grid::OccupancyGridMap& map);
+int sectorPhantoms(const MappedRobot& r, double distance = kPhantomDistance);
 // Occupied cells of the map whose centre lies within 0.1 m of a footprint: the object is "in
 // the map".
 int occupiedCellsOn(const grid::OccupancyGridMap& map, const world::Footprint& footprint);

@@ -8,6 +8,7 @@
 #include <map>
 #include <string>
 
+#include "eval/map_audit.hpp"
 #include "eval/stats.hpp"
 #include "grid/mapping_parameters.hpp"
 #include "world/scenario.hpp"
@@ -37,6 +38,18 @@ struct ValidityResult {
   int frames = 0;
   int outliersInjected = 0;  // false obstacle percepts the world produced
   int outliersFiltered = 0;  // obstacle percepts the outlier filter refused
+  // The same at the strict phantom distance (0.15 m, map_audit.hpp).
+  int gridStrictPhantoms = 0;
+  int gridMaxStrictPhantoms = 0;
+  int gridStrictPhantomSamples = 0;
+  int sectorMaxStrictPhantoms = 0;
+  int sectorStrictPhantomSamples = 0;
+  // Smear (cm², map_audit.hpp): mean and most over the samples, and at the end.
+  double smearMean = 0.0;
+  double smearMax = 0.0;
+  double smearEnd = 0.0;
+  MissedSummary missed;  // missed obstacles over the samples (map_audit.hpp)
+  FilterAudit filters;   // the sensor model's refusals of true base points
 };
 
 // Figure 7.2: the robot of figure-7.2.yaml stands; its head sweeps over the objects (bearings
@@ -60,6 +73,8 @@ struct AccuracyResult {
   Spread sector;    // sector representatives whose nearest obstacle is the pole
   // Largest error an occupied cell can have under the camera model (see the source).
   double bound = 0.0;
+  double smearMean = 0.0;  // cm², mean over the samples (map_audit.hpp)
+  FilterAudit filters;     // the sensor model's refusals of true base points
 };
 
 // Table 7.4 experiment: the robot stands, the head sweeps ±0.35 rad about the pole (a gaze

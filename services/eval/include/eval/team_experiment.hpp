@@ -62,11 +62,22 @@ struct TeamRobotResult {
   double teamBallShare = 0.0;
   double ballError = 0.0;
   int ballErrorSamples = 0;
+  // The field known at the resolution it was observed in (issue 15). teammateBlocks: the share
+  // of the field's share cells (share-downsampling-factor² map cells, 20 cm) in which the own
+  // ObstacleGridMap observed no cell and the fused OccupancyGridMap knows one: the teammates'
+  // contribution counted in the cells they sent. fusedUnobserved: the share of the field cells the
+  // fused map knows that no robot of the team observed in its own map (5 cm): what counting a
+  // received share cell as all its map cells adds to fusedObserved. Means over the samples.
+  double teammateBlocks = 0.0;
+  double fusedUnobserved = 0.0;
+  MissedSummary missed;  // in the fused OccupancyGridMap (map_audit.hpp)
+  FilterAudit filters;   // the own sensor model's refusals of true base points
 };
 
 struct TeamResult {
   std::vector<TeamRobotResult> robots;
-  // Field cells at least one robot's own ObstacleGridMap has observed (mean over samples).
+  // Field cells at least one robot's own ObstacleGridMap has observed (mean over samples): the
+  // team's field observed, at the 5 cm the robots observed it in.
   double unionObserved = 0.0;
   // The most unionObserved could be: field cells within reach of at least one robot's true
   // position (max-beam-length for free cells, max-obstacle-distance for occupied ones, whichever

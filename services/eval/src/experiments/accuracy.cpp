@@ -59,6 +59,12 @@ void defineAccuracyMetrics(Report& report, int k) {
         "min-occupied-count)) σ_radial plus half a cell diagonal, " +
             where + "."},
        {"samples", "cells", "Occupied-cell errors recorded over the run, " + where + "."}});
+  defineMetrics(report, p,
+                {{"smear_mean_cm2", "cm²",
+                  "Mean over the 500 ms samples of the smear (occupied area whose cell centres lie "
+                  "outside every obstacle's footprint grown by one cell), " +
+                      where + "."}});
+  defineFilterMetrics(report, p, where);
 }
 
 void recordAccuracy(Report& report, int k, const AccuracyResult& a) {
@@ -72,17 +78,18 @@ void recordAccuracy(Report& report, int k, const AccuracyResult& a) {
   }
   recordMetrics(report, p + "occupied.",
                 {{"bound_mm", 1000.0 * a.bound}, {"samples", a.occupied.n}});
+  recordMetrics(report, p, {{"smear_mean_cm2", a.smearMean}});
+  recordFilterMetrics(report, p, a.filters);
 }
 
 }  // namespace
 
 void runAccuracyExperiment(const ExperimentContext& context,
-                           const std::vector<world::Scenario>& table74, int seedCount,
-                           double duration) {
+                           const std::vector<world::Scenario>& table74,
+                           const std::vector<std::uint64_t>& seeds, double duration) {
   for (int k = 0; k < static_cast<int>(table74.size()); ++k) {
     defineAccuracyMetrics(context.report, k);
     const world::Scenario& scene = table74[static_cast<std::size_t>(k)];
-    const std::vector<std::uint64_t> seeds = pickSeeds(scene, seedCount);
     for (std::size_t i = 0; i < seeds.size(); ++i) {
       AccuracyOptions o;
       o.duration = duration;
@@ -123,6 +130,13 @@ void writeAccuracySection(std::ostream& md, const Report& report) {
                     cell(report, q + "sigma_mean_mm", 1), cell(report, q + "mean_error_mm", 1)});
     }
   }
+  md << "\nSmear (occupied area outside the pole's footprint grown by one cell, mean over the "
+        "samples) [cm²]: ";
+  for (int k = 0; k < 3; ++k) {
+    md << (k == 0 ? "" : ", ") << "experiment " << k + 1 << " "
+       << cell(report, experimentPrefix(k) + "smear_mean_cm2", 0);
+  }
+  md << ".\n";
   md << "\n![table 7.4 experiment 1](table-7.4-experiment-1.png)\n\n";
 }
 

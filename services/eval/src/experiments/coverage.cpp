@@ -73,13 +73,14 @@ void runCoverageTable(const ExperimentContext& context, const Experiment& e,
 
 void writeCoverageTable(std::ostream& md, const Report& report, const Experiment& e) {
   tableHeader(md, {"behaviour", "ball validity [%]", "field observed [%]", "front observed [%]",
-                   "staring", "thesis (ball / field / front)"});
+                   "staring", "missed obstacles [% of samples]", "thesis (ball / field / front)"});
   for (const Behaviour& b : e.behaviours) {
     const std::string p = prefixOf(e, b);
     const double* t = b.thesisValues;
     tableRow(md,
              {b.what, cell(report, p + "ball_validity", 1), cell(report, p + "field_observed", 1),
               cell(report, p + "front_observed", 1), cell(report, p + "staring", 2),
+              cell(report, p + "missed_obstacles.sample_percent", 1),
               t != nullptr ? format(t[0], 2) + " / " + format(t[1], 2) + " / " + format(t[2], 2)
                            : std::string("–")});
   }
@@ -113,6 +114,7 @@ void defineCoverageMetrics(Report& report, const std::string& prefix, const std:
        {"pan_entropy", "bit",
         "Entropy of the histogram of head pan in 10° bins (how evenly the gaze spreads), " + what +
             "."}});
+  defineAuditMetrics(report, prefix, what);
 }
 
 void recordCoverageMetrics(Report& report, const std::string& prefix, const RunResult& run) {
@@ -122,6 +124,7 @@ void recordCoverageMetrics(Report& report, const std::string& prefix, const RunR
                  {"front_observed", 100.0 * run.mean.frontObserved},
                  {"staring", staringShare(run.pan)},
                  {"pan_entropy", panEntropy(run.pan)}});
+  recordAuditMetrics(report, prefix, run.missed, run.filters);
 }
 
 std::optional<Trajectory> runCoverageExperiment(const ExperimentContext& context,
@@ -147,9 +150,13 @@ void writeCoverageSection(std::ostream& md, const Report& report, double duratio
      << "A cell counts as observed while its ObstacleGridMap value differs from 0.5; the front "
         "is the cone of 120° and 1 m before the robot's true pose; each behaviour runs "
      << duration << " s, sampled every 500 ms.\n\n"
+     << "Missed obstacles: the share of (object, sample) pairs in which the camera saw the "
+        "object's base for at least 1 s of the 2 s before and the OccupancyGridMap holds no "
+        "occupied cell within 0.15 m of it.\n\n"
      << "Experiment 1 (table 7.6): the robot stands on the centre circle, ball and obstacle at "
-        "random (seeds whose ball lies in front of the robot and is not hidden by the "
-        "obstacle).\n\n";
+        "random; the scenario draws the ball in front of the robot and outside every object's "
+        "shadow as seen from it (ball placement in-front-unshadowed, stated before the run), and "
+        "every seed of the set is used.\n\n";
   writeCoverageTable(md, report, kExperiment1);
   md << "\nExperiment 2 (table 7.7): the robot walks a rectangle around the ball, two obstacles "
         "at random.\n\n";

@@ -1,5 +1,6 @@
 #include <string>
 
+#include "eval/build_info.hpp"
 #include "eval/experiments.hpp"
 #include "eval/markdown.hpp"
 #include "grid/field_geometry.hpp"
@@ -56,8 +57,12 @@ void runOctomapExperiment(const ExperimentContext& context, const world::Scenari
   }
 }
 
-void writeOctomapSection(std::ostream& md, const Report& report) {
+void writeOctomapSection(std::ostream& md, const Report& report, bool timed) {
   md << "### OctoMap beside our beam updates\n\n";
+  if (!timed) {
+    md << kNotTimed << " (rays per second of both would be the sanitizers').\n\n";
+    return;
+  }
   tableHeader(md, {"rays per pass", "ours [rays/s]", "OctoMap [rays/s]", "ratio", "target"});
   tableRow(md, {cell(report, "octomap.rays", 0), cell(report, "octomap.grid_rays_per_s", 0),
                 cell(report, "octomap.octomap_rays_per_s", 0), cell(report, "octomap.ratio", 1),

@@ -1,6 +1,7 @@
 #include <array>
 #include <string>
 
+#include "eval/build_info.hpp"
 #include "eval/coverage.hpp"
 #include "eval/experiments.hpp"
 #include "eval/markdown.hpp"
@@ -204,9 +205,17 @@ void writeTable71(std::ostream& md, const Report& report) {
 
 }  // namespace
 
-void writeRuntimeSection(std::ostream& md, const Report& report) {
-  md << "## 7.1 Runtime (tables 7.3 and 7.1, figure 7.1)\n\n"
-     << "Played scene: " << kPlayed
+void writeRuntimeSection(std::ostream& md, const Report& report, bool timed) {
+  md << "## 7.1 Runtime (tables 7.3 and 7.1, figure 7.1)\n\n";
+  if (!timed) {
+    md << kNotTimed << " (" << buildInfo().compiler << ", `" << buildInfo().flags
+       << "`): the sanitizers' checks cost several times the code's own time, so no time of this "
+          "binary says anything of the code's. Run gridgaze-eval from a Release build for "
+          "7.1.\n\n";
+    return;
+  }
+  md << "Built " << buildInfo().buildType << " with " << buildInfo().compiler
+     << ". Played scene: " << kPlayed
      << ", one core of this machine (the thesis: a 1.6 GHz Atom running the whole robot "
         "software). Times per frame in ms; CPU share = mean / 33.3 ms.\n\n";
   writeTable73(md, report);

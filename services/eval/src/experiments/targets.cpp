@@ -34,7 +34,7 @@ std::string boundOf(const Target& t) {
 
 }  // namespace
 
-void addTargets(Report& report) {
+void addTargets(Report& report, bool timed) {
   report.target("7.2: no phantom obstacles in the grid", "validity.grid.max_phantom_cells", false,
                 0.0);
   for (int k = 0; k < 3; ++k) {
@@ -53,8 +53,10 @@ void addTargets(Report& report) {
                 "team.min_ball_known_with_team", true, 90.0);
   report.target("team: every robot observes its front at least 99 %", "team.min_front_observed",
                 true, 99.0);
-  report.target("OctoMap: our beam updates at least 10 times OctoMap's", "octomap.ratio", true,
-                10.0);
+  if (timed) {  // a sanitizer build times nothing (build_info.hpp)
+    report.target("OctoMap: our beam updates at least 10 times OctoMap's", "octomap.ratio", true,
+                  10.0);
+  }
 }
 
 void writeTargetsSection(std::ostream& md, const Report& report) {

@@ -23,10 +23,22 @@ void defineTeamMetrics(Report& report) {
         "samples."},
        {"union.field_observed", "%",
         "Mean over the 500 ms samples of the share of field cells at least one of the three "
-        "robots has observed."},
+        "robots has observed in its own ObstacleGridMap (5 cm): the team's field observed, at "
+        "the resolution it was observed in."},
        {"fused.field_observed", "%",
         "Mean over robots and samples of the share of field cells the robot's fused "
-        "OccupancyGridMap (own map with the teammates' shares) knows."},
+        "OccupancyGridMap (own map with the teammates' shares) knows; a received share cell "
+        "(20 cm) counts all its 5 cm cells, so this is not area observed (see "
+        "team.union.field_observed)."},
+       {"fused.teammate_blocks_field_observed", "%",
+        "Mean over robots and samples of the share of the field's share cells "
+        "(share-downsampling-factor × 5 cm, 20 cm) in which the robot's own ObstacleGridMap "
+        "observed no cell and its fused OccupancyGridMap knows one: the teammates' contribution "
+        "counted at the resolution they sent it in."},
+       {"fused.unobserved_known_percent", "%",
+        "Mean over robots and samples of the share of the field cells the fused map knows that "
+        "no robot of the team has observed in its own 5 cm map: what counting a received share "
+        "cell as all its cells adds to team.fused.field_observed."},
        {"fused.min_field_observed", "%",
         "The lowest per-robot mean of the fused map's known share of the field."},
        {"fused.accuracy", "%",
@@ -180,6 +192,9 @@ void recordSoloGazeRobot(Report& report, const TeamRobotResult& r) {
 void runTeamExperiment(const ExperimentContext& context, const world::Scenario& team,
                        const std::vector<std::uint64_t>& seeds, double duration) {
   defineTeamMetrics(context.report);
+  defineAuditMetrics(context.report, "team.",
+                     "pooled over the team's robots, each against its fused OccupancyGridMap "
+                     "(teammates drawn from their shared poses), team.yaml");
   for (const std::uint64_t seed : seeds) {
     TeamOptions o;
     o.duration = duration;
@@ -207,7 +222,18 @@ void runTeamExperiment(const ExperimentContext& context, const world::Scenario& 
          {"min_ball_known_with_team",
           100.0 * minOverRobots(t, [](R r) { return r.ballKnownWithTeam; })},
          {"min_front_observed", 100.0 * minOverRobots(t, [](R r) { return r.own.frontObserved; })},
-         {"bytes_per_s", bytes}});
+         {"bytes_per_s", bytes},
+         {"fused.teammate_blocks_field_observed",
+          100.0 * meanOverRobots(t, [](R r) { return r.teammateBlocks; })},
+         {"fused.unobserved_known_percent",
+          100.0 * meanOverRobots(t, [](R r) { return r.fusedUnobserved; })}});
+    MissedSummary missed;
+    FilterAudit filters;
+    for (const TeamRobotResult& r : t.robots) {
+      missed += r.missed;
+      filters += r.filters;
+    }
+    recordAuditMetrics(context.report, "team.", missed, filters);
     context.progress.done("team of three, seed " + std::to_string(seed) + ": union " +
                           format(100.0 * t.unionObserved, 1) + " % of the field, fused " +
                           format(100.0 * fusedField, 1) + " %, alone " +
@@ -330,12 +356,26 @@ void writeTeamSection(std::ostream& md, const Report& report) {
         "grids, summed in log-odds at share-evidence-fraction 0.5, the team evidence that the "
         "gaze fuses with each cell's own (team-gaze-weight 1, own evidence alone within 1 m of "
         "the robot; recomputed with each share and every 100 ms).\n\n";
-  tableHeader(md, {"measure", "one robot (own map)", "team (fused / union)"});
-  tableRow(md, {"field observed [%]", cell(report, "team.solo.field_observed", 1),
-                cell(report, "team.fused.field_observed", 1) + " / " +
-                    cell(report, "team.union.field_observed", 1)});
+  md << "The field observed is counted at the resolution it was observed in: the headline is "
+        "the union of the robots' own observations at 5 cm; the teammates' contribution to a "
+        "robot's fused map is counted in the 20 cm share cells it came in. The fused map's known "
+        "share counts a received 20 cm cell as all its sixteen 5 cm cells; the part of it no "
+        "robot observed is given beside it.\n\n";
+  tableHeader(md, {"measure", "one robot (own map)", "team"});
+  tableRow(md, {"**team field observed** (union of own maps, 5 cm) [%]",
+                cell(report, "team.solo.field_observed", 1),
+                cell(report, "team.union.field_observed", 1)});
+  tableRow(md, {"teammates' contribution, in share cells (20 cm) [% of the field's]", "–",
+                cell(report, "team.fused.teammate_blocks_field_observed", 1)});
+  tableRow(md, {"fused map knows (a 20 cm share cell = 16 cells) [%]", "–",
+                cell(report, "team.fused.field_observed", 1)});
+  tableRow(md, {"of the fused map's known cells, observed by no robot [%]", "–",
+                cell(report, "team.fused.unobserved_known_percent", 1)});
   tableRow(md, {"accuracy of known field cells [%]", cell(report, "team.solo.accuracy", 1),
                 cell(report, "team.fused.accuracy", 1)});
+  tableRow(md, {"missed obstacles in the fused map [% of samples] / objects", "–",
+                cell(report, "team.missed_obstacles.sample_percent", 1) + " / " +
+                    cell(report, "team.missed_obstacles.objects", 1)});
   tableRow(md, {"bytes sent per robot [B/s]", "0", cell(report, "team.bytes_per_s", 0)});
   md << "\nThe field cells within reach of some robot (max-beam-length "
      << format(mapping.maxBeamLength, 1) << " m, max-obstacle-distance "
