@@ -165,8 +165,12 @@ int run(int argc, char** argv) {
       for (const auto& [name, cells] : v.objectCells) {
         mapped += cells >= 2 ? 1 : 0;
       }
-      std::cout << "seed " << seed << ": grid max phantoms " << v.gridMaxPhantoms
-                << " phantoms at end " << v.gridPhantoms << " objects mapped " << mapped << "\n";
+      std::cout << "seed " << seed << ": grid max phantoms " << v.gridMaxPhantoms << " (at 0.15 m "
+                << v.gridMaxStrictPhantoms << ") phantoms at end " << v.gridPhantoms
+                << " smear mean " << v.smearMean << " cm² objects mapped " << mapped << " missed "
+                << v.missed.missedPercent() << " % min-occupied-count drops "
+                << v.filters.minOccupiedPercent() << " % line-of-sight drops "
+                << v.filters.lineOfSightPercent() << " %\n";
       worst = std::max(worst, v.gridMaxPhantoms);
     }
     std::cout << "validity max grid phantoms " << worst << "\n";
@@ -204,7 +208,10 @@ int run(int argc, char** argv) {
     o.seed = seed;
     const eval::RunResult r = eval::runScenario(scene, o);
     std::cout << "seed " << seed << ": ball " << 100.0 * r.mean.ballValidity << " field "
-              << 100.0 * r.mean.fieldObserved << " front " << 100.0 * r.mean.frontObserved << "\n";
+              << 100.0 * r.mean.fieldObserved << " front " << 100.0 * r.mean.frontObserved
+              << " missed obstacles " << r.missed.missedPercent() << " % min-occupied-count drops "
+              << r.filters.minOccupiedPercent() << " % line-of-sight drops "
+              << r.filters.lineOfSightPercent() << " %\n";
     samples.push_back({r.mean.ballValidity, r.mean.fieldObserved, r.mean.frontObserved});
   }
   print(experiment, samples);

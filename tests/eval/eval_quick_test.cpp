@@ -83,9 +83,9 @@ TEST(EvalQuick, Validity72NoPhantomsInTheGrid) {
   EXPECT_GE(value("validity.sector.max_phantoms"), 1.0);
 }
 
-// 7.3: occupied-state σ about the truth (quick run: 43.5 / 47.1 / 29.3 mm; seeds 1-5 reach 49.6
-// / 76.1 / 55.8 mm) within a margin of that, within the camera model's bound, and below the
-// sector model's where its representatives are off the pole (88 / 199 mm and more).
+// 7.3: occupied-state σ about the truth (quick run: 34.2 / 53.9 / 34.2 mm; report seeds 1-5
+// reach 49.9 / 77.1 / 55.5 mm) within a margin of that, within the camera model's bound, and below
+// the sector model's where its representatives are off the pole (86 / 198 mm and more).
 TEST(EvalQuick, Accuracy73OccupiedSigma) {
   EXPECT_LT(value("accuracy.exp1.occupied.sigma_truth_mm"), 65.0);
   EXPECT_LT(value("accuracy.exp2.occupied.sigma_truth_mm"), 95.0);
@@ -103,9 +103,9 @@ TEST(EvalQuick, Accuracy73OccupiedSigma) {
             value("accuracy.exp2.sector.sigma_truth_mm") - 50.0);
 }
 
-// 7.4, table 7.6 (quick run: active 81.6 / 62.9 / 98.2 %; seeds 1-5: front 97.4-99.2 %): active
-// gaze observes the front at least 95 % (the thesis' 99.64 is the report's target; this bound
-// leaves a run's spread), better than the sweep and ball tracking, and sees more of the field
+// 7.4, table 7.6 (quick run: active 91.9 / 74.7 / 99.3 %; report seeds 1-5: front 99.2-99.7 %):
+// active gaze observes the front at least 95 % (the thesis' 99.64 is the report's target; this
+// bound leaves a run's spread), better than the sweep and ball tracking, and sees more of the field
 // than ball tracking.
 TEST(EvalQuick, Coverage74Experiment1) {
   const double front = value("coverage.exp1.active.front_observed");
@@ -121,7 +121,7 @@ TEST(EvalQuick, Coverage74Experiment1) {
   EXPECT_GT(value("coverage.exp1.ball_tracking.ball_validity"), 85.0);
 }
 
-// Table 7.7 (quick run: active 77.6 / 67.0 / 99.8 %, look at ball 99.9 / 33.4 / 44.8 %).
+// Table 7.7 (quick run: active 78.0 / 74.7 / 98.6 %, look at ball 99.9 / 39.4 / 41.1 %).
 TEST(EvalQuick, Coverage74Experiment2) {
   EXPECT_GT(value("coverage.exp2.active.front_observed"), 97.0);
   EXPECT_GT(value("coverage.exp2.active.front_observed"),
@@ -135,16 +135,16 @@ TEST(EvalQuick, Coverage74Experiment2) {
   EXPECT_GT(value("coverage.exp2.look_at_ball.ball_validity"), 95.0);
 }
 
-// 7.5 (quick run: staring 0.21 with FOVE, 0.30 without, the sweep 0.26; seeds 1-5: with FOVE
-// at most 0.27, always below without).
+// 7.5 (quick run: staring 0.14 with FOVE, 0.35 without, the sweep 0.27; seeds 1-5: with FOVE
+// 0.13-0.15, always below without).
 TEST(EvalQuick, InhibitionOfReturn75) {
   EXPECT_LT(value("ior.fove.staring"), 0.33);
   EXPECT_LT(value("ior.fove.staring"), value("ior.no_fove.staring"));
   EXPECT_GT(value("ior.fove.pan_entropy"), value("ior.no_fove.pan_entropy"));
 }
 
-// Team (quick run: union 75.7 %, one robot 48.1 %, accuracy 96.3 %, 500 B/s per robot; seeds 1-5:
-// union at least 69.9 %, one robot at most 49.1 %): sharing
+// Team (quick run: union 88.0 %, one robot 61.0 %, accuracy 96.6 %, 601 B/s per robot; report
+// seeds 1-5: union 84.9-91.1 %, one robot 59.8-63.6 %): sharing
 // lets every robot know much more of the field than it saw itself, without making its map
 // wrong, within the bandwidth budget.
 TEST(EvalQuick, TeamSharing) {

@@ -113,5 +113,23 @@ TEST(CliConventions, AnUnknownFlagIsRefused) {
   }
 }
 
+// The evaluation's seed sets (issue 15): both binaries name --seed-set in their usage and refuse
+// a set that is neither tuning nor report before running anything.
+TEST(CliConventions, TheEvaluationsSeedSetIsTuningOrReport) {
+  for (const std::string binary : {"gridgaze-eval", "gridgaze-eval-sweep"}) {
+    const Outcome help = run(binary, "--help");
+    EXPECT_NE(help.out.find("--seed-set"), std::string::npos) << binary << ":\n" << help.out;
+    const std::string arguments =
+        binary == "gridgaze-eval" ? "--out /tmp/x --seed-set training" : "exp1 --seed-set training";
+    const Outcome r = run(binary, arguments);
+    EXPECT_EQ(r.exit, 2) << binary << "\n" << r.out << r.err;
+    EXPECT_NE(r.err.find("--seed-set: expected tuning or report, got 'training'"),
+              std::string::npos)
+        << binary << ":\n"
+        << r.err;
+    EXPECT_TRUE(r.out.empty()) << binary << ":\n" << r.out;
+  }
+}
+
 }  // namespace
 }  // namespace gridgaze::test

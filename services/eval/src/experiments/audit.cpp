@@ -40,14 +40,15 @@ void defineAuditMetrics(Report& report, const std::string& prefix, const std::st
       report, prefix + "missed_obstacles.",
       {{"sample_percent", "%",
         "Share of the (object, 500 ms sample) pairs in which an object whose base the camera saw "
-        "for at least 1 s of the 2 s before the sample has no occupied cell (p > 0.55) of the "
-        "OccupancyGridMap within 0.15 m of its footprint (test objects and robots; goals and "
-        "field poles are drawn by the static list), " +
+        "within max-obstacle-distance for at least 1 s in total within the last max-age (5 s) "
+        "has no occupied cell (p > 0.55) of the OccupancyGridMap within 0.15 m of its footprint "
+        "(test objects and robots; goals and field poles are drawn by the static list), " +
             what + "."},
        {"objects", "objects",
         "Objects missed (as in sample_percent) in at least one sample, " + what + "."},
        {"objects_looked_at", "objects",
-        "Objects counted (seen for at least 1 s of 2 s) in at least one sample, " + what + "."}});
+        "Objects counted (base seen for at least 1 s within max-age) in at least one sample, " +
+            what + "."}});
   defineFilterMetrics(report, prefix, what);
 }
 

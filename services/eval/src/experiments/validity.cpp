@@ -142,8 +142,9 @@ void writeValiditySection(std::ostream& md, const Report& report) {
                 "–"});
   md << "\nStricter than 7.2 (issue 15): a phantom at 0.15 m (three cells) as well as 0.3 m; the "
         "smear is the occupied area outside every obstacle's footprint grown by one cell; an "
-        "obstacle is missed in a sample when the camera saw its base for at least 1 s of the 2 s "
-        "before and the grid holds no occupied cell within 0.15 m of it.\n\n"
+        "obstacle is missed in a sample when the camera saw its base within max-obstacle-distance "
+        "for at least 1 s in total within the last max-age (5 s) and the grid holds no occupied "
+        "cell within 0.15 m of it.\n\n"
      << "Objects in the grid (of 4): " << cell(report, "validity.objects_mapped", 1)
      << "; false percepts injected: " << cell(report, "validity.outliers_injected", 0) << ".\n\n"
      << "![figure 7.2](figure-7.2-validity.png)\n\n";
