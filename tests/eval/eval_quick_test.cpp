@@ -1,9 +1,10 @@
 // CI's check of the evaluation (issue 8): runs the quick evaluation once — what
-// `gridgaze-eval --quick` runs — and fails when a headline result regresses past the bound
-// written next to it. The bounds leave margin for the float differences between compilers and
-// sanitizer builds (the world's percepts differ in the last bits, and a run of 30 s then goes
-// its own way); each is tight enough that the regression it names trips it. Speed is reported in
-// the report, never asserted here.
+// `gridgaze-eval --quick` runs, on the report seed set's first seed (1) — and fails when a
+// headline result regresses past the bound written next to it. The bounds leave margin for the
+// float differences between compilers and sanitizer builds (the world's percepts differ in the
+// last bits, and a run of 30 s then goes its own way); each is tight enough that the regression
+// it names trips it. Only what can fail in CI is bounded: coverage and accuracy. Speed is
+// reported in the report (not at all from a sanitizer build), never asserted here.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -11,6 +12,7 @@
 #include <sstream>
 #include <string>
 
+#include "eval/build_info.hpp"
 #include "eval/evaluation.hpp"
 #include "eval/thesis_values.hpp"
 
@@ -41,12 +43,13 @@ double value(const std::string& key) {
 TEST(EvalQuick, WritesTheReportWithEveryMetricAndTarget) {
   const eval::Report& r = quickReport();
   const std::filesystem::path out = EVAL_QUICK_OUT;
-  for (const char* file :
-       {"report.md", "report.json", "figure-7.1-runtime.png", "figure-7.2-validity.png",
-        "figure-7.5-trajectories.png", "table-7.4-experiment-1.png"}) {
+  for (const char* file : {"report.md", "report.json", "figure-7.2-validity.png",
+                           "figure-7.5-trajectories.png", "table-7.4-experiment-1.png"}) {
     EXPECT_TRUE(std::filesystem::exists(out / file)) << file;
     EXPECT_GT(std::filesystem::file_size(out / file), 100U) << file;
   }
+  // Figure 7.1 is a timing: drawn only by a build that times.
+  EXPECT_EQ(std::filesystem::exists(out / "figure-7.1-runtime.png"), !eval::buildInfo().sanitized);
   std::ifstream in(out / "report.json");
   std::stringstream json;
   json << in.rdbuf();
@@ -60,8 +63,15 @@ TEST(EvalQuick, WritesTheReportWithEveryMetricAndTarget) {
     EXPECT_NE(json.str().find("\"" + m.key + "\""), std::string::npos) << m.key;
     EXPECT_NE(md.str().find("`" + m.key + "`"), std::string::npos) << m.key;  // defined there
   }
-  EXPECT_EQ(r.targets().size(), 15U);
+  // The OctoMap target is a timing: not read in a sanitizer build.
+  EXPECT_EQ(r.targets().size(), eval::buildInfo().sanitized ? 14U : 15U);
   EXPECT_NE(json.str().find("\"targets\""), std::string::npos);
+  // How it was measured: the seed set and the build, in both files.
+  EXPECT_NE(json.str().find("\"seed_set\": \"report\""), std::string::npos);
+  EXPECT_NE(json.str().find("\"build_type\": \"" + eval::buildInfo().buildType + "\""),
+            std::string::npos);
+  EXPECT_NE(md.str().find("of the **report** set"), std::string::npos);
+  EXPECT_NE(md.str().find("with " + eval::buildInfo().compiler), std::string::npos);
 }
 
 // 7.2: the grid shows no phantom obstacles, and the experiment is one where it could: false
@@ -73,9 +83,9 @@ TEST(EvalQuick, Validity72NoPhantomsInTheGrid) {
   EXPECT_GE(value("validity.sector.max_phantoms"), 1.0);
 }
 
-// 7.3: occupied-state σ about the truth (quick run: 43.5 / 47.1 / 29.3 mm; seeds 1-5 reach 49.6
-// / 76.1 / 55.8 mm) within a margin of that, within the camera model's bound, and below the
-// sector model's where its representatives are off the pole (88 / 199 mm and more).
+// 7.3: occupied-state σ about the truth (quick run: 34.2 / 53.9 / 34.2 mm; report seeds 1-5
+// reach 49.9 / 77.1 / 55.5 mm) within a margin of that, within the camera model's bound, and below
+// the sector model's where its representatives are off the pole (86 / 198 mm and more).
 TEST(EvalQuick, Accuracy73OccupiedSigma) {
   EXPECT_LT(value("accuracy.exp1.occupied.sigma_truth_mm"), 65.0);
   EXPECT_LT(value("accuracy.exp2.occupied.sigma_truth_mm"), 95.0);
@@ -93,9 +103,9 @@ TEST(EvalQuick, Accuracy73OccupiedSigma) {
             value("accuracy.exp2.sector.sigma_truth_mm") - 50.0);
 }
 
-// 7.4, table 7.6 (quick run: active 81.6 / 62.9 / 98.2 %; seeds 1-5: front 97.4-99.2 %): active
-// gaze observes the front at least 95 % (the thesis' 99.64 is the report's target; this bound
-// leaves a run's spread), better than the sweep and ball tracking, and sees more of the field
+// 7.4, table 7.6 (quick run: active 91.9 / 74.7 / 99.3 %; report seeds 1-5: front 99.2-99.7 %):
+// active gaze observes the front at least 95 % (the thesis' 99.64 is the report's target; this
+// bound leaves a run's spread), better than the sweep and ball tracking, and sees more of the field
 // than ball tracking.
 TEST(EvalQuick, Coverage74Experiment1) {
   const double front = value("coverage.exp1.active.front_observed");
@@ -111,7 +121,7 @@ TEST(EvalQuick, Coverage74Experiment1) {
   EXPECT_GT(value("coverage.exp1.ball_tracking.ball_validity"), 85.0);
 }
 
-// Table 7.7 (quick run: active 77.6 / 67.0 / 99.8 %, look at ball 99.9 / 33.4 / 44.8 %).
+// Table 7.7 (quick run: active 78.0 / 74.7 / 98.6 %, look at ball 99.9 / 39.4 / 41.1 %).
 TEST(EvalQuick, Coverage74Experiment2) {
   EXPECT_GT(value("coverage.exp2.active.front_observed"), 97.0);
   EXPECT_GT(value("coverage.exp2.active.front_observed"),
@@ -125,16 +135,16 @@ TEST(EvalQuick, Coverage74Experiment2) {
   EXPECT_GT(value("coverage.exp2.look_at_ball.ball_validity"), 95.0);
 }
 
-// 7.5 (quick run: staring 0.21 with FOVE, 0.30 without, the sweep 0.26; seeds 1-5: with FOVE
-// at most 0.27, always below without).
+// 7.5 (quick run: staring 0.14 with FOVE, 0.35 without, the sweep 0.27; seeds 1-5: with FOVE
+// 0.13-0.15, always below without).
 TEST(EvalQuick, InhibitionOfReturn75) {
   EXPECT_LT(value("ior.fove.staring"), 0.33);
   EXPECT_LT(value("ior.fove.staring"), value("ior.no_fove.staring"));
   EXPECT_GT(value("ior.fove.pan_entropy"), value("ior.no_fove.pan_entropy"));
 }
 
-// Team (quick run: union 75.7 %, one robot 48.1 %, accuracy 96.3 %, 500 B/s per robot; seeds 1-5:
-// union at least 69.9 %, one robot at most 49.1 %): sharing
+// Team (quick run: union 88.0 %, one robot 61.0 %, accuracy 96.6 %, 601 B/s per robot; report
+// seeds 1-5: union 84.9-91.1 %, one robot 59.8-63.6 %): sharing
 // lets every robot know much more of the field than it saw itself, without making its map
 // wrong, within the bandwidth budget.
 TEST(EvalQuick, TeamSharing) {
@@ -149,12 +159,22 @@ TEST(EvalQuick, TeamSharing) {
   EXPECT_LT(value("team.bytes_per_s"), 1250.0);  // team-bandwidth-budget
 }
 
-// 7.1 and OctoMap: the runs happened (times are reported, not asserted).
-TEST(EvalQuick, RuntimeAndOctomapWereMeasured) {
-  EXPECT_GT(value("runtime.lut.total.mean_ms"), 0.0);
-  EXPECT_GT(value("runtime.exact.total.mean_ms"), 0.0);
-  EXPECT_GT(value("octomap.rays"), 1000.0);
-  EXPECT_GT(value("octomap.ratio"), 0.0);
+// 7.1 and OctoMap: the section is there; a sanitizer build says it did not time and records no
+// time, any other build records its times (their values are reported, never bounded).
+TEST(EvalQuick, RuntimeSectionExistsAndIsUntimedUnderSanitizers) {
+  std::ifstream mdIn(std::filesystem::path(EVAL_QUICK_OUT) / "report.md");
+  std::stringstream md;
+  md << mdIn.rdbuf();
+  const std::string text = md.str();
+  const std::size_t section = text.find("## 7.1 Runtime");
+  ASSERT_NE(section, std::string::npos);
+  const std::size_t next = text.find("## 7.2", section);
+  const std::string runtime = text.substr(section, next - section);
+  const bool untimed = runtime.find(eval::kNotTimed) != std::string::npos;
+  EXPECT_EQ(untimed, eval::buildInfo().sanitized);
+  const eval::Report& r = quickReport();
+  EXPECT_EQ(r.find("runtime.lut.total.mean_ms") != nullptr, !eval::buildInfo().sanitized);
+  EXPECT_EQ(r.find("octomap.ratio") != nullptr, !eval::buildInfo().sanitized);
 }
 
 }  // namespace
