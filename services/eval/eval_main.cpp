@@ -32,6 +32,8 @@ int run(int argc, char** argv) {
       {"seed-set", true,
        "report (default: seeds 1..N, the report's) or tuning (1001..1000+N, the sweep's)"},
       {"scenarios", true, "scenario files (default: the source tree's config/scenarios)"},
+      {"camera", true,
+       "realistic or idealised: the world's camera in every scenario (default: as each says)"},
       {"bag", true,
        "a recorded run (gridgaze-record): runtime, staring, shares and map statistics of each "
        "robot replayed offline, with the shipped config/*.yaml"},
@@ -65,6 +67,13 @@ int run(int argc, char** argv) {
               << (b.out / "report.json").string() << " (" << report.metrics().size()
               << " metrics)\n";
     return 0;
+  }
+  if (const auto camera = arguments.value("camera")) {
+    if (*camera != "realistic" && *camera != "idealised") {
+      throw service::UsageError("--camera: expected realistic or idealised, got '" + *camera + "'");
+    }
+    options.camera = *camera == "idealised" ? world::CameraModelKind::Idealised
+                                            : world::CameraModelKind::Realistic;
   }
   options.quick = arguments.has("quick");
   if (arguments.has("seeds")) {

@@ -131,5 +131,15 @@ TEST(CliConventions, TheEvaluationsSeedSetIsTuningOrReport) {
   }
 }
 
+// The evaluation's camera (issue 15): realistic or idealised, anything else refused before a run.
+TEST(CliConventions, TheEvaluationsCameraIsRealisticOrIdealised) {
+  const Outcome r = run("gridgaze-eval", "--out /tmp/x --camera ideal");
+  EXPECT_EQ(r.exit, 2) << r.out << r.err;
+  EXPECT_NE(r.err.find("--camera: expected realistic or idealised, got 'ideal'"),
+            std::string::npos)
+      << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out;
+}
+
 }  // namespace
 }  // namespace gridgaze::test

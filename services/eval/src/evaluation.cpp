@@ -34,7 +34,23 @@ Setup prepare(const EvaluationOptions& options) {
   s.seedCount = options.seeds > 0 ? options.seeds : (options.quick ? 1 : 5);
   s.durations = durationsFor(options.quick);
   const auto scenario = [&](const std::string& name) {
-    return world::loadScenario(options.scenarioDir / name);
+    world::Scenario loaded = world::loadScenario(options.scenarioDir / name);
+    if (options.camera) {
+      world::CameraParameters& c = loaded.parameters.camera;
+      world::CameraParameters chosen = *options.camera == world::CameraModelKind::Idealised
+                                           ? world::CameraParameters::idealised()
+                                           : world::CameraParameters{};
+      chosen.height = c.height;
+      chosen.horizontalOpeningAngle = c.horizontalOpeningAngle;
+      chosen.verticalOpeningAngle = c.verticalOpeningAngle;
+      chosen.maxDistance = c.maxDistance;
+      chosen.minPan = c.minPan;
+      chosen.maxPan = c.maxPan;
+      chosen.minTilt = c.minTilt;
+      chosen.maxTilt = c.maxTilt;
+      c = chosen;
+    }
+    return loaded;
   };
   s.team = scenario("team.yaml");
   s.figure72 = scenario("figure-7.2.yaml");
@@ -46,6 +62,12 @@ Setup prepare(const EvaluationOptions& options) {
   s.seeds = seedsOf(options.seedSet, s.seedCount);
   s.timed = !buildInfo().sanitized;
   return s;
+}
+
+// The world's camera the run used (the team scenario's; --camera sets every scenario's).
+std::string cameraName(const world::Scenario& scenario) {
+  return scenario.parameters.camera.model == world::CameraModelKind::Idealised ? "idealised"
+                                                                               : "realistic";
 }
 
 // Timings (7.1, OctoMap) are of a shared machine: its load goes into the report.
@@ -68,6 +90,7 @@ void recordSettings(Report& report, const EvaluationOptions& options, const Setu
   report.setting("load_average_1min", s.load);
   report.setting("quick", options.quick ? 1.0 : 0.0);
   report.setting("seed_set", toString(options.seedSet));
+  report.setting("camera", cameraName(s.team));
   report.setting("seeds_per_experiment", s.seedCount);
   report.setting("seeds", seedList(s.seeds));
   report.setting("command", options.commandLine);
@@ -99,6 +122,10 @@ void writeHead(std::ostream& md, const EvaluationOptions& options, const Setup& 
      << (s.load >= 0.0 ? format(s.load, 2) : std::string("unknown"))
      << " when the run began). All numbers with "
         "their stable names are in `report.json`; each is defined in one sentence at the end.\n\n";
+  md << "The world's camera: **" << cameraName(s.team)
+     << "** (`--camera`; realistic: the world's own chain with sway, skew, blur, misses and false "
+        "points, which the mapper does not model; idealised: the point camera whose errors are "
+        "exactly the sensor model's).\n\n";
   const BuildInfo& build = buildInfo();
   md << "Built "
      << (build.buildType.empty() ? std::string("without a build type") : build.buildType)

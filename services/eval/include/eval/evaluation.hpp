@@ -5,11 +5,13 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <ostream>
 #include <string>
 
 #include "eval/report.hpp"
 #include "eval/seeds.hpp"
+#include "world/camera_rig.hpp"
 
 namespace eval {
 
@@ -19,6 +21,10 @@ struct EvaluationOptions {
   int seeds = 0;                      // seeds per experiment; 0: 1 when quick, else 5
   SeedSet seedSet = SeedSet::Report;  // the report's tables are over the report set
   std::filesystem::path scenarioDir = GRIDGAZE_SCENARIO_DIR;
+  // The world's camera in every scenario instead of the scenario's own (issue 15: the idealised
+  // camera's figures beside the realistic ones): its error sources at their defaults
+  // (Realistic) or off (Idealised), the scenario's intrinsics kept. Nullopt: as the scenarios say.
+  std::optional<world::CameraModelKind> camera;
   std::ostream* progress = nullptr;  // one line per run; null: silent
   std::string commandLine;           // written into the report
 };
