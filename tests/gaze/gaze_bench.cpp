@@ -6,7 +6,9 @@
 // target is chosen every target-dwell-time (about 4 a second, each leaving an inhibition mark).
 // Run: cmake --build build --target gaze_bench && taskset -c 1 build/bin/gaze_bench
 // (min/median/max microseconds per frame are reported as counters; wall clock, so a max on a
-// shared machine includes preemption).
+// shared machine includes preemption). x_plain_pass: the frame's median as a multiple of one plain
+// streaming LUT pass over the same grid timed after each frame (issue 22: ≤ 10 for a frame,
+// ≤ 3 for BM_EntropyMapPass).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -14,17 +16,54 @@
 #include <vector>
 
 #include "gaze/active_gaze_control.hpp"
+#include "grid/entropy.hpp"
 #include "grid/field_geometry.hpp"
 #include "grid/map_object.hpp"
 #include "test_maps.hpp"
 
 namespace {
 
+double median(std::vector<double>& micros) {
+  std::sort(micros.begin(), micros.end());
+  return micros[micros.size() / 2];
+}
+
 void report(benchmark::State& state, std::vector<double>& micros) {
   std::sort(micros.begin(), micros.end());
   state.counters["min_us"] = micros.front();
   state.counters["median_us"] = micros[micros.size() / 2];
   state.counters["max_us"] = micros.back();
+}
+
+// The yardstick of issue 22: one plain streaming pass of the ObstacleGridMap through the entropy
+// LUT (read the cell's p, write H(p)), the least an entropy map pass must do. Timed after every
+// frame in the same process, so that "pass / plain" holds however fast the machine is today.
+class PlainLutPass {
+ public:
+  explicit PlainLutPass(const grid::ObstacleGridMap& map) : map_(map), out_(map.cellCount()) {}
+  double timeMicros() {
+    const grid::EntropyLookupTable& lut = grid::EntropyLookupTable::instance();
+    const auto start = std::chrono::steady_clock::now();
+    const auto cells = map_.cells();
+    for (std::size_t i = 0; i < cells.size(); ++i) {
+      out_[i] = lut(cells[i].getValue());
+    }
+    benchmark::DoNotOptimize(out_.data());
+    benchmark::ClobberMemory();
+    const auto stop = std::chrono::steady_clock::now();
+    return std::chrono::duration<double, std::micro>(stop - start).count();
+  }
+
+ private:
+  const grid::ObstacleGridMap& map_;
+  std::vector<float> out_;
+};
+
+// Median of the plain pass and the frame's median as a multiple of it.
+void reportPlain(benchmark::State& state, double frameMedian, std::vector<double>& plain) {
+  const double p = median(plain);
+  state.counters["plain_lut_pass_us"] = p;
+  state.counters["x_plain_pass"] = frameMedian / p;
 }
 
 void run(benchmark::State& state, bool lookupTable, bool fove, int particles,
@@ -58,6 +97,9 @@ void run(benchmark::State& state, bool lookupTable, bool fove, int particles,
   in.ball.validity = 0.6;  // ball entropy on
   std::vector<double> micros;
   micros.reserve(1 << 16);
+  PlainLutPass plainPass(map);
+  std::vector<double> plain;
+  plain.reserve(1 << 16);
   int frame = 0;
   for (auto _ : state) {
     in.time = frame / 30.0;
@@ -70,9 +112,11 @@ void run(benchmark::State& state, bool lookupTable, bool fove, int particles,
     const auto stop = std::chrono::steady_clock::now();
     benchmark::DoNotOptimize(d.target.world);
     micros.push_back(std::chrono::duration<double, std::micro>(stop - start).count());
+    plain.push_back(plainPass.timeMicros());
     ++frame;
   }
   report(state, micros);
+  reportPlain(state, state.counters["median_us"], plain);
   state.counters["inhibition_marks"] = static_cast<double>(control.inhibition().marks().size());
   state.counters["candidates"] = static_cast<double>(control.decision().candidates.size());
 }
@@ -112,14 +156,19 @@ void BM_EntropyMapPass(benchmark::State& state) {
                                 Eigen::Vector2d(1.0, 0.3));
   std::vector<double> micros;
   micros.reserve(1 << 16);
+  PlainLutPass plainPass(map);
+  std::vector<double> plain;
+  plain.reserve(1 << 16);
   for (auto _ : state) {
     const auto start = std::chrono::steady_clock::now();
     entropy.build(sources, options, space, gaze::ParticleOptions{});
     const auto stop = std::chrono::steady_clock::now();
     benchmark::DoNotOptimize(entropy.particles().particles().data());
     micros.push_back(std::chrono::duration<double, std::micro>(stop - start).count());
+    plain.push_back(plainPass.timeMicros());
   }
   report(state, micros);
+  reportPlain(state, state.counters["median_us"], plain);
 }
 
 }  // namespace

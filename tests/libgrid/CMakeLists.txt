@@ -14,3 +14,6 @@ target_link_libraries(libgrid_tests PRIVATE gridgaze::grid gridgaze::grid_yaml y
 
 gridgaze_benchmark(libgrid_bench libgrid_bench.cpp)
 target_link_libraries(libgrid_bench PRIVATE gridgaze::grid)
+# OctoMap is the yardstick of the beam and merge benchmarks (issue 22); its headers are not ours.
+target_link_libraries(libgrid_bench PRIVATE ${OCTOMAP_LIBRARIES})
+target_include_directories(libgrid_bench SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
