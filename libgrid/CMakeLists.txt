@@ -10,6 +10,9 @@ add_library(grid
 target_include_directories(grid PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(grid PUBLIC Eigen3::Eigen)
 gridgaze_warnings(grid)
+# sqrt without errno (the beams' 6.9 distance per cell) and no floating-point traps, as libgaze:
+# the results are the same, nothing in libgrid reads errno or exception flags (issue 22).
+target_compile_options(grid PRIVATE -fno-math-errno -fno-trapping-math)
 add_library(gridgaze::grid ALIAS grid)
 
 # Parameter files (yaml-cpp), a separate target so that libgrid itself needs Eigen only.

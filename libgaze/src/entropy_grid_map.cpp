@@ -310,9 +310,10 @@ struct EntropyGridMap::CellValue {
         h = grid::cellEntropy(p);
       }
     }
-    if (objects[i].getUpdateIndex() == frame) {
-      h += objects[i].getValue();
-    }
+    // A select, not a branch: whether an object touched a cell changes from cell to cell at the
+    // objects' edges. h is never −0 (the tables and 2.20 give +0 at the ends), so h + 0 is h.
+    const float object = objects[i].getUpdateIndex() == frame ? objects[i].getValue() : 0.0F;
+    h += object;
     return std::max(h, 0.0F);
   }
 };
@@ -438,15 +439,20 @@ void EntropyGridMap::pass(const grid::ObstacleGridMap* obstacles, const SearchSp
     for (int by = 0; by < ny; by += block) {
       const int yEnd = std::min(by + block, ny);
       std::fill(blockH, blockH + blocksX, -1.0F);
-      // Write the block row's cells, keeping each block's cell of highest entropy.
+      // Write the block row's cells, keeping each block's cell of highest entropy. The row is
+      // written first and then read back from L1 for the blocks' maxima: the cells' values are
+      // independent of each other, the maxima a chain per block, and apart the writes overlap.
       for (int y = by; y < yEnd; ++y) {
         const std::size_t row = static_cast<std::size_t>(y) * static_cast<std::size_t>(nx);
+        for (int x = 0; x < nx; ++x) {
+          write(row + static_cast<std::size_t>(x));
+        }
         for (int bx = 0, x0 = 0; bx < blocksX; ++bx, x0 += block) {
           const int x1 = std::min(x0 + block, nx);
           float best = blockH[bx];
           int arg = blockCell[bx];
           for (int x = x0; x < x1; ++x) {
-            const float h = write(row + static_cast<std::size_t>(x));
+            const float h = out[row + static_cast<std::size_t>(x)].getValue();
             // Selects, not a branch: which cell of a block wins is unpredictable.
             const bool better = h > best;
             arg = better ? static_cast<int>(row) + x : arg;

@@ -90,3 +90,37 @@ TEST(BresenhamLine, PropertiesInEveryOctant) {
 
 }  // namespace
 }  // namespace grid
+
+// BresenhamLine::walk (the increments drawBeam steps by) visits the same cells in the same order
+// as next(), from the start and from any cell on the way, in all octants and both directions
+// (the reversed walk carries on the mirrored remainder 2Δx − 1 − r; an off-by-one there would
+// move the minor step one cell on some lines).
+TEST(BresenhamLine, WalkVisitsTheCellsNextVisits) {
+  std::mt19937 rng(7);
+  std::uniform_int_distribution<int> coordinate(-40, 40);
+  for (int n = 0; n < 2000; ++n) {
+    const grid::CellIndex from(coordinate(rng), coordinate(rng));
+    const grid::CellIndex to(coordinate(rng), coordinate(rng));
+    grid::BresenhamLine line(from, to);
+    const int skip = n % 3 == 0 ? std::min(2, line.size() - 1) : 0;
+    for (int i = 0; i < skip; ++i) {
+      line.next();
+    }
+    const grid::BresenhamLine::Walk w = line.walk();
+    grid::CellIndex c = w.cell;
+    int r = w.r;
+    ASSERT_EQ(w.remaining, line.size() - skip);
+    for (int k = 0; k < w.remaining; ++k, line.next()) {
+      ASSERT_FALSE(line.done());
+      ASSERT_EQ(c, line.cell()) << "line " << from.transpose() << " -> " << to.transpose()
+                                << ", cell " << k;
+      r += w.rStep;
+      const bool carry = r >= w.rLimit;
+      if (carry) {
+        r -= w.rLimit;
+      }
+      c += w.majorStep + (carry ? w.minorStep : grid::CellIndex::Zero());
+    }
+    EXPECT_TRUE(line.done());
+  }
+}

@@ -366,26 +366,29 @@ void BM_MergeYardsticks(benchmark::State& state) {
 }
 BENCHMARK(BM_MergeYardsticks)->MinTime(2.0);
 
-// The entropy LUT (7.1) against the exact 2.20 (two std::log2), interleaved on the same cells:
-// x_log2 is the LUT's speed as a multiple of std::log2's (goal ≥ 8).
+// The entropy LUT (7.1) against the exact 2.20 (two std::log2), interleaved on the same cells,
+// as the entropy map uses them: one pass writing H(p) per cell. x_log2 is the LUT's speed as a
+// multiple of std::log2's (goal ≥ 8). (BM_EntropyLookupTable above sums instead, which a chain of
+// float additions, 3 cycles each, bounds at about 4× std::log2 however fast the table is.)
 void BM_EntropyLutYardstick(benchmark::State& state) {
   const std::vector<float> values = probabilities();
+  std::vector<float> out(values.size());
   const grid::EntropyLookupTable& table = grid::EntropyLookupTable::instance();
   double lut = 0.0;
   double exact = 0.0;
   for (auto _ : state) {
     auto t0 = Clock::now();
-    float sum = 0.0F;
-    for (float v : values) {
-      sum += table(v);
+    for (std::size_t i = 0; i < values.size(); ++i) {
+      out[i] = table(values[i]);
     }
-    benchmark::DoNotOptimize(sum);
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
     auto t1 = Clock::now();
-    float sum2 = 0.0F;
-    for (float v : values) {
-      sum2 += grid::cellEntropy(v);
+    for (std::size_t i = 0; i < values.size(); ++i) {
+      out[i] = grid::cellEntropy(values[i]);
     }
-    benchmark::DoNotOptimize(sum2);
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
     auto t2 = Clock::now();
     lut += seconds(t0, t1);
     exact += seconds(t1, t2);

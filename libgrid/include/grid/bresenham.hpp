@@ -3,6 +3,7 @@
 // decides what to write.
 #pragma once
 
+#include <algorithm>
 #include <cstdlib>
 #include <utility>
 
@@ -42,6 +43,33 @@ class BresenhamLine {
     setStep(reversed_ ? dx_ : 0);
   }
 
+  // The walk from the current cell on as plain increments, for loops that keep a cell's
+  // coordinates and linear index in registers (drawBeam): per cell, x and y move by the major
+  // step and, when the remainder carries (r += rStep reaching rLimit, then r −= rLimit), by the
+  // minor step too. Walking backwards is the same carry on the mirrored remainder 2Δx − 1 − r.
+  struct Walk {
+    CellIndex cell;
+    CellIndex majorStep;
+    CellIndex minorStep;
+    int r = 0;
+    int rStep = 0;
+    int rLimit = 1;
+    int remaining = 0;  // cells left, the current one included
+  };
+  Walk walk() const {
+    Walk w;
+    w.cell = cell();
+    const int major = reversed_ ? -1 : 1;
+    const int minor = reversed_ ? -yStep_ : yStep_;
+    w.majorStep = steep_ ? CellIndex(0, major) : CellIndex(major, 0);
+    w.minorStep = steep_ ? CellIndex(minor, 0) : CellIndex(0, minor);
+    w.r = reversed_ ? 2 * dx_ - 1 - r_ : r_;
+    w.rStep = 2 * dy_;
+    w.rLimit = std::max(1, 2 * dx_);
+    w.remaining = count_ - visited_;
+    return w;
+  }
+
   int size() const { return count_; }
   bool done() const { return visited_ >= count_; }
   CellIndex cell() const {
@@ -53,6 +81,9 @@ class BresenhamLine {
   int step() const { return visited_; }
   bool isLast() const { return visited_ == count_ - 1; }
 
+  // The minor axis steps by a carry (Δy ≤ Δx: at most one step per cell) computed without a
+  // branch: whether it steps is as unpredictable as the line's slope, and a mispredicted branch
+  // per cell cost more than the rest of a beam's cell update (issue 22).
   void next() {
     ++visited_;
     if (dx_ == 0) {
@@ -61,17 +92,15 @@ class BresenhamLine {
     if (reversed_) {
       --i_;
       r_ -= 2 * dy_;
-      if (r_ < 0) {  // Δy ≤ Δx: at most one step of the minor axis per cell
-        r_ += 2 * dx_;
-        --q_;
-      }
+      const int borrow = static_cast<int>(r_ < 0);
+      r_ += (2 * dx_) & -borrow;
+      q_ -= borrow;
     } else {
       ++i_;
       r_ += 2 * dy_;
-      if (r_ >= 2 * dx_) {
-        r_ -= 2 * dx_;
-        ++q_;
-      }
+      const int carry = static_cast<int>(r_ >= 2 * dx_);
+      r_ -= (2 * dx_) & -carry;
+      q_ += carry;
     }
   }
 

@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <limits>
 
 #include "grid/bresenham.hpp"
@@ -75,40 +76,56 @@ drawBeam(GridMap<Cell>& map, const Eigen::Vector2d& startWorld, const Eigen::Vec
   const MergeOptions mergeOptions = options.mergeOptions();
   // No cell ever carries INT_MIN, so without an UpdateIndex nothing counts as updated.
   const int stamp = options.updateIndex ? *options.updateIndex : std::numeric_limits<int>::min();
+  // The line as increments (BresenhamLine::walk): coordinates and linear index stay in
+  // registers, the minor step is a carry without a branch, the map test two unsigned compares.
+  const BresenhamLine::Walk w = BresenhamLine(start, end).walk();
+  const auto sizeX = static_cast<unsigned>(map.sizeX());
+  const auto sizeY = static_cast<unsigned>(map.sizeY());
+  const std::ptrdiff_t majorStride = w.majorStep.x() + w.majorStep.y() * map.sizeX();
+  const std::ptrdiff_t minorStride = w.minorStep.x() + w.minorStep.y() * map.sizeX();
+  // The linear index of a cell outside the map is never dereferenced.
+  std::ptrdiff_t index = w.cell.x() + static_cast<std::ptrdiff_t>(w.cell.y()) * map.sizeX();
+  Cell* const cells = map.cells().data();
+  int x = w.cell.x();
+  int y = w.cell.y();
+  int r = w.r;
+  const float endValue = beam.isObstacle ? beam.occupiedValue : beam.freeValue;
   bool entered = false;
-  for (BresenhamLine line(start, end); !line.done(); line.next()) {
-    const CellIndex c = line.cell();
-    if (!map.contains(c)) {
-      if (entered) {
-        break;  // left the map: nothing further along can be inside again
+  for (int k = w.remaining; k > 0; --k) {
+    if (static_cast<unsigned>(x) < sizeX && static_cast<unsigned>(y) < sizeY) {
+      entered = true;
+      Cell& cell = cells[index];
+      if (cell.getUpdateIndex() == stamp) {
+        if (cell.isOccupied()) {
+          result.shaded = true;
+          result.stopCell = CellIndex(x, y);
+          break;
+        }
+      } else {
+        const float ddx = static_cast<float>(x) - robotX;
+        const float ddy = static_cast<float>(y) - robotY;
+        const float distance = std::sqrt(ddx * ddx + ddy * ddy);
+        // 6.9: rel_d = 1 − min(1, d_r / d_max)
+        float reliability = 1.0F - std::min(1.0F, distance * inverseMaxCells);
+        const float lateral = distance * lateralSlope;
+        if (lateral > lateralReferenceCells) {
+          reliability *= lateralReferenceCells / lateral;
+        }
+        const float value = k == 1 ? endValue : beam.freeValue;
+        if (mergeCell(cell, merge.scale(value, reliability * options.valueScaling), merge,
+                      mergeOptions)) {
+          ++result.cellsUpdated;
+        }
       }
-      continue;
+    } else if (entered) {
+      break;  // left the map: nothing further along can be inside again
     }
-    entered = true;
-    Cell& cell = map.cell(c);
-    if (cell.getUpdateIndex() == stamp) {
-      if (cell.isOccupied()) {
-        result.shaded = true;
-        result.stopCell = c;
-        break;
-      }
-      continue;
-    }
-    const float ddx = static_cast<float>(c.x()) - robotX;
-    const float ddy = static_cast<float>(c.y()) - robotY;
-    const float distance = std::sqrt(ddx * ddx + ddy * ddy);
-    // 6.9: rel_d = 1 − min(1, d_r / d_max)
-    float reliability = 1.0F - std::min(1.0F, distance * inverseMaxCells);
-    const float lateral = distance * lateralSlope;
-    if (lateral > lateralReferenceCells) {
-      reliability *= lateralReferenceCells / lateral;
-    }
-    const bool occupiedEnd = beam.isObstacle && line.isLast();
-    const float value = occupiedEnd ? beam.occupiedValue : beam.freeValue;
-    if (mergeCell(cell, merge.scale(value, reliability * options.valueScaling), merge,
-                  mergeOptions)) {
-      ++result.cellsUpdated;
-    }
+    r += w.rStep;
+    const int carry = static_cast<int>(r >= w.rLimit);
+    r -= w.rLimit & -carry;
+    x += w.majorStep.x() + (w.minorStep.x() & -carry);
+    y += w.majorStep.y() + (w.minorStep.y() & -carry);
+    index += majorStride + (minorStride & -static_cast<std::ptrdiff_t>(carry));
   }
   return result;
 }

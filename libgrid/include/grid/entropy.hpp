@@ -34,16 +34,24 @@ class EntropyLookupTable {
 
   EntropyLookupTable() {
     for (std::size_t i = 0; i <= kIntervals; ++i) {
-      table_[i] = cellEntropy(static_cast<float>(static_cast<double>(i) / kIntervals));
+      table_[i].value = cellEntropy(static_cast<float>(static_cast<double>(i) / kIntervals));
     }
-    table_[kIntervals + 1] = table_[kIntervals];  // lets p = 1 interpolate without a branch
+    // The slope is the float difference the interpolation would compute, so the result is the
+    // same to the bit; p = 1 interpolates with slope 0, without a branch.
+    for (std::size_t i = 0; i < kIntervals; ++i) {
+      table_[i].slope = table_[i + 1].value - table_[i].value;
+    }
+    table_[kIntervals].slope = 0.0F;
   }
 
+  // One 8-byte read per cell, and an int index (a float → size_t conversion costs a compare and
+  // a second conversion on x86-64).
   float operator()(float p) const {
     const float x = std::clamp(p, 0.0F, 1.0F) * static_cast<float>(kIntervals);
-    const auto i = static_cast<std::size_t>(x);
+    const int i = static_cast<int>(x);
     const float t = x - static_cast<float>(i);
-    return table_[i] + t * (table_[i + 1] - table_[i]);
+    const Entry& e = table_[static_cast<std::size_t>(i)];
+    return e.value + t * e.slope;
   }
 
   // One table per process is enough; it is immutable after construction.
@@ -53,7 +61,11 @@ class EntropyLookupTable {
   }
 
  private:
-  std::array<float, kIntervals + 2> table_{};
+  struct Entry {
+    float value = 0.0F;  // H(i / kIntervals)
+    float slope = 0.0F;  // H((i + 1) / kIntervals) − H(i / kIntervals)
+  };
+  std::array<Entry, kIntervals + 1> table_{};
 };
 
 }  // namespace grid

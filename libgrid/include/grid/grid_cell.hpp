@@ -5,7 +5,11 @@
 #include <algorithm>
 #include <cmath>
 #include <concepts>
+#include <cstddef>
 #include <cstdint>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace grid {
 
@@ -102,6 +106,48 @@ class GridCellBase {
   void setUpdateIndex(int index) { updateIndex_ = index; }
   int getUpdateIndex() const { return updateIndex_; }
 
+  // to[i].value ← clamp(bayesUpdate(to[i].value, from[i].value)) for i < n, the update indices
+  // kept: algorithm 2 with MergeBayes between two GridCellBase maps (2.10). The same float
+  // operations in the same order as the cell-by-cell merge, four cells at a time with SSE2 (the
+  // compiler does not vectorise a loop that stores every other float), so the result is the same
+  // to the bit.
+  static void mergeBayes(GridCellBase* to, const GridCellBase* from, std::size_t n) {
+    std::size_t i = 0;
+#if defined(__SSE2__)
+    static_assert(sizeof(GridCellBase) == 2 * sizeof(float) && sizeof(int) == sizeof(float));
+    const __m128 one = _mm_set1_ps(1.0F);
+    const __m128 unknown = _mm_set1_ps(kUnknown);
+    const __m128 lo = _mm_set1_ps(kMinProbability);
+    const __m128 hi = _mm_set1_ps(kMaxProbability);
+    const __m128 zero = _mm_setzero_ps();
+    // The SSE load and store intrinsics may alias any type (GCC's __m128 is may_alias).
+    auto* t = reinterpret_cast<float*>(to);
+    const auto* f = reinterpret_cast<const float*>(from);
+    for (; i + 4 <= n; i += 4) {
+      const __m128 t0 = _mm_loadu_ps(t + 2 * i);  // value, index, value, index
+      const __m128 t1 = _mm_loadu_ps(t + 2 * i + 4);
+      const __m128 f0 = _mm_loadu_ps(f + 2 * i);
+      const __m128 f1 = _mm_loadu_ps(f + 2 * i + 4);
+      const __m128 belief = _mm_shuffle_ps(t0, t1, _MM_SHUFFLE(2, 0, 2, 0));
+      const __m128 index = _mm_shuffle_ps(t0, t1, _MM_SHUFFLE(3, 1, 3, 1));
+      const __m128 measurement = _mm_shuffle_ps(f0, f1, _MM_SHUFFLE(2, 0, 2, 0));
+      const __m128 occ = _mm_mul_ps(measurement, belief);
+      const __m128 free = _mm_mul_ps(_mm_sub_ps(one, measurement), _mm_sub_ps(one, belief));
+      const __m128 sum = _mm_add_ps(occ, free);
+      const __m128 positive = _mm_cmpgt_ps(sum, zero);
+      __m128 p =
+          _mm_or_ps(_mm_and_ps(positive, _mm_div_ps(occ, sum)), _mm_andnot_ps(positive, unknown));
+      // std::clamp(p, lo, hi) = p < lo ? lo : (hi < p ? hi : p); maxps(a, b) = a > b ? a : b.
+      p = _mm_min_ps(hi, _mm_max_ps(lo, p));
+      _mm_storeu_ps(t + 2 * i, _mm_unpacklo_ps(p, index));
+      _mm_storeu_ps(t + 2 * i + 4, _mm_unpackhi_ps(p, index));
+    }
+#endif
+    for (; i < n; ++i) {
+      to[i].value_ = clampProbability(bayesUpdate(to[i].value_, from[i].value_));
+    }
+  }
+
  private:
   float value_ = kUnknown;
   int updateIndex_ = kNeverUpdated;
@@ -174,11 +220,13 @@ class CountingCellBase {
   bool isOccupied() const { return value_ > kOccupiedThreshold; }
   bool isFree() const { return value_ < kFreeThreshold; }
   // 6.2: rel_t = max(0, rel_{t-1} − Δt/t_max); the cell resets when it reaches zero.
-  void doAging(float elapsed, float maxAge) {
+  void doAging(float elapsed, float maxAge) { ageBy(elapsed / maxAge); }
+  // doAging with Δt/t_max given: a whole map's aging divides once, not once per cell.
+  void ageBy(float decrement) {
     if (free_ + occupied_ <= 0.0F) {
       return;
     }
-    reliability_ = std::max(0.0F, reliability_ - elapsed / maxAge);
+    reliability_ = std::max(0.0F, reliability_ - decrement);
     if (reliability_ <= 0.0F) {
       resetGridCell();
     } else {

@@ -111,9 +111,18 @@ class GridMap : public GridMapBase {
   // 6.2: every cell not updated in the current frame ages by `elapsed` seconds.
   void ageNotUpdated(float elapsed, float maxAge) {
     const int current = currentUpdateIndex();
-    for (Cell& c : cells_) {
-      if (c.getUpdateIndex() != current) {
-        c.doAging(elapsed, maxAge);
+    if constexpr (requires(Cell & c, float d) { c.ageBy(d); }) {
+      const float decrement = elapsed / maxAge;  // the quotient doAging would compute per cell
+      for (Cell& c : cells_) {
+        if (c.getUpdateIndex() != current) {
+          c.ageBy(decrement);
+        }
+      }
+    } else {
+      for (Cell& c : cells_) {
+        if (c.getUpdateIndex() != current) {
+          c.doAging(elapsed, maxAge);
+        }
       }
     }
   }

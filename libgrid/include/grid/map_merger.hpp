@@ -6,6 +6,7 @@
 #include <concepts>
 #include <optional>
 #include <string>
+#include <type_traits>
 
 #include "grid/grid_cell.hpp"
 #include "grid/grid_map.hpp"
@@ -153,6 +154,11 @@ requires MergeFunction<Merge, To>
   const std::size_t n = target.size();
   // The options are hoisted out of the loop so that the common case is a tight loop.
   if (!options.ignoreValue && !options.updateIndex) {
+    if constexpr (std::is_same_v<To, GridCellBase> && std::is_same_v<From, GridCellBase> &&
+                  std::is_same_v<Merge, MergeBayes>) {
+      GridCellBase::mergeBayes(target.data(), source.data(), n);
+      return {};
+    }
     for (std::size_t i = 0; i < n; ++i) {
       merge(target[i], source[i].getValue());
     }
