@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <bit>
+#include <cstdint>
+
 namespace grid {
 namespace {
 
@@ -123,3 +126,32 @@ TEST(MapMerger, RefusesMapsOfDifferentDimensions) {
 
 }  // namespace
 }  // namespace grid
+
+// The whole-map Bayes merge of GridCellBase maps (four cells per SSE2 instruction) gives every
+// cell the bits the cell-by-cell merge gives it and keeps the update indices, on a map whose size
+// is not a multiple of four (the scalar tail), with the values where the filter's branches lie:
+// 0 and 1 (occ + free = 0 for belief 0 and measurement 1: the prior 0.5), 0.5, the clamp bounds.
+TEST(MapMerger, WholeMapBayesMergeEqualsTheCellByCellMerge) {
+  const grid::GridMapBase geometry(7, 5, 0.05, Eigen::Isometry2d::Identity());
+  grid::GridMap<grid::GridCellBase> to(geometry);
+  grid::GridMap<grid::GridCellBase> from(geometry);
+  const float special[] = {0.0F, 1.0F, 0.5F, 0.001F, 0.999F, 0.0005F, 0.9995F, 0.3F, 0.8F};
+  std::size_t i = 0;
+  for (std::size_t k = 0; k < to.cellCount(); ++k) {
+    to.cells()[k].setValue(special[k % 9]);
+    from.cells()[k].setValue(special[(k * 4 + 1) % 9]);
+    to.cells()[k].setUpdateIndex(static_cast<int>(k) - 3);
+    ++i;
+  }
+  grid::GridMap<grid::GridCellBase> expected = to;
+  for (std::size_t k = 0; k < to.cellCount(); ++k) {
+    grid::MergeBayes{}(expected.cells()[k], from.cells()[k].getValue());
+  }
+  ASSERT_TRUE(grid::mergeMaps(to, from, grid::MergeBayes{}));
+  for (std::size_t k = 0; k < i; ++k) {
+    EXPECT_EQ(std::bit_cast<std::uint32_t>(to.cells()[k].getValue()),
+              std::bit_cast<std::uint32_t>(expected.cells()[k].getValue()))
+        << "cell " << k;
+    EXPECT_EQ(to.cells()[k].getUpdateIndex(), static_cast<int>(k) - 3);
+  }
+}
