@@ -7,8 +7,13 @@
 # when robot-3 is killed nothing else keeps pole-3 in robot-1's map (a head left pointing there
 # by a killed gaze service once did). robot-4 of team 2 (id 1, like robot-1) is the other team
 # on the same network: its own gridgaze-world (--team 2) and mapper must never mix with team 1.
+# The world's idealised camera (issue 15): these tests check the services (processes, DDS,
+# faults, hostile peers), and their map checks (a robot's pole occupied, a teammate's share
+# showing a hidden pole) were derived on the camera whose errors the sensor model assumes; the
+# realistic camera's misses and false points would make them about the mapping instead.
 # Format: services/world/include/world/scenario.hpp. Units: mm, ms, rad.
 name: services-test
+camera: idealised
 seed: 7
 duration: 600000
 ball:
