@@ -135,8 +135,7 @@ TEST(CliConventions, TheEvaluationsSeedSetIsTuningOrReport) {
 TEST(CliConventions, TheEvaluationsCameraIsRealisticOrIdealised) {
   const Outcome r = run("gridgaze-eval", "--out /tmp/x --camera ideal");
   EXPECT_EQ(r.exit, 2) << r.out << r.err;
-  EXPECT_NE(r.err.find("--camera: expected realistic or idealised, got 'ideal'"),
-            std::string::npos)
+  EXPECT_NE(r.err.find("--camera: expected realistic or idealised, got 'ideal'"), std::string::npos)
       << r.err;
   EXPECT_TRUE(r.out.empty()) << r.out;
 }
