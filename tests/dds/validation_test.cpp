@@ -4,6 +4,7 @@
 // do not read, and more. Each test starts from a valid sample and breaks one thing.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -11,6 +12,7 @@
 #include <string>
 
 #include "dds/convert.hpp"
+#include "dds/grid_codec.hpp"
 
 namespace gridgaze::dds {
 namespace {
@@ -111,6 +113,38 @@ TEST(Validation, ReliabilitiesOutsideTheUnitIntervalAreRejected) {
   auto s = share();
   s->localization_reliability = 1.01;
   expectRejected(validate(*s), reason::kReliabilityOutOfRange, "localization_reliability");
+}
+
+// The uint8 encoding rounds 255·p as std::lround does (ties away from zero), also where the float
+// product lies one ulp off a half step: every value whose product is within 4 ulps of k + 0.5,
+// k = 0..254, every exact k/255, and a dense sweep of [0, 1].
+TEST(Conversion, Uint8GridsRoundAsLround) {
+  std::vector<float> values;
+  for (int k = 0; k <= 255; ++k) {
+    const float exact = static_cast<float>(k) / 255.0F;
+    const float half = (static_cast<float>(k) + 0.5F) / 255.0F;
+    for (float base : {exact, half}) {
+      float v = base;
+      for (int u = 0; u < 4; ++u) {
+        v = std::nextafter(v, 0.0F);
+      }
+      for (int u = 0; u < 9; ++u, v = std::nextafter(v, 2.0F)) {
+        values.push_back(v);
+      }
+    }
+  }
+  for (int i = 0; i <= 100000; ++i) {
+    values.push_back(static_cast<float>(i) / 100000.0F);
+  }
+  std::vector<std::uint8_t> octets;
+  GridCodec::forThisThread().encode(values, gridgaze_GRID_ENCODING_UINT8, octets);
+  ASSERT_EQ(octets.size(), values.size());
+  int differing = 0;
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    const float v = std::clamp(values[i], 0.0F, 1.0F);
+    differing += octets[i] == static_cast<std::uint8_t>(std::lround(255.0F * v)) ? 0 : 1;
+  }
+  EXPECT_EQ(differing, 0);
 }
 
 TEST(Conversion, Uint8GridsRoundTheValuesTo255Levels) {

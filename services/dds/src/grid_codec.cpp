@@ -32,7 +32,11 @@ void rawOctets(std::span<const float> values, bool asFloat, std::vector<std::uin
   octets.resize(values.size());
   for (std::size_t i = 0; i < values.size(); ++i) {
     const float v = std::isfinite(values[i]) ? std::clamp(values[i], 0.0F, 1.0F) : 0.5F;
-    octets[i] = static_cast<std::uint8_t>(std::lround(255.0F * v));
+    // std::lround(255 v), without its libm call (the mapper's top user-space entry in a perf
+    // profile of a running team, issue 22): for f in [0, 255], double(f) + 0.5 is exact and
+    // truncating it is floor(f + 0.5), which is lround(f) with ties away from zero.
+    const float f = 255.0F * v;
+    octets[i] = static_cast<std::uint8_t>(static_cast<double>(f) + 0.5);
   }
 }
 
