@@ -204,7 +204,10 @@ TEST(Inspect, RatesCountEachSampleForTheRobotWhoseWriterSentIt) {
   ASSERT_EQ(row.size(), 6U) << out;
   EXPECT_GT(row[1], 0.0) << out;
   EXPECT_EQ(row[3], 0.0) << out;
-  EXPECT_NEAR(row[4], 2.0 * row[5], 2.0) << out;
+  // Twice robot 3's traffic, within two samples (row[2] bytes each, over the 3 s): a keep-last-1
+  // writer may replace a sample before a slow (sanitizer) reader took it, which is the writer's
+  // QoS, not a miscount (a fresh-clone sanitizer run lost one of robot 2's 40).
+  EXPECT_NEAR(row[4], 2.0 * row[5], 2.0 * row[2] / 3.0 + 2.0) << out;
   EXPECT_NEAR(row[4] + row[5], row[1], 2.0) << out;
   EXPECT_EQ(rowOf(out, "gridgaze/robot_state").at(1), 0.0) << out;
 }
